@@ -1,0 +1,219 @@
+#include "app/cli.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "app/check.h"
+#include "app/factory.h"
+#include "app/figure.h"
+#include "app/knowledge_json.h"
+#include "app/outputs.h"
+#include "app/scenario.h"
+#include "app/sweep.h"
+#include "loop/trace.h"
+#include "pil/policy.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// the default scenario, from the working folder or else from the source tree
+std::string default_scenario() {
+  const std::string rel = "assets/scenes/table_assembly.json";
+  if (fs::exists(rel)) return rel;
+  return (fs::path(PILSIM_SOURCE_DIR) / rel).string();
+}
+
+struct RunArgs {
+  std::string scenario, out = "out", method, world, perception, learnt;
+  std::uint64_t seed = 0;
+  double rate = -1.0;
+  bool seed_set = false, quiet = false;
+};
+
+struct SweepArgs {
+  std::string scenario, out = "out/sweep", methods, rates;
+  int reps = 0, jobs = 0;
+  std::uint64_t seed = 0;
+  bool seed_set = false, quiet = false;
+};
+
+// "a,b,c" -> {"a","b","c"}
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+int cmd_run(const RunArgs& a) {
+  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
+  EpisodeSpec spec = default_spec(sc);
+  if (!a.method.empty()) {
+    if (!pil::is_known_method(a.method))
+      throw InputError("--method: expected pil2, pil1, reactive, oracle, irl1[@alpha] or "
+                       "irl2[@alpha], got '" + a.method + "'");
+    spec.method = a.method;
+  }
+  if (a.seed_set) spec.seed = a.seed;
+  if (a.rate >= 0.0) spec.detection_rate = a.rate;
+  if (!a.world.empty()) spec.world = a.world;
+  if (!a.perception.empty()) spec.perception = a.perception;
+
+  pil::Knowledge start;
+  const std::string learnt = a.learnt.empty() ? sc.learnt_file : a.learnt;
+  if (!learnt.empty()) {
+    start = load_knowledge(learnt);
+    spec.start = &start;
+  }
+
+  const EpisodeRun run = run_episode(sc, spec);
+  std::ostringstream trace;
+  loop::write_trace_tsv(trace, run.result.trace, sc.vocab.vocab());
+  write_files(a.out, {{"trace.tsv", trace.str()},
+                      {"metrics.json", metrics_json(sc, spec, run.result).dump(2) + "\n"},
+                      {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"}});
+  if (!a.quiet) {
+    std::cout << summary_text(sc, spec, run.result);
+    std::cout << "  wrote " << (fs::path(a.out) / "trace.tsv").string() << ", metrics.json, "
+              << "learnt.json\n";
+  }
+  return 0;
+}
+
+int cmd_sweep(const SweepArgs& a) {
+  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
+  SweepOptions opt;
+  opt.methods = a.methods.empty() ? sc.sweep.methods : split(a.methods);
+  for (const auto& m : opt.methods)
+    if (!pil::is_known_method(m)) throw InputError("--methods: unknown method '" + m + "'");
+  if (a.rates.empty()) {
+    opt.rates = sc.sweep.rates;
+  } else {
+    for (const auto& r : split(a.rates)) {
+      char* end = nullptr;
+      const double d = std::strtod(r.c_str(), &end);
+      if (!end || *end != '\0' || !(d >= 0.0 && d <= 1.0))
+        throw InputError("--rates: expected detection rates in [0, 1], got '" + r + "'");
+      opt.rates.push_back(d);
+    }
+  }
+  if (opt.methods.empty() || opt.rates.empty())
+    throw InputError("sweep: expected at least one method and one rate");
+  opt.reps = a.reps > 0 ? a.reps : sc.sweep.reps;
+  opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.seed = a.seed_set ? a.seed : sc.seed;
+  opt.progress = !a.quiet && isatty(STDERR_FILENO);
+  if (sc.world != "symbolic" || sc.perception != "oracle")
+    throw InputError(sc.file + ": a sweep runs the symbolic world with the oracle perception");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const SweepResult r = run_sweep(sc, opt);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  write_files(a.out, {{"results.csv", results_csv(r)},
+                      {"summary.json", summary_json(r).dump(2) + "\n"}});
+  const std::string fig = (fs::path(a.out) / "figure4.png").string();
+  if (!write_figure4(fig, r.summary)) throw std::runtime_error(fig + ": cannot write the figure");
+
+  if (!a.quiet) {
+    std::printf("%-10s %5s  %18s  %18s  %6s\n", "method", "d", "gestures (mean sd)",
+                "actions (mean sd)", "done");
+    for (const auto& row : r.summary)
+      std::printf("%-10s %5.2f  %10.1f %7.1f  %10.1f %7.1f  %3d/%d\n", row.method.c_str(),
+                  row.detection_rate, row.gestures_mean, row.gestures_sd, row.actions_mean,
+                  row.actions_sd, row.completed, row.episodes);
+    std::printf("%zu episodes in %.2f s with %d jobs; wrote %s/{results.csv,summary.json,"
+                "figure4.png}\n",
+                r.episodes.size(), wall, opt.jobs, a.out.c_str());
+  }
+  return 0;
+}
+
+int cmd_check(const std::vector<std::string>& files) {
+  int status = 0;
+  for (const auto& f : files) {
+    try {
+      const Scenario sc = load_scenario(f);
+      const EpisodeRun run = run_episode(sc, default_spec(sc));
+      const CheckOutcome c = evaluate(sc, run.result);
+      std::cout << "check " << f << ": " << (c.missed ? "MISSED " : "passed ")
+                << (c.checked - c.missed) << "/" << c.checked << "\n"
+                << c.report;
+      if (c.missed && status == 0) status = 1;
+    } catch (const InputError& e) {
+      std::cerr << "pilsim check: " << e.what() << "\n";
+      status = 2;
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"pilsim: a simulator of human-robot collaboration with the Proactive "
+               "Incremental Learning framework"};
+  cli.require_subcommand(1);
+
+  RunArgs ra;
+  auto* run = cli.add_subcommand("run", "run one episode and write trace.tsv, metrics.json, "
+                                        "learnt.json");
+  run->add_option("scenario", ra.scenario, "scenario file (default assets/scenes/table_assembly.json)");
+  run->add_option("--out", ra.out, "output folder")->capture_default_str();
+  run->add_option("--method", ra.method, "pil2, pil1, reactive, oracle, irl1[@alpha], irl2[@alpha]");
+  run->add_option("--seed", ra.seed, "episode seed")->each([&](const std::string&) { ra.seed_set = true; });
+  run->add_option("--detection-rate", ra.rate, "detection rate d")->check(CLI::Range(0.0, 1.0));
+  run->add_option("--world", ra.world, "symbolic or physical")->check(CLI::IsMember({"symbolic", "physical"}));
+  run->add_option("--perception", ra.perception, "oracle or camera")->check(CLI::IsMember({"oracle", "camera"}));
+  run->add_option("--learnt", ra.learnt, "start from the associations of a learnt.json");
+  run->add_flag("--quiet,-q", ra.quiet, "print nothing");
+
+  SweepArgs sa;
+  auto* sweep = cli.add_subcommand("sweep", "the experiment of section 4.1: methods x rates x reps");
+  sweep->add_option("scenario", sa.scenario, "scenario file (default assets/scenes/table_assembly.json)");
+  sweep->add_option("--out", sa.out, "output folder")->capture_default_str();
+  sweep->add_option("--methods", sa.methods, "comma-separated methods (default: all of figure 4 and oracle)");
+  sweep->add_option("--rates", sa.rates, "comma-separated detection rates (default 0.6,0.8,1.0)");
+  sweep->add_option("--reps", sa.reps, "repetitions per method and rate (default 20)")->check(CLI::Range(1, 100000));
+  sweep->add_option("--jobs", sa.jobs, "parallel jobs (default: all cores)")->check(CLI::Range(1, 1024));
+  sweep->add_option("--seed", sa.seed, "base seed")->each([&](const std::string&) { sa.seed_set = true; });
+  sweep->add_flag("--quiet,-q", sa.quiet, "print nothing");
+
+  std::vector<std::string> check_files;
+  auto* check = cli.add_subcommand("check", "run scenarios and compare them with their expect blocks");
+  check->add_option("scenarios", check_files, "scenario files")->required();
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*run) return cmd_run(ra);
+    if (*sweep) return cmd_sweep(sa);
+    if (*check) return cmd_check(check_files);
+  } catch (const InputError& e) {
+    std::cerr << "pilsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pilsim: error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace app

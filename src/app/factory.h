@@ -1,0 +1,39 @@
+// The one place that picks and wires the implementations of the seams (architecture.md):
+// an episode of a scenario with a method, a detection rate and a seed.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "app/scenario.h"
+#include "loop/episode.h"
+#include "pil/knowledge.h"
+
+namespace app {
+
+struct EpisodeSpec {
+  std::string method;
+  double detection_rate = 1.0;
+  std::uint64_t seed = 1;
+  std::string world = "symbolic";
+  std::string perception = "oracle";
+  const pil::Knowledge* start = nullptr;  // learnt associations to begin with
+};
+
+struct EpisodeRun {
+  loop::EpisodeResult result;
+  pil::Knowledge learnt;
+};
+
+// the spec the scenario itself asks for
+EpisodeSpec default_spec(const Scenario& sc);
+
+// runs one episode; throws InputError for a world or perception that cannot be built
+EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec);
+
+// the seed of repetition `rep` of a sweep that starts from `base` (the same for every
+// method and rate, so methods meet the same users)
+std::uint64_t rep_seed(std::uint64_t base, int rep);
+
+}  // namespace app

@@ -1,0 +1,27 @@
+// figure4.png: the paper's figure 4 from a sweep's summary, drawn with OpenCV.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace app {
+
+// one (method, detection rate) cell of a sweep
+struct SummaryRow {
+  std::string method;
+  double detection_rate = 0.0;
+  int episodes = 0;
+  int completed = 0;
+  double gestures_mean = 0.0, gestures_sd = 0.0;
+  double actions_mean = 0.0, actions_sd = 0.0;
+  double ie_mean = 0.0, nt_mean = 0.0, rad_mean = 0.0;
+};
+
+// Two panels side by side, as in the paper's figure 4: the number of user gestures (left)
+// and of robot actions (right) against the detection rate d, one coloured line per method
+// with mean markers and +-1 sd error bars, axes with ticks and labels, and a legend.
+// Methods keep the order of their first appearance in `rows`. Returns false (and writes
+// nothing) when the image cannot be written.
+bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows);
+
+}  // namespace app

@@ -1,0 +1,307 @@
+#include "app/scenario.h"
+
+#include <filesystem>
+#include <map>
+
+#include "pil/policy.h"
+
+namespace app {
+namespace {
+
+using task::HandOp;
+using task::Move;
+
+Move parse_move(JsonReader& r, const char* key) {
+  const std::string s = r.string(key, "none");
+  if (s == "none") return Move::none;
+  if (s == "object") return Move::object;
+  if (s == "human") return Move::human;
+  if (s == "location") return Move::location;
+  r.fail(key, "one of none, object, human, location");
+}
+
+HandOp parse_hand(JsonReader& r, const char* key) {
+  const std::string s = r.string(key, "none");
+  if (s == "none") return HandOp::none;
+  if (s == "open") return HandOp::open;
+  if (s == "close") return HandOp::close;
+  r.fail(key, "one of none, open, close");
+}
+
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// "vocabulary": "paper" | "merged" | { gestures, feedback, gazes, ready_gaze, hand_states,
+// occupied, actions: [{name, gaze, move, hand}], initial_action }
+task::TaskVocabulary parse_vocabulary(JsonReader& top) {
+  const nlohmann::json& raw = top.raw("vocabulary");
+  if (raw.is_null() || (raw.is_object() && raw.empty())) return task::TaskVocabulary::paper();
+  if (raw.is_string()) {
+    if (raw == "paper") return task::TaskVocabulary::paper();
+    if (raw == "merged") return task::TaskVocabulary::merged();
+    top.fail("vocabulary", "\"paper\", \"merged\" or an object");
+  }
+  JsonReader r(raw, top.file(), top.path_of("vocabulary"));
+  const auto gestures =
+      r.strings("gestures", {"pointing", "give_me", "grasp", "release"});
+  JsonReader fb = r.object("feedback");
+  const std::string ok = fb.string("ok", "thumb_up");
+  const std::string not_ok = fb.string("not_ok", "thumb_down");
+  fb.finish();
+  const auto gazes = r.strings("gazes", {"hand", "object", "palm", "position", "face"});
+  const std::string ready = r.string("ready_gaze", "face");
+  const auto hands = r.strings("hand_states", {"free", "occupied"});
+  const std::string occupied = r.string("occupied", "occupied");
+
+  std::vector<std::string> actions;
+  std::vector<int> gaze_of;
+  std::vector<task::ActionEffect> effects;
+  const nlohmann::json& list = r.raw("actions");
+  if (!list.is_array() || list.empty())
+    r.fail("actions", "an array of {name, gaze, move, hand}");
+  for (size_t i = 0; i < list.size(); ++i) {
+    JsonReader a(list[i], r.file(), r.path_of("actions") + "/" + std::to_string(i));
+    actions.push_back(a.string("name", ""));
+    if (actions.back().empty()) a.fail("name", "a non-empty action name");
+    const std::string gaze = a.string("gaze", "");
+    const int e = index_of(gazes, gaze);
+    if (e < 0) a.fail("gaze", "one of the gazes (" + joined(gazes) + ")");
+    gaze_of.push_back(e);
+    effects.push_back({parse_move(a, "move"), parse_hand(a, "hand")});
+    a.finish();
+  }
+  const std::string initial = r.string("initial_action", actions.front());
+  r.finish();
+
+  const int ready_i = index_of(gazes, ready);
+  if (ready_i < 0)
+    throw InputError(r.file() + ": " + r.path_of("ready_gaze") + ": expected one of the gazes (" +
+                     joined(gazes) + ")");
+  const int occ_i = index_of(hands, occupied);
+  if (occ_i < 0)
+    throw InputError(r.file() + ": " + r.path_of("occupied") +
+                     ": expected one of the hand states (" + joined(hands) + ")");
+  const int init_i = index_of(actions, initial);
+  if (init_i < 0)
+    throw InputError(r.file() + ": " + r.path_of("initial_action") +
+                     ": expected one of the actions (" + joined(actions) + ")");
+  try {
+    pil::Vocabulary v(gestures, ok, not_ok, actions, gazes, gaze_of, ready_i, hands, occ_i);
+    return task::TaskVocabulary(std::move(v), effects, init_i);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(r.file() + ": " + r.path() + ": " + e.what());
+  }
+}
+
+user::UserProfile parse_user(JsonReader r, const task::TaskVocabulary& tv) {
+  const auto& v = tv.vocab();
+  user::UserProfile p;
+  p.meanings = user::paper_meanings(tv);
+  if (r.has("meanings")) {
+    JsonReader m = r.object("meanings");
+    p.meanings.assign(v.num_gestures(), {});
+    for (int g = 0; g < v.num_gestures(); ++g) {
+      for (const auto& a : m.strings(v.gesture(g).c_str(), {})) {
+        const int ai = v.find_action(a);
+        if (ai < 0) m.fail(v.gesture(g), "action names (" + joined(v.actions()) + ")");
+        p.meanings[g].push_back(ai);
+      }
+    }
+    m.finish();
+  }
+  p.palm_prob = r.probability("palm_prob", p.palm_prob);
+  for (const auto& d : r.strings("plan", {})) {
+    if (d == "palm")
+      p.plan.push_back(user::Delivery::palm);
+    else if (d == "location")
+      p.plan.push_back(user::Delivery::location);
+    else
+      r.fail("plan", "an array of \"palm\" and \"location\"");
+  }
+  p.deviation_prob = r.probability("deviation_prob", p.deviation_prob);
+  p.thumb_up_when_right = r.probability("thumb_up_when_right", p.thumb_up_when_right);
+  p.thumb_down_when_wrong = r.probability("thumb_down_when_wrong", p.thumb_down_when_wrong);
+  p.trust = r.probability("trust", p.trust);
+  p.busy_prob = r.probability("busy_prob", p.busy_prob);
+  p.busy_after_delivery = r.integer("busy_after_delivery", p.busy_after_delivery, 0, 100);
+  p.busy_s = r.non_negative("busy_s", p.busy_s);
+  r.finish();
+  try {
+    user::validate(p, tv);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(r.file() + ": " + r.path() + ": " + e.what());
+  }
+  return p;
+}
+
+user::DetectorModel parse_detector(JsonReader r) {
+  user::DetectorModel d;
+  d.rate = r.probability("rate", d.rate);
+  d.wrong_share = r.probability("wrong_share", d.wrong_share);
+  d.threshold = r.number("threshold", d.threshold);
+  if (!(d.threshold > 0.0 && d.threshold < 1.0)) r.fail("threshold", "a number in (0, 1)");
+  const auto t = r.numbers("time_s", {d.time_min_s, d.time_max_s});
+  if (t.size() != 2 || t[0] < 0.0 || t[1] < t[0])
+    r.fail("time_s", "[min, max] seconds with 0 <= min <= max");
+  d.time_min_s = t[0];
+  d.time_max_s = t[1];
+  r.finish();
+  return d;
+}
+
+int gesture_index(JsonReader& r, const char* key, const pil::Vocabulary& v) {
+  const std::string g = r.string(key, "");
+  const int i = v.find_gesture(g);
+  if (i < 0) r.fail(key, "a gesture (" + joined(v.gestures()) + ")");
+  return i;
+}
+
+int action_index(JsonReader& r, const char* key, const pil::Vocabulary& v) {
+  const std::string a = r.string(key, "");
+  const int i = v.find_action(a);
+  if (i < 0) r.fail(key, "an action (" + joined(v.actions()) + ")");
+  return i;
+}
+
+Expect parse_expect(JsonReader r, const pil::Vocabulary& v) {
+  Expect e;
+  if (r.has("all_legs_delivered")) e.all_legs_delivered = r.boolean("all_legs_delivered", true);
+  if (r.has("metrics")) {
+    JsonReader m = r.object("metrics");
+    for (const auto& name : metric_names()) {
+      if (!m.has(name.c_str())) {
+        m.raw(name.c_str());
+        continue;
+      }
+      JsonReader b = m.object(name.c_str());
+      Expect::Bound bound{name, std::nullopt, std::nullopt};
+      if (b.has("min")) bound.min = b.number("min", 0);
+      if (b.has("max")) bound.max = b.number("max", 0);
+      b.finish();
+      if (!bound.min && !bound.max) b.fail_here("{\"min\": x} and/or {\"max\": y}");
+      e.metrics.push_back(bound);
+    }
+    m.finish();
+  }
+  auto list = [&](const char* key, auto each) {
+    const nlohmann::json& arr = r.raw(key);
+    if (arr.is_object() && arr.empty()) return;
+    if (!arr.is_array()) r.fail(key, "an array of objects");
+    for (size_t i = 0; i < arr.size(); ++i) {
+      JsonReader item(arr[i], r.file(), r.path_of(key) + "/" + std::to_string(i));
+      each(item);
+      item.finish();
+    }
+  };
+  list("learnt", [&](JsonReader& it) {
+    e.learnt.push_back({gesture_index(it, "gesture", v), action_index(it, "action", v),
+                        it.integer("by_step", 1000000, 1, 1000000)});
+  });
+  list("predictions", [&](JsonReader& it) {
+    e.predictions.push_back({it.integer("step", 0, 1, 1000000), gesture_index(it, "gesture", v)});
+  });
+  list("rows", [&](JsonReader& it) {
+    Expect::Row row{it.integer("step", 0, 1, 1000000), action_index(it, "action", v), {}};
+    if (it.has("feedback")) {
+      const std::string f = it.string("feedback", "");
+      if (f != "ok" && f != "not_ok") it.fail("feedback", "\"ok\" or \"not_ok\"");
+      row.ok = f == "ok";
+    }
+    e.rows.push_back(row);
+  });
+  r.finish();
+  return e;
+}
+
+}  // namespace
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> k = {
+      "gestures",       "instruction_gestures", "feedback_gestures", "robot_actions",
+      "manipulations",  "action_gazes",         "face_gazes",        "ie_s",
+      "nt_s",           "rad",                  "legs_total",        "legs_delivered",
+      "steps",          "predictions_used",     "predictions_rejected", "corrections",
+      "misdetections",  "discarded"};
+  return k;
+}
+
+Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
+  Scenario sc;
+  sc.file = file;
+  JsonReader r(j, file, "");
+  sc.name = r.string("name", std::filesystem::path(file).stem().string());
+  sc.description = r.string("description", "");
+  const nlohmann::json& seed = r.raw("seed");
+  if (!(seed.is_object() && seed.empty())) {
+    if (!seed.is_number_unsigned()) r.fail("seed", "a non-negative integer");
+    sc.seed = seed.get<std::uint64_t>();
+  }
+  sc.method = r.string("method", sc.method);
+  if (!pil::is_known_method(sc.method))
+    r.fail("method", "pil2, pil1, reactive, oracle, irl1[@alpha] or irl2[@alpha]");
+  sc.world = r.string("world", sc.world);
+  if (sc.world != "symbolic" && sc.world != "physical") r.fail("world", "symbolic or physical");
+  sc.perception = r.string("perception", sc.perception);
+  if (sc.perception != "oracle" && sc.perception != "camera")
+    r.fail("perception", "oracle or camera");
+
+  JsonReader t = r.object("task");
+  sc.layout.tables = t.integer("tables", sc.layout.tables, 1, 1000);
+  sc.layout.legs_per_table = t.integer("legs_per_table", sc.layout.legs_per_table, 1, 64);
+  sc.layout.locations = t.integer("locations", sc.layout.locations, 1, 64);
+  t.finish();
+
+  sc.vocab = parse_vocabulary(r);
+  sc.user = parse_user(r.object("user"), sc.vocab);
+  sc.detector = parse_detector(r.object("detector"));
+
+  JsonReader tm = r.object("timing");
+  sc.timing.gaze_s = tm.non_negative("gaze_s", sc.timing.gaze_s);
+  sc.timing.hand_s = tm.non_negative("hand_s", sc.timing.hand_s);
+  sc.timing.arm_s = tm.non_negative("arm_s", sc.timing.arm_s);
+  sc.timing.plan_s = tm.non_negative("plan_s", sc.timing.plan_s);
+  tm.finish();
+
+  JsonReader pr = r.object("protocol");
+  sc.protocol.ready_window_s = pr.non_negative("ready_window_s", sc.protocol.ready_window_s);
+  sc.protocol.feedback_window_s =
+      pr.non_negative("feedback_window_s", sc.protocol.feedback_window_s);
+  sc.protocol.max_rows = pr.integer("max_rows", sc.protocol.max_rows, 1, 10000000);
+  sc.protocol.max_repeats = pr.integer("max_repeats", sc.protocol.max_repeats, 1, 1000);
+  pr.finish();
+
+  JsonReader sw = r.object("sweep");
+  sc.sweep.methods = sw.strings("methods", pil::paper_methods());
+  for (const auto& m : sc.sweep.methods)
+    if (!pil::is_known_method(m))
+      sw.fail("methods", "method names (pil2, pil1, reactive, oracle, irl1[@a], irl2[@a])");
+  sc.sweep.rates = sw.numbers("rates", sc.sweep.rates);
+  for (double d : sc.sweep.rates)
+    if (!(d >= 0.0 && d <= 1.0)) sw.fail("rates", "detection rates in [0, 1]");
+  sc.sweep.reps = sw.integer("reps", sc.sweep.reps, 1, 100000);
+  sw.finish();
+
+  sc.learnt_file = r.string("learnt", "");
+  if (!sc.learnt_file.empty() && std::filesystem::path(sc.learnt_file).is_relative())
+    sc.learnt_file =
+        (std::filesystem::path(file).parent_path() / sc.learnt_file).lexically_normal().string();
+
+  sc.expect = parse_expect(r.object("expect"), sc.vocab.vocab());
+  r.finish();
+  return sc;
+}
+
+Scenario load_scenario(const std::string& file) {
+  return parse_scenario(load_json_file(file), file);
+}
+
+}  // namespace app

@@ -1,0 +1,78 @@
+// A scenario file (docs/scenario.md): the task, the vocabularies, the virtual user, the
+// detector, the protocol's windows, the method, the seed, the sweep and the expectations of
+// `pilsim check`. Every field has a default; every unknown field is an error.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/json_reader.h"
+#include "loop/episode.h"
+#include "task/symbolic_world.h"
+#include "task/task_vocabulary.h"
+#include "user/noisy_oracle.h"
+#include "user/virtual_user.h"
+
+namespace app {
+
+// what `pilsim check` asserts about an episode
+struct Expect {
+  std::optional<bool> all_legs_delivered;
+  struct Bound {
+    std::string metric;
+    std::optional<double> min, max;
+  };
+  std::vector<Bound> metrics;
+  struct Learnt {
+    int gesture, action, by_step;
+  };
+  std::vector<Learnt> learnt;  // g -> a accepted at least once by step k
+  struct Prediction {
+    int step, gesture;  // after the action executed at row `step`, g_{t+1} = gesture
+  };
+  std::vector<Prediction> predictions;
+  struct Row {
+    int step, action;
+    std::optional<bool> ok;  // the feedback, if given
+  };
+  std::vector<Row> rows;  // a_{t+1} (and f_{t+1}) at row `step`
+  bool empty() const {
+    return !all_legs_delivered && metrics.empty() && learnt.empty() && predictions.empty() &&
+           rows.empty();
+  }
+};
+
+struct Scenario {
+  std::string file;  // where it was read from
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 1;
+  std::string method = "pil2";
+  std::string world = "symbolic";
+  std::string perception = "oracle";
+  task::TaskVocabulary vocab = task::TaskVocabulary::paper();
+  task::TaskLayout layout;
+  user::UserProfile user;
+  user::DetectorModel detector;
+  task::TimingModel timing;
+  loop::EpisodeConfig protocol;
+  struct Sweep {
+    std::vector<std::string> methods;
+    std::vector<double> rates{0.6, 0.8, 1.0};
+    int reps = 20;
+  } sweep;
+  std::string learnt_file;  // learnt associations to start from ("" = none)
+  Expect expect;
+};
+
+// reads and validates a scenario; throws InputError naming file, JSON path and expectation
+Scenario load_scenario(const std::string& file);
+// the same from a JSON value (file names the source in messages)
+Scenario parse_scenario(const nlohmann::json& j, const std::string& file);
+
+// the metrics `expect.metrics` may bound (the numeric fields of metrics.json)
+const std::vector<std::string>& metric_names();
+
+}  // namespace app

@@ -1,0 +1,152 @@
+#include "app/sweep.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "app/factory.h"
+
+namespace app {
+namespace {
+
+void draw_progress(int done, int total) {
+  const int width = 40;
+  const int filled = total ? done * width / total : width;
+  std::fprintf(stderr, "\r  [%.*s%*s] %d/%d episodes", filled,
+               "########################################", width - filled, "", done, total);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+// mean and sample standard deviation
+void mean_sd(const std::vector<double>& v, double& mean, double& sd) {
+  mean = sd = 0.0;
+  if (v.empty()) return;
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  if (v.size() < 2) return;
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
+}  // namespace
+
+SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
+  SweepResult out;
+  for (const auto& m : opt.methods)
+    for (double d : opt.rates)
+      for (int rep = 0; rep < opt.reps; ++rep)
+        out.episodes.push_back({m, d, rep, rep_seed(opt.seed, rep), {}, 0, false});
+
+  // workers take episodes by index; each writes only its own slot
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex, error_mutex;
+  std::string error;
+  auto work = [&] {
+    for (size_t i = next++; i < out.episodes.size(); i = next++) {
+      SweepEpisode& e = out.episodes[i];
+      try {
+        EpisodeSpec spec = default_spec(sc);
+        spec.method = e.method;
+        spec.detection_rate = e.detection_rate;
+        spec.seed = e.seed;
+        const EpisodeRun run = run_episode(sc, spec);
+        e.counters = run.result.counters;
+        e.steps = static_cast<int>(run.result.trace.size());
+        e.completed = run.result.completed;
+      } catch (const std::exception& ex) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (error.empty()) error = ex.what();
+      }
+      const int n = ++done;
+      if (opt.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        draw_progress(n, static_cast<int>(out.episodes.size()));
+      }
+    }
+  };
+  const int jobs = std::max(1, opt.jobs);
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (!error.empty()) throw InputError(error);
+
+  // summary per (method, rate), in input order
+  size_t i = 0;
+  for (const auto& m : opt.methods)
+    for (double d : opt.rates) {
+      SummaryRow row;
+      row.method = m;
+      row.detection_rate = d;
+      std::vector<double> g, a, ie, nt, rad;
+      for (int rep = 0; rep < opt.reps; ++rep, ++i) {
+        const SweepEpisode& e = out.episodes[i];
+        g.push_back(e.counters.gestures());
+        a.push_back(e.counters.robot_actions());
+        ie.push_back(e.counters.ie_s);
+        nt.push_back(e.counters.nt_s);
+        rad.push_back(e.counters.rad());
+        row.completed += e.completed ? 1 : 0;
+      }
+      row.episodes = opt.reps;
+      double sd_unused;
+      mean_sd(g, row.gestures_mean, row.gestures_sd);
+      mean_sd(a, row.actions_mean, row.actions_sd);
+      mean_sd(ie, row.ie_mean, sd_unused);
+      mean_sd(nt, row.nt_mean, sd_unused);
+      mean_sd(rad, row.rad_mean, sd_unused);
+      out.summary.push_back(row);
+    }
+  return out;
+}
+
+std::string results_csv(const SweepResult& r) {
+  std::ostringstream s;
+  s << "method,detection_rate,rep,seed,completed,gestures,instruction_gestures,"
+       "feedback_gestures,robot_actions,manipulations,action_gazes,face_gazes,steps,"
+       "predictions_used,predictions_rejected,corrections,misdetections,discarded,"
+       "legs_delivered,legs_total,ie_s,nt_s,rad\n";
+  for (const auto& e : r.episodes) {
+    const loop::Counters& c = e.counters;
+    s << e.method << ',' << fmt(e.detection_rate) << ',' << e.rep << ',' << e.seed << ','
+      << (e.completed ? 1 : 0) << ',' << c.gestures() << ',' << c.instruction_gestures << ','
+      << c.feedback_gestures << ',' << c.robot_actions() << ',' << c.manipulations << ','
+      << c.action_gazes << ',' << c.face_gazes << ',' << e.steps << ',' << c.predictions_used
+      << ',' << c.predictions_rejected << ',' << c.corrections << ',' << c.misdetections << ','
+      << c.discarded << ',' << c.legs_delivered << ',' << c.legs_total << ',' << fmt(c.ie_s)
+      << ',' << fmt(c.nt_s) << ',' << fmt(c.rad()) << '\n';
+  }
+  return s.str();
+}
+
+nlohmann::json summary_json(const SweepResult& r) {
+  nlohmann::json arr = nlohmann::json::array();
+  auto round6 = [](double v) { return std::round(v * 1e6) / 1e6; };
+  for (const auto& row : r.summary)
+    arr.push_back({{"method", row.method},
+                   {"detection_rate", row.detection_rate},
+                   {"episodes", row.episodes},
+                   {"completed", row.completed},
+                   {"gestures_mean", round6(row.gestures_mean)},
+                   {"gestures_sd", round6(row.gestures_sd)},
+                   {"actions_mean", round6(row.actions_mean)},
+                   {"actions_sd", round6(row.actions_sd)},
+                   {"ie_s_mean", round6(row.ie_mean)},
+                   {"nt_s_mean", round6(row.nt_mean)},
+                   {"rad_mean", round6(row.rad_mean)}});
+  return arr;
+}
+
+}  // namespace app

@@ -1,0 +1,47 @@
+// `pilsim sweep`: the experiment of section 4.1 (figure 4): every method at every detection
+// rate, `reps` repetitions each, in parallel, with the same results for any number of jobs.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/figure.h"
+#include "app/scenario.h"
+#include "loop/episode.h"
+
+namespace app {
+
+struct SweepOptions {
+  std::vector<std::string> methods;
+  std::vector<double> rates;
+  int reps = 20;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  bool progress = false;  // draw a progress bar on stderr
+};
+
+struct SweepEpisode {
+  std::string method;
+  double detection_rate = 0.0;
+  int rep = 0;
+  std::uint64_t seed = 0;
+  loop::Counters counters;
+  int steps = 0;
+  bool completed = false;
+};
+
+struct SweepResult {
+  std::vector<SweepEpisode> episodes;  // method-major, then rate, then repetition
+  std::vector<SummaryRow> summary;     // one row per (method, rate), in the same order
+};
+
+SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt);
+
+// results.csv: one row per episode
+std::string results_csv(const SweepResult& r);
+// summary.json: an array of the summary rows
+nlohmann::json summary_json(const SweepResult& r);
+
+}  // namespace app

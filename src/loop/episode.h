@@ -1,0 +1,94 @@
+// One collaboration episode: the protocol of pil-spec.md between a virtual user, a
+// perception, a PIL policy and a world, with the counters of section 4.1 and the time
+// metrics of section 4.2. It knows the world and the perception only through task/'s seams.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pil/policy.h"
+#include "task/perception.h"
+#include "task/world.h"
+#include "user/virtual_user.h"
+
+namespace loop {
+
+struct EpisodeConfig {
+  int max_rows = 2000;            // announced candidates before the episode is cut off
+  int max_repeats = 25;           // attempts at one gesture before the episode is cut off
+  double ready_window_s = 2.0;    // how long the robot waits for a gesture after its face gaze
+  double feedback_window_s = 2.0; // silence this long after a gaze counts as ok
+};
+
+// where the gesture g_t of a state came from
+enum class Source { shown, predicted, corrected };
+const char* source_name(Source s);
+
+// one announced candidate: a row of the paper's table 1, plus what chose it
+struct TraceRow {
+  int t = 0;
+  pil::State s;
+  int gaze = -1;                // e_{t+1}
+  bool ok = false;              // f_{t+1}
+  int action = -1;              // a_{t+1}
+  std::optional<int> predicted; // g_{t+1}, after an executed action
+  pil::Module module = pil::Module::association;
+  Source source = Source::shown;
+  int meant_gesture = -1;       // the gesture the user meant (differs when misdetected)
+  int shown_feedback = -1;      // -1 silence, 0 thumb_up, 1 thumb_down (as shown)
+  std::string note;             // the action's effect, when executed
+};
+
+struct Counters {
+  int instruction_gestures = 0;  // shown, repeats included
+  int feedback_gestures = 0;     // thumb_up and thumb_down shown, repeats included
+  int manipulations = 0;         // executed actions
+  int action_gazes = 0;          // gazes that announce an action
+  int face_gazes = 0;            // ready gazes, apart
+  int discarded = 0;             // low-confidence detections the user repeated
+  int misdetections = 0;         // gestures detected as another one
+  int predictions_used = 0;      // steps that went on from a predicted gesture
+  int predictions_rejected = 0;  // of those, rejected by the user
+  int corrections = 0;           // invalid gestures corrected (section 3.3)
+  int invalid_uncorrected = 0;   // invalid gestures the robot could not correct
+  int world_failures = 0;        // actions the world could not carry out
+  double ie_s = 0.0;             // interaction effort: time detecting gestures
+  double nt_s = 0.0;             // neglect tolerance: planning, motion, hand, gaze
+  double wait_s = 0.0;           // windows waited through (neither IE nor NT)
+  int legs_total = 0;
+  int legs_delivered = 0;
+
+  int gestures() const { return instruction_gestures + feedback_gestures; }
+  int robot_actions() const { return manipulations + action_gazes; }
+  double rad() const { return ie_s + nt_s > 0.0 ? ie_s / (ie_s + nt_s) : 0.0; }  // eq. 8
+};
+
+struct EpisodeResult {
+  Counters counters;
+  std::vector<TraceRow> trace;
+  bool completed = false;   // every leg delivered
+  std::string stop_reason;  // why it ended early, when it did
+};
+
+class Episode {
+ public:
+  Episode(const task::TaskVocabulary& vocab, task::World& world, task::Perception& perception,
+          user::VirtualUser& user, pil::Policy& policy, EpisodeConfig config);
+  EpisodeResult run();
+
+ private:
+  // the user shows a sign until it is detected (discarded ones are repeated)
+  std::optional<task::Detection> show(const task::Sign& sign);
+  void face_gaze();
+
+  const task::TaskVocabulary& vocab_;
+  task::World& world_;
+  task::Perception& perception_;
+  user::VirtualUser& user_;
+  pil::Policy& policy_;
+  EpisodeConfig config_;
+  EpisodeResult result_;
+};
+
+}  // namespace loop

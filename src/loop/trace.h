@@ -1,0 +1,17 @@
+// The trace as the paper's table 1: t, g_t, a_t, h_t, e_{t+1}, f_{t+1}, a_{t+1}, g_{t+1},
+// plus the module that chose the action and where the gesture came from.
+#pragma once
+
+#include <ostream>
+#include <vector>
+
+#include "loop/episode.h"
+#include "pil/vocabulary.h"
+
+namespace loop {
+
+// writes a tab-separated table with a header line
+void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
+                     const pil::Vocabulary& vocab);
+
+}  // namespace loop

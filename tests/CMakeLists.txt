@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one test program per layer (architecture.md: each layer has its own test folder)
+function(pilsim_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE pilsim_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE PILSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+pilsim_unit_test(test_pil
+  pil/association_table_test.cpp pil/anticipation_test.cpp pil/table1_replay_test.cpp
+  pil/correction_test.cpp pil/policies_test.cpp)
+pilsim_unit_test(test_task task/table_assembly_test.cpp)
+pilsim_unit_test(test_user user/virtual_user_test.cpp user/noisy_oracle_test.cpp)
+pilsim_unit_test(test_loop loop/episode_test.cpp)
+pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/sweep_test.cpp)
+
+# the program as a user runs it
+set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh)
+foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
+        run_unknown_field_exit2 run_physical_world_fails_clearly sweep_jobs_independent
+        sweep_paper_findings learnt_reuse check_reports_miss)
+  add_test(NAME cli.${case} COMMAND bash ${CLI_TEST} ${case} $<TARGET_FILE:pilsim>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# every scenario under assets/scenes/ is checked (pilsim check)
+file(GLOB SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
+foreach(scene ${SCENES})
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME check.${stem} COMMAND pilsim check ${scene} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(check.${stem} PROPERTIES LABELS cli)
+endforeach()

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# The pilsim program as a user runs it. Usage: cli_test.sh CASE PILSIM
+set -u
+case_name=$1
+pilsim=$2
+scene=assets/scenes/table_assembly.json
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+case "$case_name" in
+run_writes_outputs)
+  "$pilsim" run "$scene" --out "$tmp/o" > "$tmp/stdout" || fail "run exited $?"
+  for f in trace.tsv metrics.json learnt.json; do [ -s "$tmp/o/$f" ] || fail "no $f"; done
+  head -1 "$tmp/o/trace.tsv" | grep -q $'^t\tg_t\ta_t\th_t\te_next\tf_next\ta_next\tg_next\tmodule' \
+    || fail "trace header: $(head -1 "$tmp/o/trace.tsv")"
+  for k in gestures instruction_gestures feedback_gestures robot_actions manipulations \
+           action_gazes face_gazes ie_s nt_s rad legs_total legs_delivered; do
+    grep -q "\"$k\":" "$tmp/o/metrics.json" || fail "metrics.json lacks $k"
+  done
+  grep -q '"legs_delivered": 12' "$tmp/o/metrics.json" || fail "not 12 legs delivered"
+  grep -q "legs delivered 12/12" "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
+  ;;
+run_same_seed_same_trace)
+  "$pilsim" run "$scene" --out "$tmp/a" --seed 9 --detection-rate 0.6 -q || fail "run a"
+  "$pilsim" run "$scene" --out "$tmp/b" --seed 9 --detection-rate 0.6 -q || fail "run b"
+  "$pilsim" run "$scene" --out "$tmp/c" --seed 10 --detection-rate 0.6 -q || fail "run c"
+  cmp "$tmp/a/trace.tsv" "$tmp/b/trace.tsv" || fail "same seed, different traces"
+  cmp "$tmp/a/metrics.json" "$tmp/b/metrics.json" || fail "same seed, different metrics"
+  cmp -s "$tmp/a/trace.tsv" "$tmp/c/trace.tsv" && fail "another seed, same trace"
+  ;;
+run_bad_scenario_exit2)
+  printf '{"user": {"palm_prob": 2}}' > "$tmp/bad.json"
+  "$pilsim" run "$tmp/bad.json" --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "exit $rc, expected 2"
+  grep -q "bad.json: /user/palm_prob: expected a probability" "$tmp/err" || fail "$(cat "$tmp/err")"
+  [ ! -e "$tmp/o" ] || fail "output written for bad input"
+  printf '{"seed": 1,' > "$tmp/broken.json"
+  "$pilsim" run "$tmp/broken.json" --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "broken JSON: exit $rc"
+  grep -q "broken.json: not valid JSON" "$tmp/err" || fail "$(cat "$tmp/err")"
+  "$pilsim" run "$tmp/missing.json" --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "missing file: exit $rc"
+  "$pilsim" run "$scene" --method pil9 --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "unknown method: exit $rc"
+  [ ! -e "$tmp/o" ] || fail "output written for bad input"
+  ;;
+run_unknown_field_exit2)
+  printf '{"detector": {"rate": 0.8, "speed": 3}}' > "$tmp/bad.json"
+  "$pilsim" run "$tmp/bad.json" --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "exit $rc"
+  grep -q "/detector/speed: unknown field" "$tmp/err" || fail "$(cat "$tmp/err")"
+  ;;
+run_physical_world_fails_clearly)
+  "$pilsim" run "$scene" --world physical --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "exit $rc"
+  grep -q "world 'physical' is not available yet" "$tmp/err" || fail "$(cat "$tmp/err")"
+  "$pilsim" run "$scene" --perception camera --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "camera: exit $rc"
+  [ ! -e "$tmp/o" ] || fail "output written"
+  ;;
+sweep_jobs_independent)
+  "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"
+  "$pilsim" sweep "$scene" --reps 3 --jobs 2 --out "$tmp/j2" -q || fail "jobs 2"
+  cmp "$tmp/j1/results.csv" "$tmp/j2/results.csv" || fail "results differ with --jobs"
+  cmp "$tmp/j1/summary.json" "$tmp/j2/summary.json" || fail "summary differs with --jobs"
+  [ "$(wc -l < "$tmp/j1/results.csv")" -eq $((8 * 3 * 3 + 1)) ] || fail "row count"
+  ;;
+sweep_paper_findings)
+  "$pilsim" sweep "$scene" --out "$tmp/s" > "$tmp/stdout" || fail "sweep exited $?"
+  for f in results.csv summary.json figure4.png; do [ -s "$tmp/s/$f" ] || fail "no $f"; done
+  file "$tmp/s/figure4.png" 2>/dev/null | grep -qi png || head -c 8 "$tmp/s/figure4.png" | grep -q PNG \
+    || fail "figure4.png is not a PNG"
+  [ "$(wc -l < "$tmp/s/results.csv")" -eq $((8 * 3 * 20 + 1)) ] || fail "480 episodes expected"
+  grep -q '"gestures_sd"' "$tmp/s/summary.json" || fail "summary lacks gestures_sd"
+  ;;
+learnt_reuse)
+  # a second task starts from the first one's associations: nothing left to explore, so
+  # fewer announced actions
+  "$pilsim" run "$scene" --seed 3 --out "$tmp/first" -q || fail "first"
+  "$pilsim" run "$scene" --seed 3 --out "$tmp/second" --learnt "$tmp/first/learnt.json" -q \
+    || fail "second"
+  a1=$(grep '"action_gazes":' "$tmp/first/metrics.json" | tr -dc 0-9)
+  a2=$(grep '"action_gazes":' "$tmp/second/metrics.json" | tr -dc 0-9)
+  [ "$a2" -lt "$a1" ] || fail "second task announced $a2 actions, first $a1"
+  grep -q $'\tanticipation\t' "$tmp/first/trace.tsv" || fail "first task never anticipated"
+  printf '{"format": "pilsim-learnt-1", "gestures": ["wave"], "actions": [], "hand_states": []}' > "$tmp/other.json"
+  "$pilsim" run "$scene" --out "$tmp/o" --learnt "$tmp/other.json" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "foreign learnt.json: exit $rc"
+  grep -q "another vocabulary" "$tmp/err" || fail "$(cat "$tmp/err")"
+  ;;
+check_reports_miss)
+  cat > "$tmp/miss.json" <<'JSON'
+{"expect": {"all_legs_delivered": true, "metrics": {"gestures": {"max": 3}},
+            "rows": [{"step": 1, "action": "object"}]}}
+JSON
+  "$pilsim" check "$tmp/miss.json" > "$tmp/out"; rc=$?
+  [ $rc -eq 1 ] || fail "exit $rc, expected 1"
+  grep -q "MISS  gestures <= 3" "$tmp/out" || fail "$(cat "$tmp/out")"
+  grep -q "got: " "$tmp/out" || fail "no diff"
+  grep -q "ok    all legs delivered" "$tmp/out" || fail "$(cat "$tmp/out")"
+  ;;
+*) fail "unknown case $case_name" ;;
+esac
+echo "1 passed, 0 failed"

@@ -1,0 +1,90 @@
+// Scenario files: defaults, and bad input named by file, JSON path and expected form.
+#include "app/scenario.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using nlohmann::json;
+
+std::string error_of(const json& j) {
+  try {
+    app::parse_scenario(j, "s.json");
+  } catch (const app::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, EmptyObjectGivesThePapersDefaults) {
+  const app::Scenario sc = app::parse_scenario(json::object(), "dir/x.json");
+  EXPECT_EQ(sc.name, "x");
+  EXPECT_EQ(sc.method, "pil2");
+  EXPECT_EQ(sc.layout.tables, 3);
+  EXPECT_EQ(sc.layout.legs_per_table, 4);
+  EXPECT_EQ(sc.vocab.vocab(), pil::Vocabulary::paper());
+  EXPECT_DOUBLE_EQ(sc.detector.rate, 1.0);
+  EXPECT_EQ(sc.sweep.reps, 20);
+  EXPECT_EQ(sc.sweep.rates, (std::vector<double>{0.6, 0.8, 1.0}));
+  EXPECT_EQ(sc.sweep.methods.size(), 8u);
+  EXPECT_TRUE(sc.expect.empty());
+}
+
+TEST(Scenario, UnknownFieldIsNamedWithItsPath) {
+  EXPECT_NE(error_of({{"colour", 1}}).find("s.json: /colour: unknown field"), std::string::npos);
+  EXPECT_NE(error_of({{"user", {{"palm_probability", 0.5}}}}).find("/user/palm_probability"),
+            std::string::npos);
+}
+
+TEST(Scenario, BadValuesSayWhatWasExpected) {
+  EXPECT_NE(error_of({{"user", {{"palm_prob", 1.5}}}})
+                .find("/user/palm_prob: expected a probability in [0, 1], got 1.5"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"method", "pil3"}}).find("/method: expected pil2"), std::string::npos);
+  EXPECT_NE(error_of({{"task", {{"tables", 0}}}}).find("/task/tables: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"detector", {{"time_s", {3, 1}}}}}).find("/detector/time_s"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"user", {{"meanings", {{"pointing", {"fly"}}}}}}})
+                .find("/user/meanings/pointing: expected action names"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"expect", {{"learnt", {{{"gesture", "wave"}, {"action", "open"}}}}}}})
+                .find("/expect/learnt/0/gesture: expected a gesture"),
+            std::string::npos);
+}
+
+TEST(Scenario, MergedVocabularyAndCustomMeanings) {
+  const app::Scenario sc = app::parse_scenario(
+      {{"vocabulary", "merged"},
+       {"user", {{"meanings", {{"pointing", {"object", "location"}}, {"give_me", {"human"}}}}}}},
+      "m.json");
+  EXPECT_EQ(sc.vocab.vocab().num_actions(), 3);
+  EXPECT_EQ(sc.user.meanings[sc.vocab.vocab().find_gesture("give_me")],
+            (std::vector<int>{sc.vocab.vocab().find_action("human")}));
+}
+
+TEST(Scenario, ACustomVocabularyWithAnInvalidGazeIsRejected) {
+  const json v = {{"actions", {{{"name", "open"}, {"gaze", "sky"}, {"hand", "open"}}}}};
+  EXPECT_NE(error_of({{"vocabulary", v}}).find("/vocabulary/actions/0/gaze: expected one of"),
+            std::string::npos);
+}
+
+TEST(Scenario, ExpectBlockIsParsed) {
+  const app::Scenario sc = app::parse_scenario(
+      {{"expect",
+        {{"all_legs_delivered", true},
+         {"metrics", {{"gestures", {{"max", 40}}}}},
+         {"predictions", {{{"step", 3}, {"gesture", "grasp"}}}},
+         {"rows", {{{"step", 1}, {"action", "object"}, {"feedback", "ok"}}}}}}},
+      "e.json");
+  EXPECT_TRUE(sc.expect.all_legs_delivered.value());
+  ASSERT_EQ(sc.expect.metrics.size(), 1u);
+  EXPECT_EQ(*sc.expect.metrics[0].max, 40);
+  EXPECT_EQ(sc.expect.predictions[0].step, 3);
+  EXPECT_TRUE(*sc.expect.rows[0].ok);
+  EXPECT_NE(error_of({{"expect", {{"metrics", {{"gestures", {{"most", 1}}}}}}}})
+                .find("/expect/metrics/gestures/most: unknown field"),
+            std::string::npos);
+}
+
+}  // namespace
