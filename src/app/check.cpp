@@ -36,6 +36,7 @@ CheckOutcome evaluate(const Scenario& sc, const loop::EpisodeResult& r) {
 
   if (sc.expect.empty()) {
     ++out.missed;
+    ++out.checked;
     out.report += "  MISS  the scenario has no expect block: nothing to check\n";
     return out;
   }

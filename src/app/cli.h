@@ -1,5 +1,5 @@
 // The pilsim command line: run, sweep, check (docs/cli.md). Exit status: 0 done, 1 a check
-// missed, 2 bad input.
+// missed, 2 bad input, 3 an internal error.
 #pragma once
 
 namespace app {

@@ -206,10 +206,15 @@ Expect parse_expect(JsonReader r, const pil::Vocabulary& v) {
     e.learnt.push_back({gesture_index(it, "gesture", v), action_index(it, "action", v),
                         it.integer("by_step", 1000000, 1, 1000000)});
   });
+  auto need_step = [](JsonReader& it) {
+    if (!it.has("step")) it.fail("step", "an integer step >= 1");
+  };
   list("predictions", [&](JsonReader& it) {
+    need_step(it);
     e.predictions.push_back({it.integer("step", 0, 1, 1000000), gesture_index(it, "gesture", v)});
   });
   list("rows", [&](JsonReader& it) {
+    need_step(it);
     Expect::Row row{it.integer("step", 0, 1, 1000000), action_index(it, "action", v), {}};
     if (it.has("feedback")) {
       const std::string f = it.string("feedback", "");

@@ -1,6 +1,7 @@
 #include "app/sweep.h"
 
 #include <atomic>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
@@ -52,7 +53,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex, error_mutex;
-  std::string error;
+  std::exception_ptr error;
   auto work = [&] {
     for (size_t i = next++; i < out.episodes.size(); i = next++) {
       SweepEpisode& e = out.episodes[i];
@@ -65,9 +66,9 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
         e.counters = run.result.counters;
         e.steps = static_cast<int>(run.result.trace.size());
         e.completed = run.result.completed;
-      } catch (const std::exception& ex) {
+      } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (error.empty()) error = ex.what();
+        if (!error) error = std::current_exception();
       }
       const int n = ++done;
       if (opt.progress) {
@@ -81,7 +82,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
   for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
-  if (!error.empty()) throw InputError(error);
+  if (error) std::rethrow_exception(error);
 
   // summary per (method, rate), in input order
   size_t i = 0;

@@ -87,6 +87,7 @@ EpisodeResult Episode::run() {
       if (policy_.knows(sp) && !world_.task().allowed().empty()) {
         s = sp;
         source = Source::predicted;
+        c.wait_s += config_.ready_window_s;  // the window passed without a gesture
         predicted = true;
         ++c.predictions_used;
       }
