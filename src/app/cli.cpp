@@ -117,6 +117,12 @@ int cmd_sweep(const SweepArgs& a) {
   if (sc.world != "symbolic" || sc.perception != "oracle")
     throw InputError(sc.file + ": a sweep runs the symbolic world with the oracle perception");
 
+  pil::Knowledge start;
+  if (!sc.learnt_file.empty()) {
+    start = load_knowledge(sc.learnt_file);
+    opt.start = &start;
+  }
+
   const auto t0 = std::chrono::steady_clock::now();
   const SweepResult r = run_sweep(sc, opt);
   const double wall =
@@ -146,7 +152,13 @@ int cmd_check(const std::vector<std::string>& files) {
   for (const auto& f : files) {
     try {
       const Scenario sc = load_scenario(f);
-      const EpisodeRun run = run_episode(sc, default_spec(sc));
+      EpisodeSpec spec = default_spec(sc);
+      pil::Knowledge start;
+      if (!sc.learnt_file.empty()) {
+        start = load_knowledge(sc.learnt_file);
+        spec.start = &start;
+      }
+      const EpisodeRun run = run_episode(sc, spec);
       const CheckOutcome c = evaluate(sc, run.result);
       std::cout << "check " << f << ": " << (c.missed ? "MISSED " : "passed ")
                 << (c.checked - c.missed) << "/" << c.checked << "\n"

@@ -62,6 +62,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
         spec.method = e.method;
         spec.detection_rate = e.detection_rate;
         spec.seed = e.seed;
+        spec.start = opt.start;
         const EpisodeRun run = run_episode(sc, spec);
         e.counters = run.result.counters;
         e.steps = static_cast<int>(run.result.trace.size());

@@ -10,6 +10,7 @@
 #include "app/figure.h"
 #include "app/scenario.h"
 #include "loop/episode.h"
+#include "pil/knowledge.h"
 
 namespace app {
 
@@ -20,6 +21,7 @@ struct SweepOptions {
   int jobs = 1;
   std::uint64_t seed = 1;
   bool progress = false;  // draw a progress bar on stderr
+  const pil::Knowledge* start = nullptr;  // learnt associations every episode starts from
 };
 
 struct SweepEpisode {

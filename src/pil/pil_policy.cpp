@@ -145,6 +145,9 @@ Knowledge PilPolicy::knowledge() const {
 
 void PilPolicy::load(const Knowledge& k) {
   check_knowledge_fits(k, vocab_);
+  if (k.table.empty() && !k.q.empty())
+    throw std::invalid_argument("learnt associations hold Q values of '" + k.method +
+                                "', not the table T a PIL method learns from");
   for (const auto& c : k.table) table_.set_raw(c.g, c.a, c.h, c.a_next, c.count, c.ok);
   for (const auto& c : k.history) history_.set_raw({c.g, c.a, c.h}, c.a_next, c.g_next, c.n);
 }

@@ -85,6 +85,9 @@ Knowledge QLearningPolicy::knowledge() const {
 
 void QLearningPolicy::load(const Knowledge& k) {
   check_knowledge_fits(k, vocab_);
+  if (k.q.empty() && !k.table.empty())
+    throw std::invalid_argument("learnt associations hold the table T of '" + k.method +
+                                "', not the Q values an IRL method learns from");
   for (const auto& c : k.q) {
     q_[index({c.g, c.a, c.h}, c.a_next)] = c.q;
     if (c.q > 0.0) accepted_[index({c.g, c.a, c.h}, 0) / na_] = true;

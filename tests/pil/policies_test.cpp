@@ -119,6 +119,12 @@ TEST(Policies, KnowledgeRoundTripCarriesTableAndHistory) {
   EXPECT_EQ(b.predict_next_gesture(s, A("object")), G("grasp"));
   EXPECT_TRUE(b.knows(s));
 
+  // Q values do not start a PIL method
+  pil::Knowledge q_only = k;
+  q_only.table.clear();
+  q_only.q.push_back({0, 0, 0, 1, 0.5});
+  EXPECT_THROW(b.load(q_only), std::invalid_argument);
+
   // another vocabulary does not fit
   pil::Knowledge bad = k;
   bad.actions.pop_back();
