@@ -32,6 +32,16 @@ std::string default_scenario() {
   return (fs::path(PILSIM_SOURCE_DIR) / rel).string();
 }
 
+// the learnt associations an episode starts from: `file` if given, else the scenario's
+// `learnt` field; nullptr when neither names one
+const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
+                                 pil::Knowledge& storage) {
+  const std::string path = file.empty() ? sc.learnt_file : file;
+  if (path.empty()) return nullptr;
+  storage = load_knowledge(path);
+  return &storage;
+}
+
 struct RunArgs {
   std::string scenario, out = "out", method, world, perception, learnt;
   std::uint64_t seed = 0;
@@ -71,11 +81,7 @@ int cmd_run(const RunArgs& a) {
   if (!a.perception.empty()) spec.perception = a.perception;
 
   pil::Knowledge start;
-  const std::string learnt = a.learnt.empty() ? sc.learnt_file : a.learnt;
-  if (!learnt.empty()) {
-    start = load_knowledge(learnt);
-    spec.start = &start;
-  }
+  spec.start = start_from(sc, a.learnt, start);
 
   const EpisodeRun run = run_episode(sc, spec);
   std::ostringstream trace;
@@ -118,10 +124,7 @@ int cmd_sweep(const SweepArgs& a) {
     throw InputError(sc.file + ": a sweep runs the symbolic world with the oracle perception");
 
   pil::Knowledge start;
-  if (!sc.learnt_file.empty()) {
-    start = load_knowledge(sc.learnt_file);
-    opt.start = &start;
-  }
+  opt.start = start_from(sc, "", start);
 
   const auto t0 = std::chrono::steady_clock::now();
   const SweepResult r = run_sweep(sc, opt);
@@ -154,10 +157,7 @@ int cmd_check(const std::vector<std::string>& files) {
       const Scenario sc = load_scenario(f);
       EpisodeSpec spec = default_spec(sc);
       pil::Knowledge start;
-      if (!sc.learnt_file.empty()) {
-        start = load_knowledge(sc.learnt_file);
-        spec.start = &start;
-      }
+      spec.start = start_from(sc, "", start);
       const EpisodeRun run = run_episode(sc, spec);
       const CheckOutcome c = evaluate(sc, run.result);
       std::cout << "check " << f << ": " << (c.missed ? "MISSED " : "passed ")

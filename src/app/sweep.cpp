@@ -1,8 +1,8 @@
 #include "app/sweep.h"
 
 #include <atomic>
-#include <exception>
 #include <cmath>
+#include <exception>
 #include <cstdio>
 #include <mutex>
 #include <sstream>
