@@ -13,6 +13,9 @@ pilsim_unit_test(test_pil
   pil/association_table_test.cpp pil/anticipation_test.cpp pil/table1_replay_test.cpp
   pil/correction_test.cpp pil/policies_test.cpp)
 pilsim_unit_test(test_task task/table_assembly_test.cpp)
+pilsim_unit_test(test_robot robot/kinematics_test.cpp)
+target_link_libraries(test_robot PRIVATE robot)
+target_compile_definitions(test_robot PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pilsim_unit_test(test_user user/virtual_user_test.cpp user/noisy_oracle_test.cpp)
 pilsim_unit_test(test_loop loop/episode_test.cpp)
 pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/sweep_test.cpp)
@@ -20,7 +23,7 @@ pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/
 # the program as a user runs it
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh)
 foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
-        run_unknown_field_exit2 run_physical_world_fails_clearly sweep_jobs_independent
+        run_unknown_field_exit2 urdf_matches_generator run_physical_world_fails_clearly sweep_jobs_independent
         sweep_paper_findings learnt_reuse check_reports_miss)
   add_test(NAME cli.${case} COMMAND bash ${CLI_TEST} ${case} $<TARGET_FILE:pilsim>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

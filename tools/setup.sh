@@ -13,7 +13,7 @@ pkgs=(
   libopencv-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libgles-dev libglx-mesa0
   libglfw3-dev libimgui-dev
-  xvfb xauth
+  xvfb xauth python3
 )
 
 missing=()

@@ -100,6 +100,9 @@ JSON
   grep -q "got: " "$tmp/out" || fail "no diff"
   grep -q "ok    all legs delivered" "$tmp/out" || fail "$(cat "$tmp/out")"
   ;;
+urdf_matches_generator)
+  python3 tools/gen_robin_urdf.py --check assets/robots/robin.urdf || fail "robin.urdf is stale"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "1 passed, 0 failed"

@@ -1,0 +1,100 @@
+#include "robot/inverse_kinematics.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdint>
+
+namespace robot {
+
+void pose_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double& position_m,
+                double& rotation_rad) {
+  position_m = (a.translation() - b.translation()).norm();
+  rotation_rad = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+namespace {
+
+// the 6-vector that moves `now` towards `goal`: position, then rotation vector, in the base
+Eigen::Matrix<double, 6, 1> twist_error(const Eigen::Isometry3d& now, const Eigen::Isometry3d& goal) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = goal.translation() - now.translation();
+  const Eigen::AngleAxisd aa(goal.linear() * now.linear().transpose());
+  e.tail<3>() = aa.axis() * aa.angle();
+  return e;
+}
+
+// a small deterministic generator for restart seeds
+double next_unit(std::uint64_t& s) {
+  s = s * 6364136223846793005ull + 1442695040888963407ull;
+  return static_cast<double>(s >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen::VectorXd& seed,
+                  const IkOptions& o) {
+  const int n = chain.size();
+  Eigen::VectorXd lo(n), hi(n);
+  for (int i = 0; i < n; ++i) {
+    lo[i] = chain.limits(i).lower + o.limit_margin_rad;
+    hi[i] = chain.limits(i).upper - o.limit_margin_rad;
+  }
+  const Eigen::VectorXd rest = o.rest.size() == n ? o.rest : Eigen::VectorXd((lo + hi) / 2.0);
+
+  IkResult best;
+  best.position_error_m = best.rotation_error_rad = INFINITY;
+  std::uint64_t rng = 0x9E3779B97F4A7C15ull;
+  auto score = [&](const IkResult& r) { return r.position_error_m + 0.1 * r.rotation_error_rad; };
+
+  for (int attempt = 0; attempt < o.restarts + 2; ++attempt) {
+    // seeds: the given one, the rest posture, then spread over the usable range
+    Eigen::VectorXd q(n);
+    if (attempt == 0 && seed.size() == n) q = seed;
+    else if (attempt <= 1) q = rest;
+    else
+      for (int i = 0; i < n; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * next_unit(rng);
+    q = q.cwiseMax(lo).cwiseMin(hi);
+
+    IkResult r;
+    for (int it = 0; it < o.max_iterations; ++it) {
+      ++best.iterations;
+      const Eigen::Isometry3d X = chain.forward(q);
+      pose_error(X, goal, r.position_error_m, r.rotation_error_rad);
+      if (r.position_error_m < o.position_tolerance_m &&
+          r.rotation_error_rad < o.rotation_tolerance_rad) {
+        r.reached = true;
+        break;
+      }
+      // damped least squares step, plus the rest posture in the null space
+      const Jacobian J = chain.jacobian(q);
+      const Eigen::Matrix<double, 6, 6> JJt =
+          J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
+      const Eigen::MatrixXd Jpinv = J.transpose() * JJt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
+      Eigen::VectorXd dq = Jpinv * twist_error(X, goal);
+      const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - Jpinv * J;
+      dq += N * (o.null_gain * (rest - q));
+      const double m = dq.cwiseAbs().maxCoeff();
+      if (m > o.max_step_rad) dq *= o.max_step_rad / m;
+      q = (q + dq).cwiseMax(lo).cwiseMin(hi);
+    }
+    r.q = q;
+    if (r.reached) {
+      const int iterations = best.iterations;
+      best = r;
+      best.iterations = iterations;
+      return best;
+    }
+    if (score(r) < score(best)) {
+      const int iterations = best.iterations;
+      best = r;
+      best.iterations = iterations;
+    }
+  }
+  best.message = "unreachable within the usable joint limits: best " +
+                 std::to_string(best.position_error_m * 1000.0) + " mm, " +
+                 std::to_string(best.rotation_error_rad * 180.0 / 3.14159265358979323846) +
+                 " deg off";
+  return best;
+}
+
+}  // namespace robot
