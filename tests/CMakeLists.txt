@@ -16,6 +16,9 @@ pilsim_unit_test(test_task task/table_assembly_test.cpp)
 pilsim_unit_test(test_robot robot/kinematics_test.cpp)
 target_link_libraries(test_robot PRIVATE robot)
 target_compile_definitions(test_robot PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pilsim_unit_test(test_sim sim/sim_world_test.cpp)
+target_link_libraries(test_sim PRIVATE sim physical)
+target_compile_definitions(test_sim PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pilsim_unit_test(test_user user/virtual_user_test.cpp user/noisy_oracle_test.cpp)
 pilsim_unit_test(test_loop loop/episode_test.cpp)
 pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/sweep_test.cpp)
@@ -23,12 +26,17 @@ pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/
 # the program as a user runs it
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh)
 foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
-        run_unknown_field_exit2 urdf_matches_generator run_physical_world_fails_clearly sweep_jobs_independent
+        run_unknown_field_exit2 urdf_matches_generator run_camera_perception_fails_clearly sweep_jobs_independent
         sweep_paper_findings learnt_reuse check_reports_miss)
   add_test(NAME cli.${case} COMMAND bash ${CLI_TEST} ${case} $<TARGET_FILE:pilsim>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli)
 endforeach()
+
+# the physical world end to end (Release only: tens of seconds)
+add_test(NAME physical.matches_symbolic COMMAND bash ${CLI_TEST} physical_matches_symbolic
+         $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(physical.matches_symbolic PROPERTIES LABELS physical TIMEOUT 600)
 
 # every scenario under assets/scenes/ is checked (pilsim check)
 file(GLOB SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)

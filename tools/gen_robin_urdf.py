@@ -63,8 +63,9 @@ def joint(name, kind, parent, child, xyz="0 0 0", rpy="0 0 0", axis=None, lower=
 
 def arm(side, y_sign):
     p = side + "_"
+    # the arms stand out of the shoulders pointing forward and 45 deg down, towards the table
     joint(p + "arm_mount", "fixed", "torso", p + "lwr_base",
-          xyz="0 %s 1.15" % f(0.22 * y_sign), rpy="%s 0 0" % f(-math.pi / 2 * y_sign))
+          xyz="0.05 %s 1.25" % f(0.25 * y_sign), rpy="0 %s 0" % f(135.0 * D))
     link(p + "lwr_base", "lwr_base.glb", mass=2.0)
     parent = p + "lwr_base"
     for i in range(7):

@@ -11,7 +11,7 @@
   </link>
   <joint name="left_arm_mount" type="fixed">
     <parent link="torso"/><child link="left_lwr_base"/>
-    <origin xyz="0 0.22 1.15" rpy="-1.57079632679 0 0"/>
+    <origin xyz="0.05 0.25 1.25" rpy="0 2.35619449019 0"/>
   </joint>
   <link name="left_lwr_base">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/lwr_base.glb"/></geometry></visual>
@@ -222,7 +222,7 @@
   </link>
   <joint name="right_arm_mount" type="fixed">
     <parent link="torso"/><child link="right_lwr_base"/>
-    <origin xyz="0 -0.22 1.15" rpy="1.57079632679 0 0"/>
+    <origin xyz="0.05 -0.25 1.25" rpy="0 2.35619449019 0"/>
   </joint>
   <link name="right_lwr_base">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/lwr_base.glb"/></geometry></visual>

@@ -46,7 +46,7 @@ struct RunArgs {
   std::string scenario, out = "out", method, world, perception, learnt;
   std::uint64_t seed = 0;
   double rate = -1.0;
-  bool seed_set = false, quiet = false;
+  bool seed_set = false, quiet = false, dump_state = false;
 };
 
 struct SweepArgs {
@@ -83,12 +83,23 @@ int cmd_run(const RunArgs& a) {
   pil::Knowledge start;
   spec.start = start_from(sc, a.learnt, start);
 
+  std::ostringstream state;
+  if (a.dump_state) spec.dump_state = &state;
   const EpisodeRun run = run_episode(sc, spec);
   std::ostringstream trace;
   loop::write_trace_tsv(trace, run.result.trace, sc.vocab.vocab());
-  write_files(a.out, {{"trace.tsv", trace.str()},
-                      {"metrics.json", metrics_json(sc, spec, run.result).dump(2) + "\n"},
-                      {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"}});
+  nlohmann::json metrics = metrics_json(sc, spec, run.result);
+  for (const auto& [k, v] : run.world_metrics) metrics[k] = v;
+  std::vector<std::pair<std::string, std::string>> files{
+      {"trace.tsv", trace.str()},
+      {"metrics.json", metrics.dump(2) + "\n"},
+      {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"}};
+  if (a.dump_state) {
+    if (spec.world != "physical")
+      throw InputError("--dump-state: body poses come from the physical world (--world physical)");
+    files.push_back({"state.jsonl", state.str()});
+  }
+  write_files(a.out, files);
   if (!a.quiet) {
     std::cout << summary_text(sc, spec, run.result);
     std::cout << "  wrote " << (fs::path(a.out) / "trace.tsv").string() << ", metrics.json, "
@@ -190,6 +201,8 @@ int main(int argc, char** argv) {
   run->add_option("--world", ra.world, "symbolic or physical")->check(CLI::IsMember({"symbolic", "physical"}));
   run->add_option("--perception", ra.perception, "oracle or camera")->check(CLI::IsMember({"oracle", "camera"}));
   run->add_option("--learnt", ra.learnt, "start from the associations of a learnt.json");
+  run->add_flag("--dump-state", ra.dump_state,
+                "physical world: write state.jsonl, the body poses after every action and gaze");
   run->add_flag("--quiet,-q", ra.quiet, "print nothing");
 
   SweepArgs sa;

@@ -1,8 +1,14 @@
 #include "app/factory.h"
 
+#include <filesystem>
+#include <memory>
+
+#include "physical/physical_world.h"
 #include "pil/chooser.h"
 #include "pil/policy.h"
 #include "pil/rng.h"
+#include "robot/robot_model.h"
+#include "sim/sim_world.h"
 #include "task/symbolic_world.h"
 #include "user/noisy_oracle.h"
 #include "user/virtual_user.h"
@@ -24,18 +30,72 @@ std::uint64_t rep_seed(std::uint64_t base, int rep) {
   return pil::splitmix64(x);
 }
 
+std::string asset_root() {
+  // the working folder when it has the assets, else the source tree
+  if (std::filesystem::exists("assets/robots/robin.urdf")) return ".";
+  return PILSIM_SOURCE_DIR;
+}
+
+namespace {
+
+// the physical world's parts, owned together
+struct Physical {
+  robot::RobotModel model;
+  std::unique_ptr<sim::SimWorld> sim;
+  std::unique_ptr<physical::PhysicalWorld> world;
+};
+
+std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) {
+  auto p = std::make_unique<Physical>();
+  const std::string root = asset_root();
+  try {
+    p->model = robot::RobotModel::load(root + "/assets/robots/robin.urdf");
+    sim::SceneSpec scene;
+    scene.legs = sc.layout.tables * sc.layout.legs_per_table;
+    if (sc.layout.legs_per_table != 4)
+      throw InputError(sc.file + ": /task/legs_per_table: the physical table tops have 4 sockets");
+    if (scene.legs > 12)
+      throw InputError(sc.file + ": /task/tables: the physical scene's rack holds 12 legs "
+                       "(3 tables)");
+    if (sc.layout.locations > static_cast<int>(scene.locations.size()))
+      throw InputError(sc.file + ": /task/locations: the physical scene has " +
+                       std::to_string(scene.locations.size()) + " locations");
+    p->sim = std::make_unique<sim::SimWorld>(p->model, scene, root);
+    physical::PhysicalOptions o;
+    o.dump = dump;
+    p->world = std::make_unique<physical::PhysicalWorld>(task::TableAssembly(sc.vocab, sc.layout),
+                                                         *p->sim, o);
+  } catch (const robot::ModelError& e) {
+    throw InputError(e.what());
+  } catch (const sim::MeshError& e) {
+    throw InputError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("physical scene: ") + e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
-  if (spec.world != "symbolic")
-    throw InputError("world '" + spec.world +
-                     "' is not available yet (the Bullet world is a later issue); "
-                     "use --world symbolic");
+  if (spec.world != "symbolic" && spec.world != "physical")
+    throw InputError("world '" + spec.world + "': expected symbolic or physical");
   if (spec.perception != "oracle")
     throw InputError("perception '" + spec.perception +
                      "' is not available yet (the camera perception is a later issue); "
                      "use --perception oracle");
 
   // every random choice of the episode comes from its seed, one stream per part
-  task::SymbolicWorld world(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
+  std::unique_ptr<task::SymbolicWorld> symbolic;
+  std::unique_ptr<Physical> phys;
+  task::World* world = nullptr;
+  if (spec.world == "symbolic") {
+    symbolic = std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
+    world = symbolic.get();
+  } else {
+    phys = make_physical(sc, spec.dump_state);
+    world = phys->world.get();
+  }
   user::DetectorModel det = sc.detector;
   det.rate = spec.detection_rate;
   user::NoisyOracle perception(det, sc.vocab.vocab().num_gestures(),
@@ -51,10 +111,16 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     }
   }
 
-  loop::Episode episode(sc.vocab, world, perception, person, *policy, sc.protocol);
+  loop::Episode episode(sc.vocab, *world, perception, person, *policy, sc.protocol);
   EpisodeRun run;
   run.result = episode.run();
   run.learnt = policy->knowledge();
+  if (phys) {
+    run.world_metrics = {{"sim_time_s", phys->sim->time()},
+                         {"physics_steps", static_cast<double>(phys->sim->steps())},
+                         {"contacts_robot_table", phys->sim->contacts_robot_table()},
+                         {"contacts_robot_user", phys->sim->contacts_robot_user()}};
+  }
   return run;
 }
 

@@ -4,6 +4,9 @@
 
 #include <cstdint>
 #include <optional>
+#include <ostream>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "app/scenario.h"
@@ -19,15 +22,21 @@ struct EpisodeSpec {
   std::string world = "symbolic";
   std::string perception = "oracle";
   const pil::Knowledge* start = nullptr;  // learnt associations to begin with
+  std::ostream* dump_state = nullptr;     // physical world: a JSON line per action and gaze
 };
 
 struct EpisodeRun {
   loop::EpisodeResult result;
   pil::Knowledge learnt;
+  // what only the physical world measures: sim_time_s, contacts_robot_table, ...
+  std::vector<std::pair<std::string, double>> world_metrics;
 };
 
 // the spec the scenario itself asks for
 EpisodeSpec default_spec(const Scenario& sc);
+
+// the folder assets/ is found in: the working folder if it has them, else the source tree
+std::string asset_root();
 
 // runs one episode; throws InputError for a world or perception that cannot be built
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec);

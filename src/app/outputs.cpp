@@ -51,6 +51,7 @@ nlohmann::json metrics_json(const Scenario& sc, const EpisodeSpec& spec,
   j["wait_s"] = r.counters.wait_s;
   j["episode_s"] = r.counters.ie_s + r.counters.nt_s + r.counters.wait_s;
   j["invalid_uncorrected"] = r.counters.invalid_uncorrected;
+  j["legs_lost"] = r.counters.legs_lost;
   j["world_failures"] = r.counters.world_failures;
   return j;
 }

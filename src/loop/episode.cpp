@@ -62,6 +62,7 @@ EpisodeResult Episode::run() {
   int doubted = -1;                          // a gesture just found invalid and not corrected
   int t = 0;
   int windows = 0;
+  int failures_in_a_row = 0;
 
   while (!world_.task().done()) {
     if (t >= config_.max_rows || ++windows > 4 * config_.max_rows) {
@@ -204,10 +205,16 @@ EpisodeResult Episode::run() {
         ++c.world_failures;
         row.note = "failed: " + out.message;
         result_.trace.push_back(row);
+        if (++failures_in_a_row >= config_.max_world_failures) {
+          result_.stop_reason = "the world could not carry out " + v.action(prop.action) +
+                                " " + std::to_string(failures_in_a_row) + " times: " + out.message;
+          break;
+        }
         robot_waits = true;
         face_gaze();
         break;
       }
+      failures_in_a_row = 0;
       ++c.manipulations;
       policy_.executed(s, prop.action);
       user_.observe_executed(prop.action, a_t, h_t, out.effect);
@@ -227,7 +234,8 @@ EpisodeResult Episode::run() {
   policy_.end_episode();
   c.legs_total = world_.task().legs_total();
   c.legs_delivered = world_.task().legs_delivered();
-  result_.completed = world_.task().done();
+  c.legs_lost = world_.task().legs_lost();
+  result_.completed = c.legs_delivered == c.legs_total;
   return result_;
 }
 

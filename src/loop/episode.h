@@ -17,6 +17,7 @@ namespace loop {
 struct EpisodeConfig {
   int max_rows = 2000;            // announced candidates before the episode is cut off
   int max_repeats = 25;           // attempts at one gesture before the episode is cut off
+  int max_world_failures = 3;     // actions in a row the world cannot carry out, then it ends
   double ready_window_s = 2.0;    // how long the robot waits for a gesture after its face gaze
   double feedback_window_s = 2.0; // silence this long after a gaze counts as ok
 };
@@ -58,6 +59,7 @@ struct Counters {
   double wait_s = 0.0;           // windows waited through (neither IE nor NT)
   int legs_total = 0;
   int legs_delivered = 0;
+  int legs_lost = 0;             // on the floor or out of reach (a physical world's fault)
 
   int gestures() const { return instruction_gestures + feedback_gestures; }
   int robot_actions() const { return manipulations + action_gazes; }

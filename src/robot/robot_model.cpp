@@ -46,6 +46,18 @@ RobotModel RobotModel::load(const std::string& file) {
     r.links_.push_back(name);
   }
   r.parent_joint_.assign(r.links_.size(), -1);
+  r.geometry_.resize(r.links_.size());
+  for (const auto& [name, l] : m->links_) {
+    LinkGeometry& g = r.geometry_[link_index[name]];
+    if (l->inertial) g.mass = l->inertial->mass;
+    if (!l->collision || !l->collision->geometry) continue;
+    if (l->collision->geometry->type != urdf::Geometry::MESH)
+      throw ModelError(file + ": link " + name + ": only mesh collision geometry is supported");
+    const auto* mesh = static_cast<const urdf::Mesh*>(l->collision->geometry.get());
+    g.mesh = mesh->filename;
+    g.scale = Eigen::Vector3d(mesh->scale.x, mesh->scale.y, mesh->scale.z);
+    g.X_LG = to_eigen(l->collision->origin);
+  }
   r.root_ = link_index.at(m->getRoot()->name);
 
   std::map<std::string, int> joint_index;

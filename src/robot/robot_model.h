@@ -39,6 +39,14 @@ struct Joint {
   double mimic_multiplier = 1.0, mimic_offset = 0.0;  // ... as q = m * q_dof + offset
 };
 
+// a link's collision geometry: a mesh file (as the URDF names it) placed in the link frame
+struct LinkGeometry {
+  std::string mesh;                                        // e.g. package://pilsim/assets/...
+  Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  // the mesh frame in the link frame
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  double mass = 0.0;                                       // kg, from <inertial> (0: none)
+};
+
 class RobotModel {
  public:
   // reads and checks a URDF; throws ModelError naming the file and what is wrong
@@ -67,6 +75,10 @@ class RobotModel {
   std::vector<int> path(int base, int tip) const;
   // the root link
   int root() const { return root_; }
+  // the joints, parents before children
+  const std::vector<int>& joint_order() const { return order_; }
+  // a link's collision geometry and mass (mesh empty when it has none)
+  const LinkGeometry& geometry(int link) const { return geometry_.at(link); }
 
  private:
   std::string name_;
@@ -75,6 +87,7 @@ class RobotModel {
   std::vector<int> parent_joint_;  // per link, -1 for the root
   std::vector<int> dof_joint_;
   std::vector<int> order_;         // joints, parents before children
+  std::vector<LinkGeometry> geometry_;
   int root_ = -1;
 };
 

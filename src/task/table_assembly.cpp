@@ -129,6 +129,19 @@ Effect TableAssembly::apply(int action) {
   return out;
 }
 
+void TableAssembly::slipped(int leg) {
+  if (leg != held_) return;
+  legs_[leg] = LegState::stack;
+  held_ = -1;
+}
+
+void TableAssembly::lose(int leg) {
+  if (legs_.at(leg) == LegState::lost || legs_[leg] == LegState::delivered) return;
+  if (leg == held_) held_ = -1;
+  legs_[leg] = LegState::lost;
+  ++lost_;
+}
+
 std::string TableAssembly::describe() const {
   static const char* kPlace[] = {"home", "leg", "user", "location"};
   std::string s = std::string("hand ") + (closed_ ? "closed" : "open") + " at " +

@@ -21,7 +21,7 @@ struct Target {
 };
 
 enum class Place { home, object, human, location };
-enum class LegState { stack, held, delivered };
+enum class LegState { stack, held, delivered, lost };
 
 struct TaskLayout {
   int tables = 3;
@@ -55,7 +55,9 @@ class TableAssembly {
   int legs_total() const { return static_cast<int>(legs_.size()); }
   int legs_delivered() const { return delivered_; }
   int tables_done() const { return delivered_ / layout_.legs_per_table; }
-  bool done() const { return delivered_ == legs_total(); }
+  int legs_lost() const { return lost_; }
+  // over when every leg is delivered or lost
+  bool done() const { return delivered_ + lost_ == legs_total(); }
 
   // the first leg on the stack, or -1
   int next_stack_leg() const;
@@ -76,6 +78,11 @@ class TableAssembly {
   // applies the action's effect at once
   Effect apply(int action);
 
+  // world faults (a physical world reports them): the held leg slipped out of the hand and
+  // lies within reach again (back on the stack), or a leg is lost (on the floor, out of reach)
+  void slipped(int leg);
+  void lose(int leg);
+
   // a readable one-line description ("hand open at leg 2, holding nothing, 3/12 delivered")
   std::string describe() const;
 
@@ -89,6 +96,7 @@ class TableAssembly {
   bool closed_ = false;
   int held_ = -1;
   int delivered_ = 0;
+  int lost_ = 0;
   int pointed_object_ = -1;
   int pointed_location_ = -1;
 };

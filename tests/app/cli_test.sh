@@ -51,13 +51,27 @@ run_unknown_field_exit2)
   [ $rc -eq 2 ] || fail "exit $rc"
   grep -q "/detector/speed: unknown field" "$tmp/err" || fail "$(cat "$tmp/err")"
   ;;
-run_physical_world_fails_clearly)
-  "$pilsim" run "$scene" --world physical --out "$tmp/o" 2> "$tmp/err"; rc=$?
-  [ $rc -eq 2 ] || fail "exit $rc"
-  grep -q "world 'physical' is not available yet" "$tmp/err" || fail "$(cat "$tmp/err")"
+run_camera_perception_fails_clearly)
   "$pilsim" run "$scene" --perception camera --out "$tmp/o" 2> "$tmp/err"; rc=$?
   [ $rc -eq 2 ] || fail "camera: exit $rc"
+  grep -q "perception 'camera' is not available yet" "$tmp/err" || fail "$(cat "$tmp/err")"
   [ ! -e "$tmp/o" ] || fail "output written"
+  "$pilsim" run "$scene" --dump-state --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "--dump-state in the symbolic world: exit $rc"
+  ;;
+physical_matches_symbolic)
+  # issue 3: with the oracle perception, the same scenario and seed give the same PIL trace
+  # in the symbolic and the physical world (only times differ); 12 legs, none lost
+  "$pilsim" run "$scene" --out "$tmp/s" -q || fail "symbolic"
+  "$pilsim" run "$scene" --world physical --dump-state --out "$tmp/p" -q || fail "physical"
+  diff <(cut -f1-12 "$tmp/s/trace.tsv") <(cut -f1-12 "$tmp/p/trace.tsv") || fail "traces differ"
+  grep -q '"legs_delivered": 12' "$tmp/p/metrics.json" || fail "not 12 delivered"
+  grep -q '"legs_lost": 0' "$tmp/p/metrics.json" || fail "legs lost"
+  grep -q '"sim_time_s"' "$tmp/p/metrics.json" || fail "no sim_time_s"
+  [ "$(wc -l < "$tmp/p/state.jsonl")" -gt 100 ] || fail "state.jsonl too short"
+  # a second run with the seed: the same state dump, byte for byte
+  "$pilsim" run "$scene" --world physical --dump-state --out "$tmp/p2" -q || fail "physical 2"
+  cmp "$tmp/p/state.jsonl" "$tmp/p2/state.jsonl" || fail "state dumps differ"
   ;;
 sweep_jobs_independent)
   "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"

@@ -1,0 +1,468 @@
+#include "physical/physical_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "robot/inverse_kinematics.h"
+
+namespace physical {
+
+using task::HandOp;
+using task::Move;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// finger poses of the SDH-2 (rad): open wide, and closed as far as it goes
+constexpr double kOpenProximal = -0.3, kOpenDistal = 0.3;
+// the leg sits midway between finger 2 and fingers 1 and 3 when the hand is this far along
+// the palm's x from it (finger 2 is on the palm's -x side, 1 and 3 on its +x side)
+constexpr double kGraspShiftX = 0.0147;
+constexpr double kClosedProximal = 0.9, kClosedDistal = 0.8;
+
+Eigen::Isometry3d at(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
+
+// palm down (z to -z of the world), the palm's y along `along` (horizontal)
+Eigen::Matrix3d palm_down(const Eigen::Vector3d& along) {
+  Eigen::Vector3d y(along.x(), along.y(), 0.0);
+  if (y.norm() < 1e-6) y = Eigen::Vector3d::UnitY();
+  y.normalize();
+  const Eigen::Vector3d z(0, 0, -1);
+  Eigen::Matrix3d R;
+  R.col(0) = y.cross(z);
+  R.col(1) = y;
+  R.col(2) = z;
+  return R;
+}
+
+}  // namespace
+
+PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, PhysicalOptions o)
+    : task_(std::move(task)),
+      sim_(sim),
+      options_(o),
+      arm_(sim.model(), sim.model().link_name(sim.model().root()), "left_grasp"),
+      head_(sim.model()),
+      grasp_link_(sim.model().link("left_grasp")),
+      palm_link_(sim.model().link("left_sdh_palm")),
+      placement_(task_.legs_total(), {-1, -1}),
+      on_rack_(task_.legs_total(), false),
+      stocked_(task_.legs_total(), false) {
+  for (int i = 0; i < task_.legs_total() && i < sim.scene().rack_slots; ++i)
+    on_rack_[i] = stocked_[i] = true;
+  const auto& m = sim.model();
+  for (int f = 1; f <= 3; ++f) {
+    const std::string p = "left_sdh_f" + std::to_string(f) + "_";
+    finger_prox_.push_back(m.dof_of(p + "proximal_joint"));
+    finger_dist_.push_back(m.dof_of(p + "distal_joint"));
+  }
+  if (task_.legs_total() > sim.num_legs())
+    throw std::invalid_argument("the physical scene has " + std::to_string(sim.num_legs()) +
+                                " legs, the task needs " + std::to_string(task_.legs_total()));
+  if (task_.layout().locations > static_cast<int>(sim.scene().locations.size()))
+    throw std::invalid_argument("the physical scene has fewer locations than the task");
+
+  // the start: both arms at rest (hands above the table's near edge), hands open, head level
+  Eigen::VectorXd q = m.zero();
+  for (int f = 0; f < 3; ++f) q[finger_prox_[f]] = kOpenProximal, q[finger_dist_[f]] = kOpenDistal;
+  auto rest = [&](const robot::Chain& c, const Eigen::Vector3d& p) {
+    robot::IkResult r = robot::solve_ik(c, at(p, palm_down(Eigen::Vector3d::UnitX())), c.gather(q));
+    if (!r.reached) r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q));
+    return r;
+  };
+  const robot::IkResult left = rest(arm_, Eigen::Vector3d(0.8, 0.3, 0.97));
+  robot::Chain right(m, m.link_name(m.root()), "right_grasp");
+  const robot::IkResult r = rest(right, Eigen::Vector3d(0.55, -0.6, 1.0));
+  if (!left.reached) throw std::invalid_argument("the left arm's rest pose: " + left.message);
+  if (!r.reached) throw std::invalid_argument("the right arm's rest pose: " + r.message);
+  arm_.scatter(left.q, q);
+  right.scatter(r.q, q);
+  if (auto hit = sim_.collision_at(q)) throw std::invalid_argument("the rest pose collides: " + *hit);
+  sim_.reset_joints(q);
+  hold(0.5);
+  dump("start");
+}
+
+void PhysicalWorld::dump(const std::string& event) {
+  if (options_.dump) *options_.dump << sim_.snapshot_json(event) << '\n';
+}
+
+void PhysicalWorld::hold(double seconds) {
+  const long n = std::lround(seconds / sim_.dt());
+  for (long i = 0; i < n; ++i) sim_.step();
+}
+
+bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, Eigen::VectorXd& q, std::string& why) const {
+  // a palm-down hand holds a leg as well turned half round about the vertical: try both
+  Eigen::Isometry3d turned = X_W;
+  turned.rotate(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
+  const Eigen::VectorXd seed = arm_.gather(sim_.targets());
+  robot::IkResult r = robot::solve_ik(arm_, X_W, seed);
+  if (!r.reached) r = robot::solve_ik(arm_, turned, seed);
+  if (!r.reached) {
+    why = "the hand cannot reach the goal: " + r.message;
+    return false;
+  }
+  q = r.q;
+  return true;
+}
+
+bool PhysicalWorld::move_arm(const Eigen::VectorXd& q1, const std::vector<int>& ignore,
+                             std::string& why) {
+  Eigen::VectorXd full = sim_.targets();
+  const Eigen::VectorXd q0 = arm_.gather(full);
+  const Eigen::VectorXd dq = q1 - q0;
+  // check the straight path first: refuse a move that would hit something
+  const int samples = std::max(1, static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / options_.check_step_rad)));
+  for (int k = 1; k <= samples; ++k) {
+    Eigen::VectorXd probe = full;
+    arm_.scatter(q0 + dq * (static_cast<double>(k) / samples), probe);
+    if (auto hit = sim_.collision_at(probe, ignore)) {
+      why = "blocked: " + *hit;
+      return false;
+    }
+  }
+  // duration from the joint speed limits; smooth (cubic) timing, peak speed 1.5x the mean
+  double T = 0.2;
+  for (int i = 0; i < arm_.size(); ++i)
+    T = std::max(T, 1.5 * std::abs(dq[i]) / (arm_.limits(i).velocity * options_.speed_scale));
+  const long n = std::lround(std::ceil(T / sim_.dt()));
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(full.size());
+  for (long s = 1; s <= n; ++s) {
+    const double tau = static_cast<double>(s) / static_cast<double>(n);
+    const double pos = tau * tau * (3 - 2 * tau), vel = 6 * tau * (1 - tau) / T;
+    Eigen::VectorXd qd = zero;
+    arm_.scatter(q0 + dq * pos, full);
+    Eigen::VectorXd v = dq * vel;
+    arm_.scatter(v, qd);
+    sim_.set_targets(full, qd);
+    sim_.step();
+  }
+  sim_.set_targets(full, zero);
+  hold(0.1);
+  return true;
+}
+
+Eigen::Isometry3d PhysicalWorld::hand_pose_at(const Eigen::Vector3d& p) const {
+  const Eigen::Isometry3d now = sim_.model().link_poses(sim_.targets())[grasp_link_];
+  return at(p, palm_down(now.linear().col(1)));
+}
+
+Eigen::Isometry3d PhysicalWorld::grasp_pose(const Eigen::Isometry3d& X_WLeg) const {
+  // across the leg: the palm's y along the leg's axis, either way round; take the one
+  // closer to the hand's present heading
+  const Eigen::Vector3d axis = X_WLeg.linear().col(2);
+  const Eigen::Vector3d p = X_WLeg.translation() + Eigen::Vector3d(0, 0, options_.grasp_depth);
+  const Eigen::Isometry3d now = sim_.model().link_poses(sim_.targets())[grasp_link_];
+  const Eigen::Vector3d along = now.linear().col(1).dot(axis) >= 0 ? axis : Eigen::Vector3d(-axis);
+  const Eigen::Matrix3d R = palm_down(along);
+  return at(p + R.col(0) * kGraspShiftX, R);
+}
+
+bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
+                              const std::vector<int>& ignore, std::string& why) {
+  const Eigen::Vector3d up(0, 0, options_.approach_height);
+  // up from where the hand is, across above the goal, then down to it
+  Eigen::Isometry3d lift = sim_.model().link_poses(sim_.targets())[grasp_link_];
+  lift.translation() += up;
+  Eigen::Isometry3d above = X_W;
+  above.translation() += up;
+  std::vector<Eigen::Isometry3d> waypoints{lift, above};
+  if (!approach) waypoints.back() = X_W;
+  else waypoints.push_back(X_W);
+  for (size_t k = 0; k < waypoints.size(); ++k) {
+    Eigen::VectorXd q;
+    if (!solve(waypoints[k], q, why)) return false;
+    // the final descent may touch the leg it goes for
+    const std::vector<int> none;
+    if (!move_arm(q, k + 1 == waypoints.size() ? ignore : (k == 0 ? ignore : none), why)) return false;
+  }
+  return true;
+}
+
+void PhysicalWorld::run_fingers(double proximal, double distal, bool stop_at_contact, int leg) {
+  // about 90 deg/s per finger joint, each finger stopping when it touches the leg
+  const auto& m = sim_.model();
+  Eigen::VectorXd q = sim_.targets();
+  const double rate = 90.0 * kPi / 180.0 * sim_.dt();
+  std::vector<bool> stopped(3, false);
+  for (int s = 0; s < 2000; ++s) {
+    bool moving = false;
+    for (int f = 0; f < 3; ++f) {
+      if (stopped[f]) continue;
+      if (stop_at_contact && leg >= 0) {
+        const std::string p = "left_sdh_f" + std::to_string(f + 1) + "_";
+        if (sim_.touches(leg, m.link(p + "distal")) || sim_.touches(leg, m.link(p + "proximal"))) {
+          stopped[f] = true;
+          continue;
+        }
+      }
+      auto toward = [&](int dof, double goal) {
+        const double d = std::clamp(goal - q[dof], -rate, rate);
+        q[dof] += d;
+        if (std::abs(d) > 1e-9) moving = true;
+      };
+      toward(finger_prox_[f], proximal);
+      toward(finger_dist_[f], distal);
+    }
+    sim_.set_targets(q, Eigen::VectorXd::Zero(q.size()));
+    sim_.step();
+    if (!moving) break;
+  }
+  hold(0.1);
+}
+
+void PhysicalWorld::restock() {
+  // the rack is empty of legs to fetch: the next table's legs come from the shelf
+  const int slots = sim_.scene().rack_slots;
+  for (int i = 0; i < task_.legs_total(); ++i)
+    if (on_rack_[i] && (task_.leg(i) == task::LegState::stack || task_.leg(i) == task::LegState::held))
+      return;
+  int slot = 0;
+  for (int i = 0; i < task_.legs_total() && slot < slots; ++i)
+    if (!on_rack_[i] && !stocked_[i] && task_.leg(i) == task::LegState::stack) {
+      sim_.place_leg(i, sim_.scene().rack_pose(slot++));
+      on_rack_[i] = stocked_[i] = true;
+    }
+  if (slot > 0) hold(0.3);
+}
+
+task::ActionOutcome PhysicalWorld::execute(int action) {
+  restock();
+  task::ActionOutcome out;
+  const double t0 = sim_.time();
+  const task::ActionEffect& e = task_.vocabulary().effect(action);
+  std::string why;
+  bool ok = true;
+
+  // the arm
+  if (e.move == Move::object) {
+    const int leg = task_.object_target();
+    if (leg >= 0) {
+      const Eigen::Isometry3d X = grasp_pose(sim_.leg_pose(leg));
+      if (task_.held_leg() < 0 && !task_.hand_closed())
+        ok = move_hand(X, true, {leg}, why);
+      else {
+        // holding something: only above it
+        Eigen::Isometry3d above = X;
+        above.translation().z() += options_.approach_height;
+        ok = move_hand(above, false, {}, why);
+      }
+    }
+  } else if (e.move == Move::human) {
+    // the user holds out the open hand, palm up, where the robot brings the leg
+    move_user_hand(sim_.scene().user_palm_handover, 0.5);
+    const Eigen::Vector3d p = sim_.scene().user_palm_handover +
+                              Eigen::Vector3d(0, 0, options_.handover_height + options_.grasp_depth);
+    ok = move_hand(hand_pose_at(p), false, {}, why);
+  } else if (e.move == Move::location) {
+    const Eigen::Vector3d p = sim_.scene().location(task_.location_target()) +
+                              Eigen::Vector3d(0, 0, sim_.scene().leg_radius + options_.place_height / 1.5 +
+                                                        options_.grasp_depth);
+    ok = move_hand(hand_pose_at(p), true, {}, why);
+  }
+  if (!ok) {
+    out.failed = true;
+    out.message = why;
+    out.duration_s = sim_.time() - t0;
+    dump(std::string("failed: ") + task_.vocabulary().vocab().action(action));
+    return out;
+  }
+
+  // the hand
+  if (e.hand == HandOp::close && !task_.hand_closed()) {
+    // the leg the hand is at, if any: the one just reached, or the one it stands at
+    int leg = -1;
+    if (task_.held_leg() < 0) {
+      if (e.move == Move::object)
+        leg = task_.object_target();
+      else if (e.move == Move::none && task_.place() == task::Place::object &&
+               task_.place_id() >= 0 && task_.leg(task_.place_id()) == task::LegState::stack)
+        leg = task_.place_id();
+    }
+    run_fingers(kClosedProximal, kClosedDistal, true, leg);
+    if (leg >= 0) {
+      int touching = 0;
+      for (int f = 1; f <= 3; ++f) {
+        const std::string p = "left_sdh_f" + std::to_string(f) + "_";
+        touching += sim_.touches(leg, sim_.model().link(p + "distal")) ||
+                    sim_.touches(leg, sim_.model().link(p + "proximal"));
+      }
+      const double dist =
+          (sim_.leg_pose(leg).translation() -
+           sim_.model().link_poses(sim_.joint_positions())[grasp_link_].translation()).norm();
+      if (touching >= 2 && dist < 0.08) {
+        sim_.attach_to_robot(leg, palm_link_);
+      } else {
+        run_fingers(kOpenProximal, kOpenDistal, false, -1);
+        out.failed = true;
+        out.message = "the fingers missed leg " + std::to_string(leg) + " (" +
+                      std::to_string(touching) + " touching, " + std::to_string(dist) + " m away)";
+        out.duration_s = sim_.time() - t0;
+        dump("grasp missed");
+        return out;
+      }
+    }
+  } else if (e.hand == HandOp::open && task_.hand_closed()) {
+    sim_.detach_from_robot();
+    run_fingers(kOpenProximal, kOpenDistal, false, -1);
+  }
+
+  // the book of the task follows what happened
+  const int held_before = task_.held_leg();
+  out.effect = task_.apply(action);
+  if (out.effect.delivered) {
+    // the robot takes its hand away before the user reaches for the leg
+    Eigen::Isometry3d up = sim_.model().link_poses(sim_.targets())[grasp_link_];
+    up.translation().z() += options_.approach_height;
+    Eigen::VectorXd q;
+    std::string ignored;
+    if (solve(up, q, ignored)) move_arm(q, {held_before}, ignored);
+    user_assembles(held_before);
+  } else if (out.effect.returned) {
+    hold(0.5);  // the leg lands where the hand let it go
+  }
+  const std::string faults = check_legs();
+  if (!faults.empty()) out.effect.note += (out.effect.note.empty() ? "" : "; ") + faults;
+  out.duration_s = sim_.time() - t0;
+  dump(task_.vocabulary().vocab().action(action) + ": " + out.effect.note);
+  return out;
+}
+
+void PhysicalWorld::move_user_hand(const Eigen::Vector3d& to, double seconds) {
+  // a kinematic body moved step by step, so what it touches is pushed, not struck
+  const Eigen::Vector3d from = sim_.user_hand().translation();
+  const long n = std::max(1L, std::lround(seconds / sim_.dt()));
+  for (long s = 1; s <= n; ++s) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = from + (to - from) * (static_cast<double>(s) / static_cast<double>(n));
+    sim_.set_user_hand(X);
+    sim_.step();
+  }
+}
+
+void PhysicalWorld::user_assembles(int leg) {
+  // the user takes the leg: from the palm, or picks it up where it was put down
+  hold(0.3);
+  const Eigen::Vector3d p = sim_.leg_pose(leg).translation();
+  const Eigen::Vector3d side = p + Eigen::Vector3d(0.35, 0, 0.03);  // towards the user
+  if (task_.place() == task::Place::location) {
+    move_user_hand(side, 0.6);
+    move_user_hand(p, 0.3);
+  }
+  Eigen::Isometry3d grip = sim_.user_hand();
+  sim_.carry_with_user_hand(leg);
+  move_user_hand(side, 0.4);
+  grip = sim_.user_hand();
+  // ... lifts it clear of everything and carries it over the current table top ...
+  const int table = inserted_ / 4, socket = inserted_ % 4;
+  const Eigen::Isometry3d goal = sim_.scene().socket_pose(socket);
+  const Eigen::Vector3d start = side;
+  const Eigen::Vector3d up(start.x(), start.y(), 1.45);
+  const Eigen::Vector3d over = goal.translation() + Eigen::Vector3d(0, 0, 0.5);
+  const Eigen::Vector3d path[][2] = {{start, up}, {up, over}};
+  for (const auto& seg : path) {
+    const long n = std::lround(0.4 / sim_.dt());
+    for (long s = 1; s <= n; ++s) {
+      Eigen::Isometry3d X = grip;
+      X.translation() = seg[0] + (seg[1] - seg[0]) * (static_cast<double>(s) / static_cast<double>(n));
+      sim_.set_user_hand(X);
+      sim_.step();
+    }
+  }
+  // ... and stands it in the socket
+  sim_.insert_in_socket(leg, goal);
+  placement_[leg] = {table, socket};
+  ++inserted_;
+  move_user_hand(sim_.scene().user_hand_rest, 0.4);
+  // a finished table is set aside with its legs, and the next top takes its place
+  if (inserted_ % 4 == 0)
+    for (int l = 0; l < static_cast<int>(placement_.size()); ++l)
+      if (placement_[l].first == table) sim_.insert_in_socket(l, placement_pose(l));
+}
+
+Eigen::Isometry3d PhysicalWorld::placement_pose(int leg) const {
+  const auto [table, socket] = placement_.at(leg);
+  Eigen::Isometry3d X = sim_.scene().socket_pose(socket);
+  const bool finished = (table + 1) * 4 <= inserted_;
+  // finished tables stand aside, 2 m to the robot's right, one after another
+  if (finished) X.translation() += Eigen::Vector3d(0, -1.5 - 0.7 * table, 0);
+  return X;
+}
+
+std::string PhysicalWorld::check_legs() {
+  std::string notes;
+  const auto& sc = sim_.scene();
+  for (int i = 0; i < task_.legs_total(); ++i) {
+    const task::LegState st = task_.leg(i);
+    if (st == task::LegState::delivered || st == task::LegState::lost || !stocked_[i]) continue;
+    const Eigen::Vector3d p = sim_.leg_pose(i).translation();
+    if (st == task::LegState::held) {
+      // a held leg must stay where the hand holds it
+      const Eigen::Isometry3d want =
+          sim_.link_pose(palm_link_) * sim_.held_offset();
+      if (sim_.held_leg() == i && (want.translation() - p).norm() <= options_.slip_tolerance) continue;
+      sim_.detach_from_robot();
+      hold(1.0);
+      const Eigen::Vector3d q = sim_.leg_pose(i).translation();
+      if (q.z() > sc.table_height - 0.05) {
+        task_.slipped(i);
+        notes += "leg " + std::to_string(i) + " slipped from the hand onto the table";
+      } else {
+        task_.lose(i);
+        notes += "leg " + std::to_string(i) + " slipped and fell: lost";
+      }
+      continue;
+    }
+    // on the stack: still on the table, within reach?
+    const bool on_table = p.z() > sc.table_height - 0.05 &&
+                          std::abs(p.x() - sc.table_center.x()) < 0.45 &&
+                          std::abs(p.y() - sc.table_center.y()) < 0.65;
+    if (!on_table) {
+      task_.lose(i);
+      notes += (notes.empty() ? "" : "; ") + std::string("leg ") + std::to_string(i) +
+               " fell off the table: lost";
+    }
+  }
+  return notes;
+}
+
+double PhysicalWorld::gaze(int e) {
+  const double t0 = sim_.time();
+  const std::string& name = task_.vocabulary().vocab().gaze(e);
+  const auto& sc = sim_.scene();
+  Eigen::Vector3d target = sc.user_face;
+  const Eigen::VectorXd qnow = sim_.targets();
+  if (name == "hand") {
+    target = sim_.model().link_poses(qnow)[grasp_link_].translation();
+  } else if (name == "object") {
+    const int leg = task_.object_target();
+    if (leg >= 0) target = sim_.leg_pose(leg).translation();
+  } else if (name == "palm") {
+    target = sc.user_palm_handover;
+  } else if (name == "position") {
+    target = sc.location(task_.location_target());
+  }
+  // head motion within the neck's and eyes' speed limits
+  const robot::GazeResult g = head_.look_at(qnow, target);
+  const Eigen::VectorXd dq = g.q - qnow;
+  double T = 0.15;
+  for (int d = 0; d < dq.size(); ++d)
+    if (std::abs(dq[d]) > 0) T = std::max(T, 1.5 * std::abs(dq[d]) / sim_.model().dof(d).limits.velocity);
+  const long n = std::lround(std::ceil(T / sim_.dt()));
+  for (long s = 1; s <= n; ++s) {
+    const double tau = static_cast<double>(s) / static_cast<double>(n);
+    sim_.set_targets(qnow + dq * (tau * tau * (3 - 2 * tau)), Eigen::VectorXd::Zero(dq.size()));
+    sim_.step();
+  }
+  dump("gaze " + name);
+  return sim_.time() - t0;
+}
+
+}  // namespace physical

@@ -1,0 +1,83 @@
+// PhysicalWorld (a task::World): every PIL action becomes motion in the Bullet world, every
+// gaze a head motion, and durations come from simulated time, so NT is measured. Until the
+// OMPL issue lands, arm motions are straight joint-space moves through an approach pose
+// above the goal, each checked for collisions before it starts (a blocked move is refused
+// and reported, the arm stays). The user's hand takes legs from the palm or from a location
+// and stands them in the sockets of the current table top.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "robot/chain.h"
+#include "robot/gaze.h"
+#include "sim/sim_world.h"
+#include "task/world.h"
+
+namespace physical {
+
+struct PhysicalOptions {
+  double speed_scale = 0.5;        // share of the joints' speed limits used
+  double grasp_depth = 0.04;       // leg centre below the grasp frame (m)
+  double approach_height = 0.08;   // approach poses above the goal (m)
+  double handover_height = 0.07;   // leg centre above the user's palm (m)
+  double place_height = 0.06;      // leg centre above the table when put down (m)
+  double slip_tolerance = 0.01;    // a held leg that moved this far in the hand slipped (m)
+  double check_step_rad = 0.03;    // straight moves are checked at this joint spacing
+  std::ostream* dump = nullptr;    // --dump-state: one JSON line per action and gaze
+};
+
+class PhysicalWorld final : public task::World {
+ public:
+  PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, PhysicalOptions options = {});
+
+  const task::TableAssembly& task() const override { return task_; }
+  void point_at(const task::Target& target) override { task_.point_at(target); }
+  task::ActionOutcome execute(int action) override;
+  double gaze(int e) override;
+
+  double sim_time() const { return sim_.time(); }
+  const sim::SimWorld& sim() const { return sim_; }
+  // where each delivered leg stands: its table and socket
+  const std::vector<std::pair<int, int>>& placements() const { return placement_; }
+  // the pose a delivered leg must have (in its socket, or set aside with its finished table)
+  Eigen::Isometry3d placement_pose(int leg) const;
+
+ private:
+  // a straight joint-space move of the left arm to q (chain positions), checked first
+  bool move_arm(const Eigen::VectorXd& q, const std::vector<int>& ignore, std::string& why);
+  // moves the grasp frame to X_W (via the approach pose above it when `approach`)
+  bool move_hand(const Eigen::Isometry3d& X_W, bool approach, const std::vector<int>& ignore,
+                 std::string& why);
+  // the hand pose that grasps a leg lying at X_WLeg (palm down, fingers across the leg)
+  Eigen::Isometry3d grasp_pose(const Eigen::Isometry3d& X_WLeg) const;
+  // a hand pose at p (palm down), oriented as now about the vertical
+  Eigen::Isometry3d hand_pose_at(const Eigen::Vector3d& p) const;
+  bool solve(const Eigen::Isometry3d& X_W, Eigen::VectorXd& q, std::string& why) const;
+  void run_fingers(double proximal, double distal, bool stop_at_contact, int leg);
+  void hold(double seconds);
+  // the user's step: takes the delivered leg to the next free socket
+  void user_assembles(int leg);
+  void move_user_hand(const Eigen::Vector3d& to, double seconds);
+  // slips and falls: updates the task, returns a note
+  std::string check_legs();
+  // puts the next table's legs on the rack when no leg there is left to fetch
+  void restock();
+  void dump(const std::string& event);
+
+  task::TableAssembly task_;
+  sim::SimWorld& sim_;
+  PhysicalOptions options_;
+  robot::Chain arm_;
+  robot::HeadGaze head_;
+  std::vector<int> finger_prox_, finger_dist_;  // model dofs
+  int grasp_link_, palm_link_;
+  std::vector<std::pair<int, int>> placement_;  // per leg: (table, socket), or (-1, -1)
+  std::vector<bool> on_rack_;   // the leg lies (or lay) in a rack slot
+  std::vector<bool> stocked_;   // the leg has been put out for the robot
+  int inserted_ = 0;
+};
+
+}  // namespace physical

@@ -1,0 +1,56 @@
+// The table-assembly scene as the Bullet world builds it: where Robin, the table, the legs,
+// the table top and the user stand, and the physics settings. Frames: world W, x forward
+// from Robin towards the user, y left, z up; metres. Defaults are the default scene.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+struct PhysicsSettings {
+  double rate_hz = 240.0;       // simulation steps per second
+  int solver_iterations = 50;
+  double gravity = 9.81;        // m/s^2, along -z
+};
+
+struct SceneSpec {
+  PhysicsSettings physics;
+  std::string urdf = "assets/robots/robin.urdf";  // relative to the asset root
+  std::string meshes = "assets/meshes";
+
+  double table_height = 0.75;                       // top surface
+  Eigen::Vector3d table_center{0.7, 0.0, 0.0};      // on the floor, long side along y
+  // the legs of the current table lie side by side on a rack in front of Robin, each
+  // along x (towards the user); the legs of the later tables wait on a shelf behind Robin
+  // and are put on the rack when it is empty
+  int legs = 12;
+  int rack_slots = 4;
+  double leg_length = 0.4, leg_radius = 0.02, leg_mass = 0.3;
+  double rack_height = 0.06;                        // legs rest this high above the table
+  double row_x = 0.85, first_leg_y = 0.05, leg_spacing = 0.1;
+  Eigen::Vector3d shelf{-0.7, 0.0, 0.5};            // the shelf's top surface centre
+  // the table top being assembled (upside down, sockets up) and its four sockets
+  // on the user's own stand beside the table, at the table's height
+  Eigen::Vector3d table_top_center{1.3, -0.5, 0.0};
+  double table_top_size = 0.5, table_top_thickness = 0.03, socket_offset = 0.2;
+  // places where Robin may put a leg down, on the table
+  std::vector<Eigen::Vector2d> locations{{0.5, -0.38}, {0.45, -0.28}};
+  // the user across the table: the hand's rest and handover poses, the face
+  Eigen::Vector3d user_hand_rest{1.35, 0.1, 0.95};
+  Eigen::Vector3d user_palm_handover{0.85, 0.5, 0.86};
+  Eigen::Vector3d user_face{1.5, 0.0, 1.55};
+  Eigen::Vector3d user_body{1.55, 0.0, 0.0};
+
+  // the pose of rack slot k (centre of the leg, axis along x)
+  Eigen::Isometry3d rack_pose(int k) const;
+  // where leg i starts: the first legs in the rack's slots, the others on the shelf
+  Eigen::Isometry3d leg_rest_pose(int i) const;
+  // the pose of socket k of the table top (the leg standing in it, centre of the leg)
+  Eigen::Isometry3d socket_pose(int k) const;
+  // where a location is (on the table surface)
+  Eigen::Vector3d location(int j) const;
+};
+
+}  // namespace sim

@@ -1,0 +1,619 @@
+#include "sim/sim_world.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sim {
+
+namespace {
+
+// collision groups
+constexpr int kRobot = 1 << 6, kStatic = 1 << 7, kLeg = 1 << 8, kUser = 1 << 9;
+constexpr int kAll = kRobot | kStatic | kLeg | kUser;
+
+btVector3 bt(const Eigen::Vector3d& v) {
+  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
+}
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion bt(const Eigen::Quaterniond& q) {
+  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+btTransform bt(const Eigen::Isometry3d& X) {
+  return btTransform(bt(Eigen::Quaterniond(X.linear())), bt(Eigen::Vector3d(X.translation())));
+}
+Eigen::Isometry3d eig(const btTransform& t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const btQuaternion q = t.getRotation();
+  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  X.translation() = eig(t.getOrigin());
+  return X;
+}
+
+Eigen::Isometry3d translation(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+}  // namespace
+
+Eigen::Isometry3d SceneSpec::rack_pose(int k) const {
+  Eigen::Isometry3d X = translation(row_x, first_leg_y + leg_spacing * k,
+                                    table_height + rack_height + leg_radius);
+  X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));  // axis z -> world x
+  return X;
+}
+
+Eigen::Isometry3d SceneSpec::leg_rest_pose(int i) const {
+  if (i < rack_slots) return rack_pose(i);
+  const int k = i - rack_slots;
+  Eigen::Isometry3d X = translation(shelf.x(), shelf.y() - 0.35 + 0.06 * k, shelf.z() + leg_radius);
+  X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  return X;
+}
+
+Eigen::Isometry3d SceneSpec::socket_pose(int k) const {
+  const double sx = (k % 2 == 0 ? -1 : 1) * socket_offset, sy = (k / 2 == 0 ? -1 : 1) * socket_offset;
+  // standing, 2 cm deep in its socket
+  return translation(table_top_center.x() + sx, table_top_center.y() + sy,
+                     table_height + table_top_thickness + leg_length / 2 - 0.02);
+}
+
+Eigen::Vector3d SceneSpec::location(int j) const {
+  const auto& l = locations.at(j);
+  return {l.x(), l.y(), table_height};
+}
+
+struct SimWorld::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMotionState>> states;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::unique_ptr<btMultiBody> robot;
+  std::unique_ptr<btMultiBodyFixedConstraint> grasp;
+  std::unique_ptr<btFixedConstraint> carry;
+  std::vector<std::unique_ptr<btCollisionObject>> probes;  // per model link, for queries
+  std::unique_ptr<btCollisionObject> leg_probe;
+  std::unique_ptr<MeshLibrary> meshes;  // owns the hull shapes: lives as long as the world
+  Impl() {
+    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+  }
+  template <class T>
+  T* keep(std::unique_ptr<T> p, std::vector<std::unique_ptr<T>>& into) {
+    T* raw = p.get();
+    into.push_back(std::move(p));
+    return raw;
+  }
+};
+
+SimWorld::SimWorld(const robot::RobotModel& model, const SceneSpec& scene,
+                   const std::string& asset_root)
+    : model_(model), scene_(scene), impl_(std::make_unique<Impl>()) {
+  if (!(scene_.physics.rate_hz >= 30.0 && scene_.physics.rate_hz <= 10000.0))
+    throw std::invalid_argument("physics.rate_hz: expected 30 to 10000");
+  if (scene_.legs < 1 || scene_.legs > 12)
+    throw std::invalid_argument("scene: the shelf and the rack hold 1 to 12 legs");
+  auto& w = *impl_->world;
+  w.setGravity(btVector3(0, 0, btScalar(-scene_.physics.gravity)));
+  w.getSolverInfo().m_numIterations = scene_.physics.solver_iterations;
+  w.getSolverInfo().m_leastSquaresResidualThreshold = btScalar(1e-7);
+  impl_->meshes = std::make_unique<MeshLibrary>(asset_root);
+  build_robot(*impl_->meshes);
+  build_scene(*impl_->meshes);
+}
+
+SimWorld::~SimWorld() {
+  auto& w = *impl_->world;
+  detach_from_robot();
+  carry_with_user_hand(-1);
+  for (auto& m : impl_->motors) w.removeMultiBodyConstraint(m.get());
+  for (auto& c : impl_->colliders) w.removeCollisionObject(c.get());
+  if (impl_->robot) w.removeMultiBody(impl_->robot.get());
+  for (auto& b : impl_->bodies) w.removeRigidBody(b.get());
+}
+
+void SimWorld::build_robot(MeshLibrary& meshes) {
+  auto& w = *impl_->world;
+  const auto& order = model_.joint_order();
+  const int n = static_cast<int>(order.size());
+  impl_->robot = std::make_unique<btMultiBody>(n, btScalar(0), btVector3(0, 0, 0), true, false);
+  robot_ = impl_->robot.get();
+  robot_->setBaseWorldTransform(btTransform::getIdentity());
+  mb_link_of_model_link_.assign(model_.num_links(), -2);
+  mb_link_of_model_link_[model_.root()] = -1;
+  model_link_of_mb_link_.assign(n, -1);
+  motors_.assign(n, nullptr);
+  motor_dof_.assign(n, -1);
+  motor_mult_.assign(n, 1.0);
+  motor_off_.assign(n, 0.0);
+
+  // one multibody link per URDF joint, parents first; link frames = URDF link frames
+  for (int i = 0; i < n; ++i) {
+    const robot::Joint& j = model_.joints()[order[i]];
+    const int parent = mb_link_of_model_link_.at(j.parent_link);
+    const double mass = std::max(0.02, model_.geometry(j.child_link).mass);
+    const btVector3 inertia(btScalar(mass * 0.002), btScalar(mass * 0.002), btScalar(mass * 0.002));
+    const btQuaternion rot = bt(Eigen::Quaterniond(j.X_PJ.linear())).inverse();
+    const btVector3 offset = bt(Eigen::Vector3d(j.X_PJ.translation()));
+    if (j.type == robot::Joint::Type::revolute)
+      robot_->setupRevolute(i, btScalar(mass), inertia, parent, rot, bt(j.axis), offset,
+                            btVector3(0, 0, 0), true);
+    else
+      robot_->setupFixed(i, btScalar(mass), inertia, parent, rot, offset, btVector3(0, 0, 0), true);
+    mb_link_of_model_link_[j.child_link] = i;
+    model_link_of_mb_link_[i] = j.child_link;
+  }
+  robot_->finalizeMultiDof();
+  robot_->setHasSelfCollision(false);
+  robot_->setLinearDamping(btScalar(0.04));
+  robot_->setAngularDamping(btScalar(0.04));
+  w.addMultiBody(robot_);
+
+  // colliders from the links' meshes (convex hulls), in the robot's group
+  link_colliders_.assign(model_.num_links(), nullptr);
+  link_shapes_.assign(model_.num_links(), nullptr);
+  link_shape_offset_.assign(model_.num_links(), Eigen::Isometry3d::Identity());
+  for (int l = 0; l < model_.num_links(); ++l) {
+    const robot::LinkGeometry& g = model_.geometry(l);
+    if (g.mesh.empty()) continue;
+    auto compound = std::make_unique<btCompoundShape>();
+    compound->addChildShape(bt(g.X_LG), meshes.hull(g.mesh, g.scale));
+    btCollisionShape* shape = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
+    const int mbl = mb_link_of_model_link_[l];
+    auto col = std::make_unique<btMultiBodyLinkCollider>(robot_, mbl);
+    col->setCollisionShape(shape);
+    btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
+    w.addCollisionObject(c, kRobot, kStatic | kLeg | kUser);
+    if (mbl < 0)
+      robot_->setBaseCollider(c);
+    else
+      robot_->getLink(mbl).m_collider = c;
+    link_colliders_[l] = c;
+    link_shapes_[l] = shape;
+    auto probe = std::make_unique<btCollisionObject>();
+    probe->setCollisionShape(shape);
+    impl_->probes.push_back(std::move(probe));
+  }
+  btAlignedObjectArray<btQuaternion> sq;
+  btAlignedObjectArray<btVector3> sm;
+  robot_->forwardKinematics(sq, sm);
+  robot_->updateCollisionObjectWorldTransforms(sq, sm);
+
+  // a position motor per revolute link; mimic joints follow their dof
+  const double dt = 1.0 / scene_.physics.rate_hz;
+  for (int i = 0; i < n; ++i) {
+    const robot::Joint& j = model_.joints()[order[i]];
+    if (j.type != robot::Joint::Type::revolute) continue;
+    const double effort = 60.0;  // N m bound per joint and second of motion
+    auto motor = std::make_unique<btMultiBodyJointMotor>(robot_, i, btScalar(0),
+                                                         btScalar(effort * dt));
+    motors_[i] = impl_->keep(std::move(motor), impl_->motors);
+    w.addMultiBodyConstraint(motors_[i]);
+    motor_dof_[i] = j.dof >= 0 ? j.dof : j.mimic_dof;
+    motor_mult_[i] = j.dof >= 0 ? 1.0 : j.mimic_multiplier;
+    motor_off_[i] = j.dof >= 0 ? 0.0 : j.mimic_offset;
+  }
+  set_targets(model_.zero(), model_.zero());
+}
+
+btRigidBody* SimWorld::add_static(const std::string& name, const std::string& mesh,
+                                  btCollisionShape* shape, const Eigen::Isometry3d& X,
+                                  const Eigen::Vector3d& scale) {
+  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape);
+  info.m_startWorldTransform = bt(X);
+  info.m_friction = btScalar(0.8);
+  btRigidBody* b = impl_->keep(std::make_unique<btRigidBody>(info), impl_->bodies);
+  impl_->world->addRigidBody(b, name.rfind("user", 0) == 0 ? kUser : kStatic, kAll);
+  statics_.push_back({name, mesh, shape, b, scale});
+  return b;
+}
+
+void SimWorld::build_scene(MeshLibrary& meshes) {
+  auto& w = *impl_->world;
+  auto box = [&](double sx, double sy, double sz) {
+    return impl_->keep<btCollisionShape>(
+        std::make_unique<btBoxShape>(btVector3(btScalar(sx / 2), btScalar(sy / 2), btScalar(sz / 2))),
+        impl_->shapes);
+  };
+  const double h = scene_.table_height;
+  const Eigen::Vector3d c = scene_.table_center;
+
+  // the floor, and the table: a top and four legs (concave: decomposed into boxes)
+  add_static("floor", "", impl_->keep<btCollisionShape>(
+      std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(0)), impl_->shapes),
+      Eigen::Isometry3d::Identity(), Eigen::Vector3d::Ones());
+  {
+    auto table = std::make_unique<btCompoundShape>();
+    table->addChildShape(bt(translation(0, 0, h - 0.02)), box(0.8, 1.2, 0.04));
+    for (int sx : {-1, 1})
+      for (int sy : {-1, 1})
+        table->addChildShape(bt(translation(sx * 0.35, sy * 0.55, (h - 0.04) / 2)), box(0.05, 0.05, h - 0.04));
+    btCollisionShape* s = impl_->keep<btCollisionShape>(std::move(table), impl_->shapes);
+    // the compound is built in the table frame with the long side along y
+    add_static("table", "table.glb", s, translation(c.x(), c.y(), 0), Eigen::Vector3d::Ones());
+  }
+  // the rack: two bars across the legs, 0.15 m either side of their middle
+  const double y0 = scene_.first_leg_y - 0.06;
+  const double y1 = scene_.first_leg_y + scene_.leg_spacing * (scene_.rack_slots - 1) + 0.06;
+  for (int side : {-1, 1}) {
+    const Eigen::Vector3d size(0.03, y1 - y0, scene_.rack_height);
+    add_static(std::string("rack_") + (side < 0 ? "near" : "far"), "primitive:box",
+               box(size.x(), size.y(), size.z()),
+               translation(scene_.row_x + side * 0.15, (y0 + y1) / 2, h + scene_.rack_height / 2),
+               size);
+  }
+  // the table top being assembled
+  const double tt = scene_.table_top_thickness;
+  add_static("table_top", "table_top.glb", box(scene_.table_top_size, scene_.table_top_size, tt),
+             translation(scene_.table_top_center.x(), scene_.table_top_center.y(), h + tt / 2),
+             Eigen::Vector3d::Ones());
+  const Eigen::Vector3d stand(0.4, 0.4, h);
+  add_static("user_stand", "primitive:box", box(stand.x(), stand.y(), stand.z()),
+             translation(scene_.table_top_center.x(), scene_.table_top_center.y(), h / 2), stand);
+  // the shelf behind Robin where the later tables' legs wait
+  const Eigen::Vector3d shelf_size(0.5, 0.8, 0.04);
+  add_static("shelf", "primitive:box", box(shelf_size.x(), shelf_size.y(), shelf_size.z()),
+             translation(scene_.shelf.x(), scene_.shelf.y(), scene_.shelf.z() - 0.02), shelf_size);
+  // the user's body, across the table
+  add_static("user_body", "mannequin_torso.glb", box(0.3, 0.45, 1.5),
+             translation(scene_.user_body.x(), scene_.user_body.y(), 0.75), Eigen::Vector3d::Ones());
+
+  // legs: dynamic, hull of the leg mesh (which runs from z = 0 to the leg's length)
+  {
+    auto compound = std::make_unique<btCompoundShape>();
+    compound->addChildShape(bt(translation(0, 0, -scene_.leg_length / 2)),
+                            meshes.hull("assets/meshes/leg.glb", Eigen::Vector3d::Ones()));
+    leg_shape_ = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
+  }
+  for (int i = 0; i < scene_.legs; ++i) {
+    btVector3 inertia;
+    leg_shape_->calculateLocalInertia(btScalar(scene_.leg_mass), inertia);
+    auto state = std::make_unique<btDefaultMotionState>(bt(scene_.leg_rest_pose(i)));
+    btRigidBody::btRigidBodyConstructionInfo info(btScalar(scene_.leg_mass),
+                                                  impl_->keep<btMotionState>(std::move(state), impl_->states),
+                                                  leg_shape_, inertia);
+    info.m_friction = btScalar(0.9);
+    info.m_rollingFriction = btScalar(0.002);
+    info.m_spinningFriction = btScalar(0.002);
+    btRigidBody* b = impl_->keep(std::make_unique<btRigidBody>(info), impl_->bodies);
+    b->setActivationState(DISABLE_DEACTIVATION);
+    w.addRigidBody(b, kLeg, kAll);
+    legs_.push_back(b);
+    leg_fixed_.push_back(false);
+  }
+  impl_->leg_probe = std::make_unique<btCollisionObject>();
+  impl_->leg_probe->setCollisionShape(leg_shape_);
+
+  // the user's hand: kinematic, palm up at its rest pose
+  {
+    auto compound = std::make_unique<btCompoundShape>();
+    compound->addChildShape(btTransform::getIdentity(),
+                            meshes.hull("assets/meshes/hand_palm.glb", Eigen::Vector3d::Ones()));
+    btCollisionShape* s = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
+    auto state = std::make_unique<btDefaultMotionState>(bt(translation(
+        scene_.user_hand_rest.x(), scene_.user_hand_rest.y(), scene_.user_hand_rest.z())));
+    btRigidBody::btRigidBodyConstructionInfo info(0, impl_->keep<btMotionState>(std::move(state), impl_->states), s);
+    user_hand_ = impl_->keep(std::make_unique<btRigidBody>(info), impl_->bodies);
+    user_hand_->setCollisionFlags(user_hand_->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    user_hand_->setActivationState(DISABLE_DEACTIVATION);
+    w.addRigidBody(user_hand_, kUser, kAll);
+  }
+}
+
+void SimWorld::set_targets(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  if (q.size() != model_.num_dofs() || qd.size() != model_.num_dofs())
+    throw std::invalid_argument("set_targets: expected one value per dof");
+  for (int d = 0; d < q.size(); ++d)
+    if (!std::isfinite(q[d]) || !std::isfinite(qd[d]))
+      throw std::invalid_argument("set_targets: a joint target is not finite");
+  target_q_ = q;
+  target_qd_ = qd;
+  for (size_t i = 0; i < motors_.size(); ++i) {
+    if (!motors_[i]) continue;
+    const int d = motor_dof_[i];
+    motors_[i]->setPositionTarget(btScalar(motor_mult_[i] * q[d] + motor_off_[i]), btScalar(0.3));
+    motors_[i]->setVelocityTarget(btScalar(motor_mult_[i] * qd[d]), btScalar(1.0));
+  }
+}
+
+void SimWorld::reset_joints(const Eigen::VectorXd& q) {
+  for (size_t i = 0; i < motors_.size(); ++i) {
+    if (!motors_[i]) continue;
+    const int d = motor_dof_[i];
+    robot_->setJointPos(static_cast<int>(i), btScalar(motor_mult_[i] * q[d] + motor_off_[i]));
+    robot_->setJointVel(static_cast<int>(i), btScalar(0));
+  }
+  btAlignedObjectArray<btQuaternion> sq;
+  btAlignedObjectArray<btVector3> sm;
+  robot_->forwardKinematics(sq, sm);
+  robot_->updateCollisionObjectWorldTransforms(sq, sm);
+  set_targets(q, model_.zero());
+}
+
+Eigen::VectorXd SimWorld::joint_positions() const {
+  Eigen::VectorXd q = model_.zero();
+  for (size_t i = 0; i < motors_.size(); ++i) {
+    if (!motors_[i]) continue;
+    const robot::Joint& j = model_.joints()[model_.joint_order()[i]];
+    if (j.dof >= 0) q[j.dof] = robot_->getJointPos(static_cast<int>(i));
+  }
+  return q;
+}
+
+Eigen::Isometry3d SimWorld::link_pose(int model_link) const {
+  const int mbl = mb_link_of_model_link_.at(model_link);
+  if (mbl == -1) return eig(robot_->getBaseWorldTransform());
+  return eig(robot_->getLink(mbl).m_cachedWorldTransform);
+}
+
+void SimWorld::step() {
+  impl_->world->stepSimulation(btScalar(dt()), 0, btScalar(dt()));
+  // Bullet's cached link transforms follow the collider update of the step
+  btAlignedObjectArray<btQuaternion> sq;
+  btAlignedObjectArray<btVector3> sm;
+  robot_->forwardKinematics(sq, sm);
+  ++steps_;
+  count_contacts();
+}
+
+void SimWorld::count_contacts() {
+  bool table = false, user = false;
+  auto& d = impl_->dispatcher;
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    bool touching = false;
+    for (int k = 0; k < pm->getNumContacts(); ++k)
+      if (pm->getContactPoint(k).getDistance() < btScalar(-0.001)) touching = true;
+    if (!touching) continue;
+    const btCollisionObject* a = pm->getBody0();
+    const btCollisionObject* b = pm->getBody1();
+    const bool ra = btMultiBodyLinkCollider::upcast(a) != nullptr;
+    const bool rb = btMultiBodyLinkCollider::upcast(b) != nullptr;
+    if (ra == rb) continue;
+    const btCollisionObject* other = ra ? b : a;
+    for (const auto& s : statics_) {
+      if (s.body != other) continue;
+      if (s.name == "table" || s.name.rfind("rack", 0) == 0 || s.name == "table_top") table = true;
+      if (s.name.rfind("user", 0) == 0) user = true;
+    }
+    if (other == user_hand_) user = true;
+  }
+  contacts_table_ += table;
+  contacts_user_ += user;
+}
+
+Eigen::Isometry3d SimWorld::leg_pose(int i) const { return eig(legs_.at(i)->getWorldTransform()); }
+
+Eigen::Vector3d SimWorld::leg_velocity(int i) const { return eig(legs_.at(i)->getLinearVelocity()); }
+
+void SimWorld::attach_to_robot(int leg, int model_link) {
+  detach_from_robot();
+  const int mbl = mb_link_of_model_link_.at(model_link);
+  const Eigen::Isometry3d X_WL = link_pose(model_link);
+  X_LLeg_ = X_WL.inverse() * leg_pose(leg);
+  impl_->grasp = std::make_unique<btMultiBodyFixedConstraint>(
+      robot_, mbl, legs_[leg], bt(Eigen::Vector3d(X_LLeg_.translation())), btVector3(0, 0, 0),
+      btMatrix3x3(bt(Eigen::Quaterniond(X_LLeg_.linear()))), btMatrix3x3::getIdentity());
+  impl_->grasp->setMaxAppliedImpulse(btScalar(20));
+  impl_->world->addMultiBodyConstraint(impl_->grasp.get());
+  // the held leg no longer collides with the hand holding it
+  impl_->world->removeRigidBody(legs_[leg]);
+  impl_->world->addRigidBody(legs_[leg], kLeg, kStatic | kLeg | kUser);
+  held_leg_ = leg;
+  held_link_ = model_link;
+}
+
+void SimWorld::detach_from_robot() {
+  if (!impl_->grasp) return;
+  impl_->world->removeMultiBodyConstraint(impl_->grasp.get());
+  impl_->grasp.reset();
+  impl_->world->removeRigidBody(legs_[held_leg_]);
+  impl_->world->addRigidBody(legs_[held_leg_], kLeg, kAll);
+  held_leg_ = held_link_ = -1;
+}
+
+bool SimWorld::touches(int leg, int model_link) const {
+  const btCollisionObject* col = link_colliders_.at(model_link);
+  if (!col) return false;
+  auto& d = impl_->dispatcher;
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    const bool pair = (pm->getBody0() == col && pm->getBody1() == legs_[leg]) ||
+                      (pm->getBody1() == col && pm->getBody0() == legs_[leg]);
+    if (!pair) continue;
+    for (int k = 0; k < pm->getNumContacts(); ++k)
+      if (pm->getContactPoint(k).getDistance() < btScalar(0.002)) return true;
+  }
+  return false;
+}
+
+void SimWorld::insert_in_socket(int leg, const Eigen::Isometry3d& X) {
+  if (held_leg_ == leg) detach_from_robot();
+  if (carried_leg_ == leg) carry_with_user_hand(-1);
+  btRigidBody* b = legs_.at(leg);
+  impl_->world->removeRigidBody(b);
+  b->setMassProps(0, btVector3(0, 0, 0));
+  b->setLinearVelocity(btVector3(0, 0, 0));
+  b->setAngularVelocity(btVector3(0, 0, 0));
+  b->setWorldTransform(bt(X));
+  b->getMotionState()->setWorldTransform(bt(X));
+  b->setCollisionFlags(b->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  impl_->world->addRigidBody(b, kLeg, kAll);
+  leg_fixed_[leg] = true;
+}
+
+void SimWorld::place_leg(int leg, const Eigen::Isometry3d& X) {
+  btRigidBody* b = legs_.at(leg);
+  b->setWorldTransform(bt(X));
+  b->getMotionState()->setWorldTransform(bt(X));
+  b->setLinearVelocity(btVector3(0, 0, 0));
+  b->setAngularVelocity(btVector3(0, 0, 0));
+  b->clearForces();
+}
+
+void SimWorld::push_leg(int leg, const Eigen::Vector3d& impulse) {
+  legs_.at(leg)->applyCentralImpulse(bt(impulse));
+}
+
+void SimWorld::set_user_hand(const Eigen::Isometry3d& X) {
+  user_hand_->getMotionState()->setWorldTransform(bt(X));
+  user_hand_->setWorldTransform(bt(X));
+}
+
+Eigen::Isometry3d SimWorld::user_hand() const { return eig(user_hand_->getWorldTransform()); }
+
+void SimWorld::carry_with_user_hand(int leg) {
+  if (impl_->carry) {
+    impl_->world->removeConstraint(impl_->carry.get());
+    impl_->carry.reset();
+  }
+  carried_leg_ = leg;
+  if (leg < 0) return;
+  const btTransform X_HL = user_hand_->getWorldTransform().inverse() * legs_.at(leg)->getWorldTransform();
+  impl_->carry = std::make_unique<btFixedConstraint>(*user_hand_, *legs_[leg], X_HL,
+                                                     btTransform::getIdentity());
+  impl_->world->addConstraint(impl_->carry.get(), true);
+}
+
+std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
+                                                  const std::vector<int>& ignore) const {
+  struct Hit : btCollisionWorld::ContactResultCallback {
+    const btCollisionObject* found = nullptr;
+    std::vector<const btCollisionObject*> skip;
+    std::vector<const btCollisionObject*> right_arm;  // robot links that still collide
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      if (cp.getDistance() >= btScalar(0)) return 0;
+      const btCollisionObject* other = b->getCollisionObject();
+      if (other == probe) other = a->getCollisionObject();
+      if (btMultiBodyLinkCollider::upcast(other) &&
+          std::find(right_arm.begin(), right_arm.end(), other) == right_arm.end())
+        return 0;
+      for (auto* s : skip)
+        if (s == other) return 0;
+      if (!found) found = other;
+      return 0;
+    }
+    const btCollisionObject* probe = nullptr;
+  };
+  auto name_of = [&](const btCollisionObject* o) -> std::string {
+    for (const auto& s : statics_)
+      if (s.body == o) return s.name;
+    for (size_t i = 0; i < legs_.size(); ++i)
+      if (legs_[i] == o) return "leg " + std::to_string(i);
+    if (o == user_hand_) return "the user's hand";
+    for (int l = 0; l < model_.num_links(); ++l)
+      if (link_colliders_[l] == o) return "Robin's " + model_.link_name(l);
+    return "an object";
+  };
+  const std::vector<Eigen::Isometry3d> X_WL = model_.link_poses(q);
+  Hit hit;
+  for (int leg : ignore) hit.skip.push_back(legs_.at(leg));
+  // the acting (left) arm must not hit the right arm, which stands at rest
+  for (int l = 0; l < model_.num_links(); ++l)
+    if (link_colliders_[l] && model_.link_name(l).rfind("right_", 0) == 0)
+      hit.right_arm.push_back(link_colliders_[l]);
+  if (held_leg_ >= 0) hit.skip.push_back(legs_[held_leg_]);
+  // the links of the arms and hands (the torso and the head cannot reach anything)
+  size_t probe_index = 0;
+  for (int l = 0; l < model_.num_links(); ++l) {
+    if (!link_colliders_[l]) continue;
+    btCollisionObject* probe = impl_->probes[probe_index++].get();
+    const std::string& name = model_.link_name(l);
+    if (l == model_.root() || name.rfind("neck", 0) == 0 || name == "head" ||
+        name.find("eye") != std::string::npos || name.rfind("right_", 0) == 0)
+      continue;
+    probe->setWorldTransform(bt(X_WL[l]));
+    hit.probe = probe;
+    hit.found = nullptr;
+    impl_->world->contactTest(probe, hit);
+    if (hit.found) return name + " would hit " + name_of(hit.found);
+  }
+  // the held leg moves with the hand
+  if (held_leg_ >= 0) {
+    impl_->leg_probe->setWorldTransform(bt(X_WL[held_link_] * X_LLeg_));
+    hit.probe = impl_->leg_probe.get();
+    hit.found = nullptr;
+    hit.skip.push_back(user_hand_);  // handing over: the leg may rest on the palm
+    impl_->world->contactTest(impl_->leg_probe.get(), hit);
+    if (hit.found) return "the held leg would hit " + name_of(hit.found);
+  }
+  return std::nullopt;
+}
+
+std::vector<BodyPose> SimWorld::snapshot() const {
+  std::vector<BodyPose> out;
+  const auto X_WL = model_.link_poses(joint_positions());
+  for (int l = 0; l < model_.num_links(); ++l) {
+    const robot::LinkGeometry& g = model_.geometry(l);
+    if (g.mesh.empty()) continue;
+    out.push_back({model_.link_name(l), g.mesh, X_WL[l] * g.X_LG, g.scale});
+  }
+  for (const auto& s : statics_) {
+    if (s.name == "floor") continue;
+    Eigen::Isometry3d X = eig(s.body->getWorldTransform());
+    if (s.name == "table") X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+    out.push_back({s.name, s.mesh, X, s.scale});
+  }
+  for (size_t i = 0; i < legs_.size(); ++i) {
+    Eigen::Isometry3d X = leg_pose(static_cast<int>(i));
+    X.translate(Eigen::Vector3d(0, 0, -scene_.leg_length / 2));  // the mesh starts at the end
+    out.push_back({"leg" + std::to_string(i), "leg.glb", X, Eigen::Vector3d::Ones()});
+  }
+  out.push_back({"user_hand", "hand_palm.glb", user_hand(), Eigen::Vector3d::Ones()});
+  return out;
+}
+
+std::string SimWorld::snapshot_json(const std::string& event) const {
+  std::string s;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "{\"t\": %.6f, \"step\": %ld, \"event\": \"", time(), steps_);
+  s += buf;
+  for (char ch : event) s += (ch == '"' || ch == '\\') ? ' ' : ch;
+  s += "\", \"q\": [";
+  const Eigen::VectorXd q = joint_positions();
+  for (int d = 0; d < q.size(); ++d) {
+    std::snprintf(buf, sizeof buf, "%s%.6f", d ? ", " : "", q[d]);
+    s += buf;
+  }
+  s += "], \"bodies\": [";
+  bool first = true;
+  auto body = [&](const std::string& name, const Eigen::Isometry3d& X) {
+    const Eigen::Quaterniond r(X.linear());
+    std::snprintf(buf, sizeof buf,
+                  "%s{\"name\": \"%s\", \"p\": [%.6f, %.6f, %.6f], \"q\": [%.6f, %.6f, %.6f, %.6f]}",
+                  first ? "" : ", ", name.c_str(), X.translation().x(), X.translation().y(),
+                  X.translation().z(), r.w(), r.x(), r.y(), r.z());
+    s += buf;
+    first = false;
+  };
+  for (size_t i = 0; i < legs_.size(); ++i) body("leg" + std::to_string(i), leg_pose(static_cast<int>(i)));
+  body("user_hand", user_hand());
+  const int grasp = model_.link("left_grasp");
+  body("left_grasp", model_.link_poses(q)[grasp]);
+  s += "]}";
+  return s;
+}
+
+}  // namespace sim

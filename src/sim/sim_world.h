@@ -1,0 +1,145 @@
+// The Bullet world of the table-assembly scene: Robin as one btMultiBody with a joint motor
+// per driven joint (fixed base: the torso), the table, the leg racks, the legs as rigid
+// bodies, the user's table top and the user's hand as a kinematic body. It knows nothing of
+// PIL or the task: it moves bodies, holds grasps and answers collision and contact queries.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot/robot_model.h"
+#include "sim/mesh_library.h"
+#include "sim/scene.h"
+
+class btMultiBodyDynamicsWorld;
+class btMultiBody;
+class btRigidBody;
+class btCollisionObject;
+class btCollisionShape;
+class btMultiBodyJointMotor;
+class btMultiBodyFixedConstraint;
+class btTypedConstraint;
+
+namespace sim {
+
+// where a body is: for snapshots and the renderer
+struct BodyPose {
+  std::string name;
+  std::string mesh;                 // the mesh it is drawn with ("" for primitives)
+  Eigen::Isometry3d X_WB;
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+};
+
+class SimWorld {
+ public:
+  // builds the scene; throws MeshError or robot::ModelError naming what is missing
+  SimWorld(const robot::RobotModel& model, const SceneSpec& scene, const std::string& asset_root);
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  const SceneSpec& scene() const { return scene_; }
+  const robot::RobotModel& model() const { return model_; }
+  double dt() const { return 1.0 / scene_.physics.rate_hz; }
+  double time() const { return static_cast<double>(steps_) * dt(); }
+  long steps() const { return steps_; }
+
+  // one physics step; contacts of the robot with the table and the user are counted
+  void step();
+
+  // joint motors: targets for every model dof (positions, velocities)
+  void set_targets(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  const Eigen::VectorXd& targets() const { return target_q_; }
+  // puts every joint at q at once, at rest, with the motors' targets there (the start pose)
+  void reset_joints(const Eigen::VectorXd& q);
+  // the measured joint positions of every model dof
+  Eigen::VectorXd joint_positions() const;
+  // X_WL of a model link, from Bullet's state
+  Eigen::Isometry3d link_pose(int model_link) const;
+
+  // legs
+  int num_legs() const { return static_cast<int>(legs_.size()); }
+  Eigen::Isometry3d leg_pose(int i) const;
+  // fixes the leg rigidly to a robot link at their current relative pose
+  void attach_to_robot(int leg, int model_link);
+  // lets it go
+  void detach_from_robot();
+  int held_leg() const { return held_leg_; }
+  // the leg's pose in the holding link's frame, while held
+  Eigen::Isometry3d held_offset() const { return X_LLeg_; }
+  // true when the leg touches the robot link (a contact point this step)
+  bool touches(int leg, int model_link) const;
+  // the user's assembly: fixes the leg standing in a table-top socket (static from now on)
+  void insert_in_socket(int leg, const Eigen::Isometry3d& X_W_socket);
+  // puts the leg somewhere (a recovery, a test's push), dynamic
+  void place_leg(int leg, const Eigen::Isometry3d& X_WLeg);
+  // the leg's linear velocity
+  Eigen::Vector3d leg_velocity(int i) const;
+  // applies an impulse at the leg's centre (tests knock legs off)
+  void push_leg(int leg, const Eigen::Vector3d& impulse);
+
+  // the user's hand (kinematic): moves it; a leg may be carried by it
+  void set_user_hand(const Eigen::Isometry3d& X_WH);
+  Eigen::Isometry3d user_hand() const;
+  void carry_with_user_hand(int leg);  // -1: none
+  int carried_leg() const { return carried_leg_; }
+
+  // the first thing the robot at configuration q would hit (the arm and hand links and the
+  // held leg against the table, racks, legs, the table top and the user), or nothing;
+  // legs in `ignore` are left out (the one about to be grasped)
+  std::optional<std::string> collision_at(const Eigen::VectorXd& q,
+                                          const std::vector<int>& ignore = {}) const;
+
+  // unplanned contacts seen so far (steps with a contact)
+  int contacts_robot_table() const { return contacts_table_; }
+  int contacts_robot_user() const { return contacts_user_; }
+
+  // every body's pose: the robot's links, legs, table, racks, table top, user's hand
+  std::vector<BodyPose> snapshot() const;
+  // one JSON line: time, joint positions, body poses (fixed precision, byte-stable)
+  std::string snapshot_json(const std::string& event) const;
+
+ private:
+  struct Static {
+    std::string name, mesh;
+    btCollisionShape* shape;
+    btRigidBody* body;
+    Eigen::Vector3d scale;
+  };
+  void build_robot(MeshLibrary& meshes);
+  void build_scene(MeshLibrary& meshes);
+  btRigidBody* add_static(const std::string& name, const std::string& mesh, btCollisionShape* shape,
+                          const Eigen::Isometry3d& X, const Eigen::Vector3d& scale);
+  void count_contacts();
+
+  const robot::RobotModel& model_;
+  SceneSpec scene_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  btMultiBody* robot_ = nullptr;
+  std::vector<int> mb_link_of_model_link_;  // -1 base, -2 none
+  std::vector<int> model_link_of_mb_link_;
+  std::vector<btMultiBodyJointMotor*> motors_;  // per multibody link (null for fixed joints)
+  std::vector<int> motor_dof_;                  // the model dof each motor follows
+  std::vector<double> motor_mult_, motor_off_;
+  Eigen::VectorXd target_q_, target_qd_;
+  std::vector<btRigidBody*> legs_;
+  std::vector<bool> leg_fixed_;
+  std::vector<Static> statics_;
+  std::vector<btCollisionObject*> link_colliders_;  // per model link, or null
+  std::vector<btCollisionShape*> link_shapes_;
+  std::vector<Eigen::Isometry3d> link_shape_offset_;  // X_LG of the collider
+  btCollisionShape* leg_shape_ = nullptr;
+  btRigidBody* user_hand_ = nullptr;
+  btMultiBodyFixedConstraint* grasp_ = nullptr;
+  btTypedConstraint* carry_ = nullptr;
+  int held_leg_ = -1, held_link_ = -1, carried_leg_ = -1;
+  Eigen::Isometry3d X_LLeg_ = Eigen::Isometry3d::Identity();
+  long steps_ = 0;
+  int contacts_table_ = 0, contacts_user_ = 0;
+};
+
+}  // namespace sim
