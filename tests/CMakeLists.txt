@@ -33,7 +33,13 @@ foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
   set_tests_properties(cli.${case} PROPERTIES LABELS cli)
 endforeach()
 
-# the physical world end to end (Release only: tens of seconds)
+# the physical world in Bullet (Release only: each test simulates tens of seconds)
+add_executable(test_physical physical/physical_world_test.cpp)
+target_link_libraries(test_physical PRIVATE pilsim_app physical GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_physical PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_physical PROPERTIES LABELS physical TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+# the physical world end to end
 add_test(NAME physical.matches_symbolic COMMAND bash ${CLI_TEST} physical_matches_symbolic
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(physical.matches_symbolic PROPERTIES LABELS physical TIMEOUT 600)

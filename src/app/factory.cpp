@@ -52,6 +52,8 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
     p->model = robot::RobotModel::load(root + "/assets/robots/robin.urdf");
     sim::SceneSpec scene;
     scene.legs = sc.layout.tables * sc.layout.legs_per_table;
+    scene.physics.rate_hz = sc.physics.rate_hz;
+    scene.physics.solver_iterations = sc.physics.solver_iterations;
     if (sc.layout.legs_per_table != 4)
       throw InputError(sc.file + ": /task/legs_per_table: the physical table tops have 4 sockets");
     if (scene.legs > 12)
@@ -63,6 +65,7 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
     p->sim = std::make_unique<sim::SimWorld>(p->model, scene, root);
     physical::PhysicalOptions o;
     o.dump = dump;
+    o.speed_scale = sc.physics.speed_scale;
     p->world = std::make_unique<physical::PhysicalWorld>(task::TableAssembly(sc.vocab, sc.layout),
                                                          *p->sim, o);
   } catch (const robot::ModelError& e) {

@@ -284,6 +284,17 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.protocol.max_repeats = pr.integer("max_repeats", sc.protocol.max_repeats, 1, 1000);
   pr.finish();
 
+  JsonReader ph = r.object("physics");
+  sc.physics.rate_hz = ph.number("rate_hz", sc.physics.rate_hz);
+  if (!(sc.physics.rate_hz >= 60.0 && sc.physics.rate_hz <= 2000.0))
+    ph.fail("rate_hz", "a step rate in [60, 2000] Hz");
+  sc.physics.solver_iterations =
+      ph.integer("solver_iterations", sc.physics.solver_iterations, 1, 1000);
+  sc.physics.speed_scale = ph.number("speed_scale", sc.physics.speed_scale);
+  if (!(sc.physics.speed_scale > 0.0 && sc.physics.speed_scale <= 1.0))
+    ph.fail("speed_scale", "a share of the speed limits in (0, 1]");
+  ph.finish();
+
   JsonReader sw = r.object("sweep");
   sc.sweep.methods = sw.strings("methods", pil::paper_methods());
   for (const auto& m : sc.sweep.methods)

@@ -58,6 +58,12 @@ struct Scenario {
   user::DetectorModel detector;
   task::TimingModel timing;
   loop::EpisodeConfig protocol;
+  // the physical world (--world physical): simulation settings and arm speed
+  struct Physics {
+    double rate_hz = 240.0;
+    int solver_iterations = 50;
+    double speed_scale = 0.5;  // share of the joints' speed limits the arm uses
+  } physics;
   struct Sweep {
     std::vector<std::string> methods;
     std::vector<double> rates{0.6, 0.8, 1.0};

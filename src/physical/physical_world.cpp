@@ -143,6 +143,11 @@ bool PhysicalWorld::move_arm(const Eigen::VectorXd& q1, const std::vector<int>& 
     arm_.scatter(v, qd);
     sim_.set_targets(full, qd);
     sim_.step();
+    if (sim_.held_leg() >= 0) {
+      const Eigen::Isometry3d want = sim_.link_pose(palm_link_) * sim_.held_offset();
+      max_hold_error_ = std::max(
+          max_hold_error_, (want.translation() - sim_.leg_pose(sim_.held_leg()).translation()).norm());
+    }
   }
   sim_.set_targets(full, zero);
   hold(0.1);

@@ -39,6 +39,8 @@ class PhysicalWorld final : public task::World {
   double gaze(int e) override;
 
   double sim_time() const { return sim_.time(); }
+  // the largest distance a held leg moved in the hand during any arm motion (m)
+  double max_hold_error() const { return max_hold_error_; }
   const sim::SimWorld& sim() const { return sim_; }
   // where each delivered leg stands: its table and socket
   const std::vector<std::pair<int, int>>& placements() const { return placement_; }
@@ -78,6 +80,7 @@ class PhysicalWorld final : public task::World {
   std::vector<bool> on_rack_;   // the leg lies (or lay) in a rack slot
   std::vector<bool> stocked_;   // the leg has been put out for the robot
   int inserted_ = 0;
+  double max_hold_error_ = 0.0;
 };
 
 }  // namespace physical

@@ -1,0 +1,47 @@
+// Benchmarks of issue 3: physics steps per second for the full scene (simulated seconds per
+// wall second = steps/s / 240), and the wall time of a 3-table physical episode.
+#include <benchmark/benchmark.h>
+
+#include "app/factory.h"
+#include "app/scenario.h"
+#include "physical/physical_world.h"
+#include "robot/robot_model.h"
+
+namespace {
+
+const robot::RobotModel& robin() {
+  static const robot::RobotModel m =
+      robot::RobotModel::load(app::asset_root() + "/assets/robots/robin.urdf");
+  return m;
+}
+
+// the full scene at 240 Hz, 50 solver iterations: Robin holding still, 12 legs, the user
+void BM_PhysicsStepFullScene(benchmark::State& st) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, app::asset_root());
+  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  for (auto _ : st) w.step();
+  st.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()),
+                                                  benchmark::Counter::kIsRate);
+  st.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      static_cast<double>(st.iterations()) / scene.physics.rate_hz, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PhysicsStepFullScene)->Unit(benchmark::kMicrosecond);
+
+// the default scenario end to end in the physical world (3 tables, pil2, oracle perception)
+void BM_PhysicalEpisode3Tables(benchmark::State& st) {
+  const app::Scenario sc = app::parse_scenario(nlohmann::json::object(), "default.json");
+  app::EpisodeSpec spec = app::default_spec(sc);
+  spec.world = "physical";
+  double sim_s = 0;
+  for (auto _ : st) {
+    const app::EpisodeRun run = app::run_episode(sc, spec);
+    for (const auto& [k, v] : run.world_metrics)
+      if (k == "sim_time_s") sim_s = v;
+    benchmark::DoNotOptimize(run.result.counters.legs_delivered);
+  }
+  st.counters["sim_time_s"] = sim_s;
+}
+BENCHMARK(BM_PhysicalEpisode3Tables)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
