@@ -574,6 +574,14 @@ std::vector<BodyPose> SimWorld::snapshot() const {
     if (s.name == "floor") continue;
     Eigen::Isometry3d X = eig(s.body->getWorldTransform());
     if (s.name == "table") X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+    if (s.name == "user_body") {
+      // the mannequin: its mesh frame is at the waist, 1 m up, facing +x: turned to Robin
+      X = translation(scene_.user_body.x(), scene_.user_body.y(), 1.0);
+      X.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+      out.push_back({"user_body", s.mesh, X, s.scale});
+      out.push_back({"user_head", "mannequin_head.glb", X * translation(0, 0, 0.5), s.scale});
+      continue;
+    }
     out.push_back({s.name, s.mesh, X, s.scale});
   }
   for (size_t i = 0; i < legs_.size(); ++i) {
