@@ -21,8 +21,8 @@ void BM_PhysicsStepFullScene(benchmark::State& st) {
   sim::SimWorld w(robin(), scene, app::asset_root());
   physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
   for (auto _ : st) w.step();
-  st.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  st.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["sim_s_per_wall_s"] = benchmark::Counter(
       static_cast<double>(st.iterations()) / scene.physics.rate_hz, benchmark::Counter::kIsRate);
 }

@@ -42,8 +42,7 @@ CheckOutcome evaluate(const Scenario& sc, const loop::EpisodeResult& r) {
   }
   if (sc.expect.all_legs_delivered) {
     const bool want = *sc.expect.all_legs_delivered;
-    line(r.completed == want,
-         std::string(want ? "all legs delivered" : "not all legs delivered"),
+    line(r.completed == want, std::string(want ? "all legs delivered" : "not all legs delivered"),
          num(r.counters.legs_delivered) + "/" + num(r.counters.legs_total) + " delivered" +
              (r.stop_reason.empty() ? "" : " (" + r.stop_reason + ")"));
   }
@@ -68,16 +67,17 @@ CheckOutcome evaluate(const Scenario& sc, const loop::EpisodeResult& r) {
         break;
       }
     line(first >= 0 && first <= l.by_step,
-         v.gesture(l.gesture) + " -> " + v.action(l.action) + " learnt by step " +
-             num(l.by_step) + (first >= 0 ? " (step " + num(first) + ")" : ""),
+         v.gesture(l.gesture) + " -> " + v.action(l.action) + " learnt by step " + num(l.by_step) +
+             (first >= 0 ? " (step " + num(first) + ")" : ""),
          first < 0 ? std::string("never accepted") : "first accepted at step " + num(first));
   }
   for (const auto& p : sc.expect.predictions) {
     const loop::TraceRow* row = row_at(r, p.step);
     const bool ok = row && row->predicted && *row->predicted == p.gesture;
     line(ok, "prediction after step " + num(p.step) + " is " + v.gesture(p.gesture),
-         !row ? std::string("no step ") + num(p.step)
-              : row->predicted ? v.gesture(*row->predicted) : std::string("no prediction"));
+         !row             ? std::string("no step ") + num(p.step)
+         : row->predicted ? v.gesture(*row->predicted)
+                          : std::string("no prediction"));
   }
   for (const auto& e : sc.expect.rows) {
     const loop::TraceRow* row = row_at(r, e.step);

@@ -71,8 +71,10 @@ int cmd_run(const RunArgs& a) {
   EpisodeSpec spec = default_spec(sc);
   if (!a.method.empty()) {
     if (!pil::is_known_method(a.method))
-      throw InputError("--method: expected pil2, pil1, reactive, oracle, irl1[@alpha] or "
-                       "irl2[@alpha], got '" + a.method + "'");
+      throw InputError(
+          "--method: expected pil2, pil1, reactive, oracle, irl1[@alpha] or "
+          "irl2[@alpha], got '" +
+          a.method + "'");
     spec.method = a.method;
   }
   if (a.seed_set) spec.seed = a.seed;
@@ -128,7 +130,8 @@ int cmd_sweep(const SweepArgs& a) {
   if (opt.methods.empty() || opt.rates.empty())
     throw InputError("sweep: expected at least one method and one rate");
   opt.reps = a.reps > 0 ? a.reps : sc.sweep.reps;
-  opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.seed = a.seed_set ? a.seed : sc.seed;
   opt.progress = !a.quiet && isatty(STDERR_FILENO);
   if (sc.world != "symbolic" || sc.perception != "oracle")
@@ -139,11 +142,10 @@ int cmd_sweep(const SweepArgs& a) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const SweepResult r = run_sweep(sc, opt);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  write_files(a.out, {{"results.csv", results_csv(r)},
-                      {"summary.json", summary_json(r).dump(2) + "\n"}});
+  write_files(a.out,
+              {{"results.csv", results_csv(r)}, {"summary.json", summary_json(r).dump(2) + "\n"}});
   const std::string fig = (fs::path(a.out) / "figure4.png").string();
   if (!write_figure4(fig, r.summary)) throw std::runtime_error(fig + ": cannot write the figure");
 
@@ -154,9 +156,10 @@ int cmd_sweep(const SweepArgs& a) {
       std::printf("%-10s %5.2f  %10.1f %7.1f  %10.1f %7.1f  %3d/%d\n", row.method.c_str(),
                   row.detection_rate, row.gestures_mean, row.gestures_sd, row.actions_mean,
                   row.actions_sd, row.completed, row.episodes);
-    std::printf("%zu episodes in %.2f s with %d jobs; wrote %s/{results.csv,summary.json,"
-                "figure4.png}\n",
-                r.episodes.size(), wall, opt.jobs, a.out.c_str());
+    std::printf(
+        "%zu episodes in %.2f s with %d jobs; wrote %s/{results.csv,summary.json,"
+        "figure4.png}\n",
+        r.episodes.size(), wall, opt.jobs, a.out.c_str());
   }
   return 0;
 }
@@ -186,38 +189,54 @@ int cmd_check(const std::vector<std::string>& files) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"pilsim: a simulator of human-robot collaboration with the Proactive "
-               "Incremental Learning framework"};
+  CLI::App cli{
+      "pilsim: a simulator of human-robot collaboration with the Proactive "
+      "Incremental Learning framework"};
   cli.require_subcommand(1);
 
   RunArgs ra;
-  auto* run = cli.add_subcommand("run", "run one episode and write trace.tsv, metrics.json, "
-                                        "learnt.json");
-  run->add_option("scenario", ra.scenario, "scenario file (default assets/scenes/table_assembly.json)");
+  auto* run = cli.add_subcommand("run",
+                                 "run one episode and write trace.tsv, metrics.json, "
+                                 "learnt.json");
+  run->add_option("scenario", ra.scenario,
+                  "scenario file (default assets/scenes/table_assembly.json)");
   run->add_option("--out", ra.out, "output folder")->capture_default_str();
-  run->add_option("--method", ra.method, "pil2, pil1, reactive, oracle, irl1[@alpha], irl2[@alpha]");
-  run->add_option("--seed", ra.seed, "episode seed")->each([&](const std::string&) { ra.seed_set = true; });
+  run->add_option("--method", ra.method,
+                  "pil2, pil1, reactive, oracle, irl1[@alpha], irl2[@alpha]");
+  run->add_option("--seed", ra.seed, "episode seed")->each([&](const std::string&) {
+    ra.seed_set = true;
+  });
   run->add_option("--detection-rate", ra.rate, "detection rate d")->check(CLI::Range(0.0, 1.0));
-  run->add_option("--world", ra.world, "symbolic or physical")->check(CLI::IsMember({"symbolic", "physical"}));
-  run->add_option("--perception", ra.perception, "oracle or camera")->check(CLI::IsMember({"oracle", "camera"}));
+  run->add_option("--world", ra.world, "symbolic or physical")
+      ->check(CLI::IsMember({"symbolic", "physical"}));
+  run->add_option("--perception", ra.perception, "oracle or camera")
+      ->check(CLI::IsMember({"oracle", "camera"}));
   run->add_option("--learnt", ra.learnt, "start from the associations of a learnt.json");
   run->add_flag("--dump-state", ra.dump_state,
                 "physical world: write state.jsonl, the body poses after every action and gaze");
   run->add_flag("--quiet,-q", ra.quiet, "print nothing");
 
   SweepArgs sa;
-  auto* sweep = cli.add_subcommand("sweep", "the experiment of section 4.1: methods x rates x reps");
-  sweep->add_option("scenario", sa.scenario, "scenario file (default assets/scenes/table_assembly.json)");
+  auto* sweep =
+      cli.add_subcommand("sweep", "the experiment of section 4.1: methods x rates x reps");
+  sweep->add_option("scenario", sa.scenario,
+                    "scenario file (default assets/scenes/table_assembly.json)");
   sweep->add_option("--out", sa.out, "output folder")->capture_default_str();
-  sweep->add_option("--methods", sa.methods, "comma-separated methods (default: all of figure 4 and oracle)");
+  sweep->add_option("--methods", sa.methods,
+                    "comma-separated methods (default: all of figure 4 and oracle)");
   sweep->add_option("--rates", sa.rates, "comma-separated detection rates (default 0.6,0.8,1.0)");
-  sweep->add_option("--reps", sa.reps, "repetitions per method and rate (default 20)")->check(CLI::Range(1, 100000));
-  sweep->add_option("--jobs", sa.jobs, "parallel jobs (default: all cores)")->check(CLI::Range(1, 1024));
-  sweep->add_option("--seed", sa.seed, "base seed")->each([&](const std::string&) { sa.seed_set = true; });
+  sweep->add_option("--reps", sa.reps, "repetitions per method and rate (default 20)")
+      ->check(CLI::Range(1, 100000));
+  sweep->add_option("--jobs", sa.jobs, "parallel jobs (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  sweep->add_option("--seed", sa.seed, "base seed")->each([&](const std::string&) {
+    sa.seed_set = true;
+  });
   sweep->add_flag("--quiet,-q", sa.quiet, "print nothing");
 
   std::vector<std::string> check_files;
-  auto* check = cli.add_subcommand("check", "run scenarios and compare them with their expect blocks");
+  auto* check =
+      cli.add_subcommand("check", "run scenarios and compare them with their expect blocks");
   check->add_option("scenarios", check_files, "scenario files")->required();
 
   try {

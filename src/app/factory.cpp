@@ -57,7 +57,8 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
     if (sc.layout.legs_per_table != 4)
       throw InputError(sc.file + ": /task/legs_per_table: the physical table tops have 4 sockets");
     if (scene.legs > 12)
-      throw InputError(sc.file + ": /task/tables: the physical scene's rack holds 12 legs "
+      throw InputError(sc.file +
+                       ": /task/tables: the physical scene's rack holds 12 legs "
                        "(3 tables)");
     if (sc.layout.locations > static_cast<int>(scene.locations.size()))
       throw InputError(sc.file + ": /task/locations: the physical scene has " +
@@ -93,7 +94,8 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   std::unique_ptr<Physical> phys;
   task::World* world = nullptr;
   if (spec.world == "symbolic") {
-    symbolic = std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
+    symbolic =
+        std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
     world = symbolic.get();
   } else {
     phys = make_physical(sc, spec.dump_state);

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <optional>
 #include <ostream>
+#include <string>
 #include <utility>
 #include <vector>
-#include <string>
 
 #include "app/scenario.h"
 #include "loop/episode.h"

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <string>
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
 
 namespace app {
 namespace {
@@ -21,7 +20,7 @@ const cv::Scalar kBlack(0, 0, 0), kWhite(255, 255, 255), kGrid(228, 228, 228);
 const cv::Scalar kFrame(120, 120, 120);
 
 // a fixed palette (bgr) of well separated colours, tableau-like
-const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},
+const cv::Scalar kPalette[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
                                {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {34, 189, 188},
                                {207, 190, 23},  {0, 0, 0}};
 constexpr int kPaletteSize = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
@@ -57,7 +56,7 @@ std::string format_tick(double v, double step) {
 // text whose baseline starts at org shifted by -align * its width (0 left, 0.5 centre, 1 right);
 // returns that width
 int put_text(cv::Mat& img, const std::string& text, cv::Point org, double align, double scale,
-              int thickness = 1) {
+             int thickness = 1) {
   int base = 0;
   const cv::Size sz = cv::getTextSize(text, kFont, scale, thickness, &base);
   const cv::Point p(org.x - cvRound(align * sz.width), org.y);
@@ -89,8 +88,8 @@ void draw_axes(cv::Mat& img, const Axes& ax, double x_step, double y_step, const
     const int y = ax.to_px(ax.x_lo, k * y_step, 0).y;
     if (k > 0 && y > b.y) cv::line(img, {b.x + 1, y}, {b.x + b.width - 1, y}, kGrid, 1);
     cv::line(img, {b.x - 5, y}, {b.x, y}, kBlack, 1, cv::LINE_AA);
-    label_w = std::max(label_w, put_text(img, format_tick(k * y_step, y_step), {b.x - 9, y + 5},
-                                         1.0, 0.5));
+    label_w = std::max(label_w,
+                       put_text(img, format_tick(k * y_step, y_step), {b.x - 9, y + 5}, 1.0, 0.5));
   }
   // vertical grid lines and x ticks
   for (double k = std::ceil(ax.x_lo / x_step - 1e-9); k * x_step <= ax.x_hi + 1e-9; k += 1.0) {
@@ -164,8 +163,8 @@ void draw_legend(cv::Mat& img, cv::Point origin, int width,
 }
 
 // the y range of a panel: 0 to a nice value a bit above the largest mean + sd
-double y_top(const std::vector<SummaryRow>& rows, double SummaryRow::*mean,
-             double SummaryRow::*sd, double* step) {
+double y_top(const std::vector<SummaryRow>& rows, double SummaryRow::*mean, double SummaryRow::*sd,
+             double* step) {
   double top = 0.0;
   for (const auto& r : rows) {
     const double s = std::isfinite(r.*sd) ? std::abs(r.*sd) : 0.0;

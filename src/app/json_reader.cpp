@@ -119,8 +119,8 @@ void JsonReader::finish() const {
       std::ostringstream known;
       bool first = true;
       for (const auto& k : read_) known << (first ? "" : ", ") << k, first = false;
-      throw InputError(file_ + ": " + path_of(key) + ": unknown field (known here: " +
-                       known.str() + ")");
+      throw InputError(file_ + ": " + path_of(key) + ": unknown field (known here: " + known.str() +
+                       ")");
     }
   }
 }

@@ -5,8 +5,8 @@
 namespace app {
 namespace {
 
-int index_in(const std::vector<std::string>& names, const nlohmann::json& v, const std::string& file,
-             const std::string& path) {
+int index_in(const std::vector<std::string>& names, const nlohmann::json& v,
+             const std::string& file, const std::string& path) {
   if (v.is_string())
     for (size_t i = 0; i < names.size(); ++i)
       if (names[i] == v.get<std::string>()) return static_cast<int>(i);
@@ -31,18 +31,27 @@ nlohmann::json knowledge_to_json(const pil::Knowledge& k) {
   // cells by name, so a reader needs no index tables
   j["table"] = nlohmann::json::array();
   for (const auto& c : k.table)
-    j["table"].push_back({{"g", k.gestures[c.g]}, {"a", k.actions[c.a]},
-                          {"h", k.hand_states[c.h]}, {"next", k.actions[c.a_next]},
-                          {"count", c.count}, {"ok", c.ok}});
+    j["table"].push_back({{"g", k.gestures[c.g]},
+                          {"a", k.actions[c.a]},
+                          {"h", k.hand_states[c.h]},
+                          {"next", k.actions[c.a_next]},
+                          {"count", c.count},
+                          {"ok", c.ok}});
   j["history"] = nlohmann::json::array();
   for (const auto& c : k.history)
-    j["history"].push_back({{"g", k.gestures[c.g]}, {"a", k.actions[c.a]},
-                            {"h", k.hand_states[c.h]}, {"next", k.actions[c.a_next]},
-                            {"g_next", k.gestures[c.g_next]}, {"n", c.n}});
+    j["history"].push_back({{"g", k.gestures[c.g]},
+                            {"a", k.actions[c.a]},
+                            {"h", k.hand_states[c.h]},
+                            {"next", k.actions[c.a_next]},
+                            {"g_next", k.gestures[c.g_next]},
+                            {"n", c.n}});
   j["q"] = nlohmann::json::array();
   for (const auto& c : k.q)
-    j["q"].push_back({{"g", k.gestures[c.g]}, {"a", k.actions[c.a]}, {"h", k.hand_states[c.h]},
-                      {"next", k.actions[c.a_next]}, {"q", c.q}});
+    j["q"].push_back({{"g", k.gestures[c.g]},
+                      {"a", k.actions[c.a]},
+                      {"h", k.hand_states[c.h]},
+                      {"next", k.actions[c.a_next]},
+                      {"q", c.q}});
   return j;
 }
 
@@ -69,8 +78,10 @@ pil::Knowledge knowledge_from_json(const nlohmann::json& j, const std::string& f
     }
   };
   cells("table", [&](JsonReader& c, auto name, const std::string& path) {
-    pil::Knowledge::TableCell t{name("g", k.gestures), name("a", k.actions),
-                                name("h", k.hand_states), name("next", k.actions),
+    pil::Knowledge::TableCell t{name("g", k.gestures),
+                                name("a", k.actions),
+                                name("h", k.hand_states),
+                                name("next", k.actions),
                                 count_in(c.raw("count"), file, path + "/count"),
                                 count_in(c.raw("ok"), file, path + "/ok")};
     if (t.ok > t.count) c.fail("ok", "at most count");

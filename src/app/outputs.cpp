@@ -101,10 +101,10 @@ std::string summary_text(const Scenario& sc, const EpisodeSpec& spec,
                 sc.name.c_str(), spec.method.c_str(), spec.detection_rate,
                 static_cast<unsigned long long>(spec.seed), spec.world.c_str(),
                 spec.perception.c_str(), c.legs_delivered, c.legs_total,
-                r.stop_reason.empty() ? "" : " - stopped: ", r.stop_reason.c_str(),
-                c.gestures(), c.instruction_gestures, c.feedback_gestures, c.robot_actions(),
-                c.manipulations, c.action_gazes, c.face_gazes, c.predictions_used,
-                c.predictions_rejected, c.corrections, c.ie_s, c.nt_s, c.rad());
+                r.stop_reason.empty() ? "" : " - stopped: ", r.stop_reason.c_str(), c.gestures(),
+                c.instruction_gestures, c.feedback_gestures, c.robot_actions(), c.manipulations,
+                c.action_gazes, c.face_gazes, c.predictions_used, c.predictions_rejected,
+                c.corrections, c.ie_s, c.nt_s, c.rad());
   return buf;
 }
 

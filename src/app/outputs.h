@@ -23,7 +23,6 @@ void write_files(const std::string& dir,
                  const std::vector<std::pair<std::string, std::string>>& files);
 
 // a few lines for the terminal
-std::string summary_text(const Scenario& sc, const EpisodeSpec& spec,
-                         const loop::EpisodeResult& r);
+std::string summary_text(const Scenario& sc, const EpisodeSpec& spec, const loop::EpisodeResult& r);
 
 }  // namespace app

@@ -51,8 +51,7 @@ task::TaskVocabulary parse_vocabulary(JsonReader& top) {
     top.fail("vocabulary", "\"paper\", \"merged\" or an object");
   }
   JsonReader r(raw, top.file(), top.path_of("vocabulary"));
-  const auto gestures =
-      r.strings("gestures", {"pointing", "give_me", "grasp", "release"});
+  const auto gestures = r.strings("gestures", {"pointing", "give_me", "grasp", "release"});
   JsonReader fb = r.object("feedback");
   const std::string ok = fb.string("ok", "thumb_up");
   const std::string not_ok = fb.string("not_ok", "thumb_down");
@@ -66,8 +65,7 @@ task::TaskVocabulary parse_vocabulary(JsonReader& top) {
   std::vector<int> gaze_of;
   std::vector<task::ActionEffect> effects;
   const nlohmann::json& list = r.raw("actions");
-  if (!list.is_array() || list.empty())
-    r.fail("actions", "an array of {name, gaze, move, hand}");
+  if (!list.is_array() || list.empty()) r.fail("actions", "an array of {name, gaze, move, hand}");
   for (size_t i = 0; i < list.size(); ++i) {
     JsonReader a(list[i], r.file(), r.path_of("actions") + "/" + std::to_string(i));
     actions.push_back(a.string("name", ""));
@@ -230,12 +228,24 @@ Expect parse_expect(JsonReader r, const pil::Vocabulary& v) {
 }  // namespace
 
 const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> k = {
-      "gestures",       "instruction_gestures", "feedback_gestures", "robot_actions",
-      "manipulations",  "action_gazes",         "face_gazes",        "ie_s",
-      "nt_s",           "rad",                  "legs_total",        "legs_delivered",
-      "steps",          "predictions_used",     "predictions_rejected", "corrections",
-      "misdetections",  "discarded"};
+  static const std::vector<std::string> k = {"gestures",
+                                             "instruction_gestures",
+                                             "feedback_gestures",
+                                             "robot_actions",
+                                             "manipulations",
+                                             "action_gazes",
+                                             "face_gazes",
+                                             "ie_s",
+                                             "nt_s",
+                                             "rad",
+                                             "legs_total",
+                                             "legs_delivered",
+                                             "steps",
+                                             "predictions_used",
+                                             "predictions_rejected",
+                                             "corrections",
+                                             "misdetections",
+                                             "discarded"};
   return k;
 }
 

@@ -2,8 +2,8 @@
 
 #include <atomic>
 #include <cmath>
-#include <exception>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -125,10 +125,10 @@ std::string results_csv(const SweepResult& r) {
     s << e.method << ',' << fmt(e.detection_rate) << ',' << e.rep << ',' << e.seed << ','
       << (e.completed ? 1 : 0) << ',' << c.gestures() << ',' << c.instruction_gestures << ','
       << c.feedback_gestures << ',' << c.robot_actions() << ',' << c.manipulations << ','
-      << c.action_gazes << ',' << c.face_gazes << ',' << e.steps << ',' << c.predictions_used
-      << ',' << c.predictions_rejected << ',' << c.corrections << ',' << c.misdetections << ','
-      << c.discarded << ',' << c.legs_delivered << ',' << c.legs_total << ',' << fmt(c.ie_s)
-      << ',' << fmt(c.nt_s) << ',' << fmt(c.rad()) << '\n';
+      << c.action_gazes << ',' << c.face_gazes << ',' << e.steps << ',' << c.predictions_used << ','
+      << c.predictions_rejected << ',' << c.corrections << ',' << c.misdetections << ','
+      << c.discarded << ',' << c.legs_delivered << ',' << c.legs_total << ',' << fmt(c.ie_s) << ','
+      << fmt(c.nt_s) << ',' << fmt(c.rad()) << '\n';
   }
   return s.str();
 }

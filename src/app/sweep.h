@@ -20,7 +20,7 @@ struct SweepOptions {
   int reps = 20;
   int jobs = 1;
   std::uint64_t seed = 1;
-  bool progress = false;  // draw a progress bar on stderr
+  bool progress = false;                  // draw a progress bar on stderr
   const pil::Knowledge* start = nullptr;  // learnt associations every episode starts from
 };
 

@@ -4,9 +4,12 @@ namespace loop {
 
 const char* source_name(Source s) {
   switch (s) {
-    case Source::shown: return "shown";
-    case Source::predicted: return "predicted";
-    case Source::corrected: return "corrected";
+    case Source::shown:
+      return "shown";
+    case Source::predicted:
+      return "predicted";
+    case Source::corrected:
+      return "corrected";
   }
   return "?";
 }
@@ -55,11 +58,11 @@ EpisodeResult Episode::run() {
   int h_t = world_.task().hand_state();
   face_gaze();
 
-  std::optional<pil::State> s_prev;          // s_{t-1} of the last executed step
-  std::optional<int> prediction;             // g_{t+1} predicted after the last execution
+  std::optional<pil::State> s_prev;  // s_{t-1} of the last executed step
+  std::optional<int> prediction;     // g_{t+1} predicted after the last execution
   std::optional<std::pair<pil::State, int>> pending_rejection;  // a rejected predicted step
-  bool robot_waits = false;                  // after a rejected prediction: wait for a gesture
-  int doubted = -1;                          // a gesture just found invalid and not corrected
+  bool robot_waits = false;  // after a rejected prediction: wait for a gesture
+  int doubted = -1;          // a gesture just found invalid and not corrected
   int t = 0;
   int windows = 0;
   int failures_in_a_row = 0;
@@ -98,8 +101,8 @@ EpisodeResult Episode::run() {
       if (silent) c.wait_s += busy ? user_.busy_s() : config_.ready_window_s;
       const auto det = show(want.sign);
       if (!det) {
-        result_.stop_reason = "a gesture was not detected after " +
-                              std::to_string(config_.max_repeats) + " attempts";
+        result_.stop_reason =
+            "a gesture was not detected after " + std::to_string(config_.max_repeats) + " attempts";
         break;
       }
       int g = det->sign.id;
@@ -206,8 +209,8 @@ EpisodeResult Episode::run() {
         row.note = "failed: " + out.message;
         result_.trace.push_back(row);
         if (++failures_in_a_row >= config_.max_world_failures) {
-          result_.stop_reason = "the world could not carry out " + v.action(prop.action) +
-                                " " + std::to_string(failures_in_a_row) + " times: " + out.message;
+          result_.stop_reason = "the world could not carry out " + v.action(prop.action) + " " +
+                                std::to_string(failures_in_a_row) + " times: " + out.message;
           break;
         }
         robot_waits = true;

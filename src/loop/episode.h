@@ -15,11 +15,11 @@
 namespace loop {
 
 struct EpisodeConfig {
-  int max_rows = 2000;            // announced candidates before the episode is cut off
-  int max_repeats = 25;           // attempts at one gesture before the episode is cut off
-  int max_world_failures = 3;     // actions in a row the world cannot carry out, then it ends
-  double ready_window_s = 2.0;    // how long the robot waits for a gesture after its face gaze
-  double feedback_window_s = 2.0; // silence this long after a gaze counts as ok
+  int max_rows = 2000;             // announced candidates before the episode is cut off
+  int max_repeats = 25;            // attempts at one gesture before the episode is cut off
+  int max_world_failures = 3;      // actions in a row the world cannot carry out, then it ends
+  double ready_window_s = 2.0;     // how long the robot waits for a gesture after its face gaze
+  double feedback_window_s = 2.0;  // silence this long after a gaze counts as ok
 };
 
 // where the gesture g_t of a state came from
@@ -30,15 +30,15 @@ const char* source_name(Source s);
 struct TraceRow {
   int t = 0;
   pil::State s;
-  int gaze = -1;                // e_{t+1}
-  bool ok = false;              // f_{t+1}
-  int action = -1;              // a_{t+1}
-  std::optional<int> predicted; // g_{t+1}, after an executed action
+  int gaze = -1;                 // e_{t+1}
+  bool ok = false;               // f_{t+1}
+  int action = -1;               // a_{t+1}
+  std::optional<int> predicted;  // g_{t+1}, after an executed action
   pil::Module module = pil::Module::association;
   Source source = Source::shown;
-  int meant_gesture = -1;       // the gesture the user meant (differs when misdetected)
-  int shown_feedback = -1;      // -1 silence, 0 thumb_up, 1 thumb_down (as shown)
-  std::string note;             // the action's effect, when executed
+  int meant_gesture = -1;   // the gesture the user meant (differs when misdetected)
+  int shown_feedback = -1;  // -1 silence, 0 thumb_up, 1 thumb_down (as shown)
+  std::string note;         // the action's effect, when executed
 };
 
 struct Counters {
@@ -59,7 +59,7 @@ struct Counters {
   double wait_s = 0.0;           // windows waited through (neither IE nor NT)
   int legs_total = 0;
   int legs_delivered = 0;
-  int legs_lost = 0;             // on the floor or out of reach (a physical world's fault)
+  int legs_lost = 0;  // on the floor or out of reach (a physical world's fault)
 
   int gestures() const { return instruction_gestures + feedback_gestures; }
   int robot_actions() const { return manipulations + action_gazes; }

@@ -8,10 +8,10 @@ void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
          "\tnote\n";
   static const char* kFeedback[] = {"none", "thumb_up", "thumb_down"};
   for (const TraceRow& r : trace) {
-    out << r.t << '\t' << v.gesture(r.s.g) << '\t' << v.action(r.s.a) << '\t'
-        << v.hand_state(r.s.h) << '\t' << v.gaze(r.gaze) << '\t' << (r.ok ? "ok" : "not_ok")
-        << '\t' << v.action(r.action) << '\t' << (r.predicted ? v.gesture(*r.predicted) : "")
-        << '\t' << pil::module_name(r.module) << '\t' << source_name(r.source) << '\t'
+    out << r.t << '\t' << v.gesture(r.s.g) << '\t' << v.action(r.s.a) << '\t' << v.hand_state(r.s.h)
+        << '\t' << v.gaze(r.gaze) << '\t' << (r.ok ? "ok" : "not_ok") << '\t' << v.action(r.action)
+        << '\t' << (r.predicted ? v.gesture(*r.predicted) : "") << '\t'
+        << pil::module_name(r.module) << '\t' << source_name(r.source) << '\t'
         << (r.meant_gesture >= 0 ? v.gesture(r.meant_gesture) : "") << '\t'
         << kFeedback[r.shown_feedback + 1] << '\t' << r.note << '\n';
   }

@@ -73,7 +73,8 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
   for (int f = 0; f < 3; ++f) q[finger_prox_[f]] = kOpenProximal, q[finger_dist_[f]] = kOpenDistal;
   auto rest = [&](const robot::Chain& c, const Eigen::Vector3d& p) {
     robot::IkResult r = robot::solve_ik(c, at(p, palm_down(Eigen::Vector3d::UnitX())), c.gather(q));
-    if (!r.reached) r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q));
+    if (!r.reached)
+      r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q));
     return r;
   };
   const robot::IkResult left = rest(arm_, Eigen::Vector3d(0.8, 0.3, 0.97));
@@ -83,7 +84,8 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
   if (!r.reached) throw std::invalid_argument("the right arm's rest pose: " + r.message);
   arm_.scatter(left.q, q);
   right.scatter(r.q, q);
-  if (auto hit = sim_.collision_at(q)) throw std::invalid_argument("the rest pose collides: " + *hit);
+  if (auto hit = sim_.collision_at(q))
+    throw std::invalid_argument("the rest pose collides: " + *hit);
   sim_.reset_joints(q);
   hold(0.5);
   dump("start");
@@ -98,7 +100,8 @@ void PhysicalWorld::hold(double seconds) {
   for (long i = 0; i < n; ++i) sim_.step();
 }
 
-bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, Eigen::VectorXd& q, std::string& why) const {
+bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, Eigen::VectorXd& q,
+                          std::string& why) const {
   // a palm-down hand holds a leg as well turned half round about the vertical: try both
   Eigen::Isometry3d turned = X_W;
   turned.rotate(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
@@ -119,7 +122,8 @@ bool PhysicalWorld::move_arm(const Eigen::VectorXd& q1, const std::vector<int>& 
   const Eigen::VectorXd q0 = arm_.gather(full);
   const Eigen::VectorXd dq = q1 - q0;
   // check the straight path first: refuse a move that would hit something
-  const int samples = std::max(1, static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / options_.check_step_rad)));
+  const int samples =
+      std::max(1, static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / options_.check_step_rad)));
   for (int k = 1; k <= samples; ++k) {
     Eigen::VectorXd probe = full;
     arm_.scatter(q0 + dq * (static_cast<double>(k) / samples), probe);
@@ -145,8 +149,9 @@ bool PhysicalWorld::move_arm(const Eigen::VectorXd& q1, const std::vector<int>& 
     sim_.step();
     if (sim_.held_leg() >= 0) {
       const Eigen::Isometry3d want = sim_.link_pose(palm_link_) * sim_.held_offset();
-      max_hold_error_ = std::max(
-          max_hold_error_, (want.translation() - sim_.leg_pose(sim_.held_leg()).translation()).norm());
+      max_hold_error_ =
+          std::max(max_hold_error_,
+                   (want.translation() - sim_.leg_pose(sim_.held_leg()).translation()).norm());
     }
   }
   sim_.set_targets(full, zero);
@@ -179,14 +184,17 @@ bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
   Eigen::Isometry3d above = X_W;
   above.translation() += up;
   std::vector<Eigen::Isometry3d> waypoints{lift, above};
-  if (!approach) waypoints.back() = X_W;
-  else waypoints.push_back(X_W);
+  if (!approach)
+    waypoints.back() = X_W;
+  else
+    waypoints.push_back(X_W);
   for (size_t k = 0; k < waypoints.size(); ++k) {
     Eigen::VectorXd q;
     if (!solve(waypoints[k], q, why)) return false;
     // the final descent may touch the leg it goes for
     const std::vector<int> none;
-    if (!move_arm(q, k + 1 == waypoints.size() ? ignore : (k == 0 ? ignore : none), why)) return false;
+    if (!move_arm(q, k + 1 == waypoints.size() ? ignore : (k == 0 ? ignore : none), why))
+      return false;
   }
   return true;
 }
@@ -227,7 +235,8 @@ void PhysicalWorld::restock() {
   // the rack is empty of legs to fetch: the next table's legs come from the shelf
   const int slots = sim_.scene().rack_slots;
   for (int i = 0; i < task_.legs_total(); ++i)
-    if (on_rack_[i] && (task_.leg(i) == task::LegState::stack || task_.leg(i) == task::LegState::held))
+    if (on_rack_[i] &&
+        (task_.leg(i) == task::LegState::stack || task_.leg(i) == task::LegState::held))
       return;
   int slot = 0;
   for (int i = 0; i < task_.legs_total() && slot < slots; ++i)
@@ -263,13 +272,15 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   } else if (e.move == Move::human) {
     // the user holds out the open hand, palm up, where the robot brings the leg
     move_user_hand(sim_.scene().user_palm_handover, 0.5);
-    const Eigen::Vector3d p = sim_.scene().user_palm_handover +
-                              Eigen::Vector3d(0, 0, options_.handover_height + options_.grasp_depth);
+    const Eigen::Vector3d p =
+        sim_.scene().user_palm_handover +
+        Eigen::Vector3d(0, 0, options_.handover_height + options_.grasp_depth);
     ok = move_hand(hand_pose_at(p), false, {}, why);
   } else if (e.move == Move::location) {
-    const Eigen::Vector3d p = sim_.scene().location(task_.location_target()) +
-                              Eigen::Vector3d(0, 0, sim_.scene().leg_radius + options_.place_height / 1.5 +
-                                                        options_.grasp_depth);
+    const Eigen::Vector3d p =
+        sim_.scene().location(task_.location_target()) +
+        Eigen::Vector3d(
+            0, 0, sim_.scene().leg_radius + options_.place_height / 1.5 + options_.grasp_depth);
     ok = move_hand(hand_pose_at(p), true, {}, why);
   }
   if (!ok) {
@@ -301,7 +312,8 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
       }
       const double dist =
           (sim_.leg_pose(leg).translation() -
-           sim_.model().link_poses(sim_.joint_positions())[grasp_link_].translation()).norm();
+           sim_.model().link_poses(sim_.joint_positions())[grasp_link_].translation())
+              .norm();
       if (touching >= 2 && dist < 0.08) {
         sim_.attach_to_robot(leg, palm_link_);
       } else {
@@ -376,7 +388,8 @@ void PhysicalWorld::user_assembles(int leg) {
     const long n = std::lround(0.4 / sim_.dt());
     for (long s = 1; s <= n; ++s) {
       Eigen::Isometry3d X = grip;
-      X.translation() = seg[0] + (seg[1] - seg[0]) * (static_cast<double>(s) / static_cast<double>(n));
+      X.translation() =
+          seg[0] + (seg[1] - seg[0]) * (static_cast<double>(s) / static_cast<double>(n));
       sim_.set_user_hand(X);
       sim_.step();
     }
@@ -410,9 +423,9 @@ std::string PhysicalWorld::check_legs() {
     const Eigen::Vector3d p = sim_.leg_pose(i).translation();
     if (st == task::LegState::held) {
       // a held leg must stay where the hand holds it
-      const Eigen::Isometry3d want =
-          sim_.link_pose(palm_link_) * sim_.held_offset();
-      if (sim_.held_leg() == i && (want.translation() - p).norm() <= options_.slip_tolerance) continue;
+      const Eigen::Isometry3d want = sim_.link_pose(palm_link_) * sim_.held_offset();
+      if (sim_.held_leg() == i && (want.translation() - p).norm() <= options_.slip_tolerance)
+        continue;
       sim_.detach_from_robot();
       hold(1.0);
       const Eigen::Vector3d q = sim_.leg_pose(i).translation();
@@ -459,7 +472,8 @@ double PhysicalWorld::gaze(int e) {
   const Eigen::VectorXd dq = g.q - qnow;
   double T = 0.15;
   for (int d = 0; d < dq.size(); ++d)
-    if (std::abs(dq[d]) > 0) T = std::max(T, 1.5 * std::abs(dq[d]) / sim_.model().dof(d).limits.velocity);
+    if (std::abs(dq[d]) > 0)
+      T = std::max(T, 1.5 * std::abs(dq[d]) / sim_.model().dof(d).limits.velocity);
   const long n = std::lround(std::ceil(T / sim_.dt()));
   for (long s = 1; s <= n; ++s) {
     const double tau = static_cast<double>(s) / static_cast<double>(n);

@@ -19,14 +19,14 @@
 namespace physical {
 
 struct PhysicalOptions {
-  double speed_scale = 0.5;        // share of the joints' speed limits used
-  double grasp_depth = 0.04;       // leg centre below the grasp frame (m)
-  double approach_height = 0.08;   // approach poses above the goal (m)
-  double handover_height = 0.07;   // leg centre above the user's palm (m)
-  double place_height = 0.06;      // leg centre above the table when put down (m)
-  double slip_tolerance = 0.01;    // a held leg that moved this far in the hand slipped (m)
-  double check_step_rad = 0.03;    // straight moves are checked at this joint spacing
-  std::ostream* dump = nullptr;    // --dump-state: one JSON line per action and gaze
+  double speed_scale = 0.5;       // share of the joints' speed limits used
+  double grasp_depth = 0.04;      // leg centre below the grasp frame (m)
+  double approach_height = 0.08;  // approach poses above the goal (m)
+  double handover_height = 0.07;  // leg centre above the user's palm (m)
+  double place_height = 0.06;     // leg centre above the table when put down (m)
+  double slip_tolerance = 0.01;   // a held leg that moved this far in the hand slipped (m)
+  double check_step_rad = 0.03;   // straight moves are checked at this joint spacing
+  std::ostream* dump = nullptr;   // --dump-state: one JSON line per action and gaze
 };
 
 class PhysicalWorld final : public task::World {
@@ -77,8 +77,8 @@ class PhysicalWorld final : public task::World {
   std::vector<int> finger_prox_, finger_dist_;  // model dofs
   int grasp_link_, palm_link_;
   std::vector<std::pair<int, int>> placement_;  // per leg: (table, socket), or (-1, -1)
-  std::vector<bool> on_rack_;   // the leg lies (or lay) in a rack slot
-  std::vector<bool> stocked_;   // the leg has been put out for the robot
+  std::vector<bool> on_rack_;                   // the leg lies (or lay) in a rack slot
+  std::vector<bool> stocked_;                   // the leg has been put out for the robot
   int inserted_ = 0;
   double max_hold_error_ = 0.0;
 };

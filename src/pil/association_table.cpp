@@ -30,8 +30,7 @@ std::vector<double> AssociationTable::probabilities(const State& s) const {
   std::vector<double> p(na_, 1.0 / na_);
   const std::int64_t sum = row_sum(s);
   if (sum == 0) return p;
-  for (int a = 0; a < na_; ++a)
-    p[a] = static_cast<double>(count(s, a)) / static_cast<double>(sum);
+  for (int a = 0; a < na_; ++a) p[a] = static_cast<double>(count(s, a)) / static_cast<double>(sum);
   return p;
 }
 

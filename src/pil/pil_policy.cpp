@@ -7,8 +7,7 @@
 
 namespace pil {
 
-PilPolicy::PilPolicy(std::string name, const Vocabulary& vocab, Chooser& chooser,
-                     Options options)
+PilPolicy::PilPolicy(std::string name, const Vocabulary& vocab, Chooser& chooser, Options options)
     : name_(std::move(name)),
       vocab_(vocab),
       chooser_(chooser),
@@ -40,8 +39,7 @@ Proposal PilPolicy::propose(const State& s, ActionMask candidates) {
     p.module = table_.known(s) ? Module::association : Module::exploration;
     p.scores = table_.probabilities(s);
   }
-  const std::vector<int> best =
-      argmax_set(p.scores, [&](int a) { return candidates.has(a); });
+  const std::vector<int> best = argmax_set(p.scores, [&](int a) { return candidates.has(a); });
   if (best.empty()) throw std::logic_error("PilPolicy::propose: no candidate");
   p.action = best.size() == 1 ? best[0] : chooser_.pick(best, ChoiceKind::action);
   return p;

@@ -10,10 +10,14 @@ namespace pil {
 
 const char* module_name(Module m) {
   switch (m) {
-    case Module::association: return "association";
-    case Module::exploration: return "exploration";
-    case Module::anticipation: return "anticipation";
-    case Module::q_learning: return "q_learning";
+    case Module::association:
+      return "association";
+    case Module::exploration:
+      return "exploration";
+    case Module::anticipation:
+      return "anticipation";
+    case Module::q_learning:
+      return "q_learning";
   }
   return "?";
 }

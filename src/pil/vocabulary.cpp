@@ -13,7 +13,8 @@ int find(const std::vector<std::string>& names, std::string_view name) {
 }
 
 void check_names(const std::vector<std::string>& names, const char* what, size_t max) {
-  if (names.empty()) throw std::invalid_argument(std::string(what) + ": expected at least one name");
+  if (names.empty())
+    throw std::invalid_argument(std::string(what) + ": expected at least one name");
   if (names.size() > max)
     throw std::invalid_argument(std::string(what) + ": at most " + std::to_string(max) + " names");
   std::set<std::string> seen;

@@ -32,10 +32,10 @@ class ActionMask {
 class Vocabulary {
  public:
   // Builds and validates; throws std::invalid_argument naming what is wrong.
-  Vocabulary(std::vector<std::string> gestures, std::string ok_gesture,
-             std::string not_ok_gesture, std::vector<std::string> actions,
-             std::vector<std::string> gazes, std::vector<int> gaze_of_action,
-             int ready_gaze, std::vector<std::string> hand_states, int occupied_hand_state);
+  Vocabulary(std::vector<std::string> gestures, std::string ok_gesture, std::string not_ok_gesture,
+             std::vector<std::string> actions, std::vector<std::string> gazes,
+             std::vector<int> gaze_of_action, int ready_gaze, std::vector<std::string> hand_states,
+             int occupied_hand_state);
 
   // the paper's table-assembly vocabulary (section 2.1)
   static Vocabulary paper();

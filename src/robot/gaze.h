@@ -12,8 +12,8 @@ namespace robot {
 
 struct GazeResult {
   bool reached = false;
-  Eigen::VectorXd q;        // the model positions with the head's dofs set
-  double error_rad = 0.0;   // angle between the camera's optical axis and the target
+  Eigen::VectorXd q;       // the model positions with the head's dofs set
+  double error_rad = 0.0;  // angle between the camera's optical axis and the target
   std::string message;
 };
 

@@ -15,7 +15,8 @@ void pose_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double& 
 namespace {
 
 // the 6-vector that moves `now` towards `goal`: position, then rotation vector, in the base
-Eigen::Matrix<double, 6, 1> twist_error(const Eigen::Isometry3d& now, const Eigen::Isometry3d& goal) {
+Eigen::Matrix<double, 6, 1> twist_error(const Eigen::Isometry3d& now,
+                                        const Eigen::Isometry3d& goal) {
   Eigen::Matrix<double, 6, 1> e;
   e.head<3>() = goal.translation() - now.translation();
   const Eigen::AngleAxisd aa(goal.linear() * now.linear().transpose());
@@ -49,8 +50,10 @@ IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen
   for (int attempt = 0; attempt < o.restarts + 2; ++attempt) {
     // seeds: the given one, the rest posture, then spread over the usable range
     Eigen::VectorXd q(n);
-    if (attempt == 0 && seed.size() == n) q = seed;
-    else if (attempt <= 1) q = rest;
+    if (attempt == 0 && seed.size() == n)
+      q = seed;
+    else if (attempt <= 1)
+      q = rest;
     else
       for (int i = 0; i < n; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * next_unit(rng);
     q = q.cwiseMax(lo).cwiseMin(hi);
@@ -69,7 +72,8 @@ IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen
       const Jacobian J = chain.jacobian(q);
       const Eigen::Matrix<double, 6, 6> JJt =
           J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
-      const Eigen::MatrixXd Jpinv = J.transpose() * JJt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
+      const Eigen::MatrixXd Jpinv =
+          J.transpose() * JJt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
       Eigen::VectorXd dq = Jpinv * twist_error(X, goal);
       const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - Jpinv * J;
       dq += N * (o.null_gain * (rest - q));

@@ -14,21 +14,21 @@ struct IkOptions {
   double position_tolerance_m = 1e-4;
   double rotation_tolerance_rad = 1e-3;
   double limit_margin_rad = 10.0 * 3.14159265358979323846 / 180.0;  // usable = hard - margin
-  double damping = 0.01;       // lambda of the damped pseudo-inverse
-  double max_step_rad = 0.2;   // per joint and iteration
-  double null_gain = 0.02;     // pull towards `rest` in the null space of the task
+  double damping = 0.01;      // lambda of the damped pseudo-inverse
+  double max_step_rad = 0.2;  // per joint and iteration
+  double null_gain = 0.02;    // pull towards `rest` in the null space of the task
   int max_iterations = 300;
-  int restarts = 30;           // extra seeds after the given one and the rest posture
-  Eigen::VectorXd rest;        // preferred posture; empty: the middle of the usable range
+  int restarts = 30;     // extra seeds after the given one and the rest posture
+  Eigen::VectorXd rest;  // preferred posture; empty: the middle of the usable range
 };
 
 struct IkResult {
   bool reached = false;
-  Eigen::VectorXd q;               // the best found, within the usable limits
+  Eigen::VectorXd q;  // the best found, within the usable limits
   double position_error_m = 0.0;
   double rotation_error_rad = 0.0;
-  int iterations = 0;              // over all seeds
-  std::string message;             // why not, when not reached
+  int iterations = 0;   // over all seeds
+  std::string message;  // why not, when not reached
 };
 
 // solves for X_BT = goal (the chain's tip in its base frame), starting from `seed`

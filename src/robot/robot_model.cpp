@@ -115,7 +115,8 @@ RobotModel RobotModel::load(const std::string& file) {
       }
   };
   visit(r.root_);
-  if (r.order_.size() != r.joints_.size()) throw ModelError(file + ": the joints do not form a tree");
+  if (r.order_.size() != r.joints_.size())
+    throw ModelError(file + ": the joints do not form a tree");
   return r;
 }
 

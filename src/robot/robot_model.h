@@ -34,8 +34,8 @@ struct Joint {
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // joint frame in the parent link
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         // unit, in the joint frame
   JointLimits limits;                                      // hard limits (revolute only)
-  int dof = -1;            // index into the position vector, or -1 (fixed or mimic)
-  int mimic_dof = -1;      // a mimic joint follows this dof ...
+  int dof = -1;        // index into the position vector, or -1 (fixed or mimic)
+  int mimic_dof = -1;  // a mimic joint follows this dof ...
   double mimic_multiplier = 1.0, mimic_offset = 0.0;  // ... as q = m * q_dof + offset
 };
 
@@ -44,7 +44,7 @@ struct LinkGeometry {
   std::string mesh;                                        // e.g. package://pilsim/assets/...
   Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  // the mesh frame in the link frame
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-  double mass = 0.0;                                       // kg, from <inertial> (0: none)
+  double mass = 0.0;  // kg, from <inertial> (0: none)
 };
 
 class RobotModel {
@@ -86,7 +86,7 @@ class RobotModel {
   std::vector<Joint> joints_;
   std::vector<int> parent_joint_;  // per link, -1 for the root
   std::vector<int> dof_joint_;
-  std::vector<int> order_;         // joints, parents before children
+  std::vector<int> order_;  // joints, parents before children
   std::vector<LinkGeometry> geometry_;
   int root_ = -1;
 };

@@ -2,10 +2,10 @@
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
-
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <functional>
 
@@ -25,9 +25,11 @@ const std::vector<Eigen::Vector3d>& MeshLibrary::vertices(const std::string& nam
   const std::string file = resolve(name);
   if (auto it = vertices_.find(file); it != vertices_.end()) return it->second;
   if (!std::filesystem::exists(file))
-    throw MeshError(file + ": mesh not found (regenerate with build/pilsim_mesh_gen assets/meshes)");
+    throw MeshError(file +
+                    ": mesh not found (regenerate with build/pilsim_mesh_gen assets/meshes)");
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  const aiScene* scene =
+      importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (!scene || !scene->mRootNode)
     throw MeshError(file + ": cannot read the mesh (" + importer.GetErrorString() + ")");
   std::vector<Eigen::Vector3d> out;
@@ -66,7 +68,8 @@ btConvexHullShape* MeshLibrary::hull(const std::string& name, const Eigen::Vecto
   btShapeHull reduced(&raw);
   reduced.buildHull(0);
   auto shape = std::make_unique<btConvexHullShape>();
-  for (int i = 0; i < reduced.numVertices(); ++i) shape->addPoint(reduced.getVertexPointer()[i], false);
+  for (int i = 0; i < reduced.numVertices(); ++i)
+    shape->addPoint(reduced.getVertexPointer()[i], false);
   shape->recalcLocalAabb();
   shape->setMargin(btScalar(0.002));
   btConvexHullShape* p = shape.get();

@@ -10,9 +10,9 @@
 namespace sim {
 
 struct PhysicsSettings {
-  double rate_hz = 240.0;       // simulation steps per second
+  double rate_hz = 240.0;  // simulation steps per second
   int solver_iterations = 50;
-  double gravity = 9.81;        // m/s^2, along -z
+  double gravity = 9.81;  // m/s^2, along -z
 };
 
 struct SceneSpec {
@@ -20,17 +20,17 @@ struct SceneSpec {
   std::string urdf = "assets/robots/robin.urdf";  // relative to the asset root
   std::string meshes = "assets/meshes";
 
-  double table_height = 0.75;                       // top surface
-  Eigen::Vector3d table_center{0.7, 0.0, 0.0};      // on the floor, long side along y
+  double table_height = 0.75;                   // top surface
+  Eigen::Vector3d table_center{0.7, 0.0, 0.0};  // on the floor, long side along y
   // the legs of the current table lie side by side on a rack in front of Robin, each
   // along x (towards the user); the legs of the later tables wait on a shelf behind Robin
   // and are put on the rack when it is empty
   int legs = 12;
   int rack_slots = 4;
   double leg_length = 0.4, leg_radius = 0.02, leg_mass = 0.3;
-  double rack_height = 0.06;                        // legs rest this high above the table
+  double rack_height = 0.06;  // legs rest this high above the table
   double row_x = 0.85, first_leg_y = 0.05, leg_spacing = 0.1;
-  Eigen::Vector3d shelf{-0.7, 0.0, 0.5};            // the shelf's top surface centre
+  Eigen::Vector3d shelf{-0.7, 0.0, 0.5};  // the shelf's top surface centre
   // the table top being assembled (upside down, sockets up) and its four sockets
   // on the user's own stand beside the table, at the table's height
   Eigen::Vector3d table_top_center{1.3, -0.5, 0.0};

@@ -53,8 +53,8 @@ Eigen::Isometry3d translation(double x, double y, double z) {
 }  // namespace
 
 Eigen::Isometry3d SceneSpec::rack_pose(int k) const {
-  Eigen::Isometry3d X = translation(row_x, first_leg_y + leg_spacing * k,
-                                    table_height + rack_height + leg_radius);
+  Eigen::Isometry3d X =
+      translation(row_x, first_leg_y + leg_spacing * k, table_height + rack_height + leg_radius);
   X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));  // axis z -> world x
   return X;
 }
@@ -68,7 +68,8 @@ Eigen::Isometry3d SceneSpec::leg_rest_pose(int i) const {
 }
 
 Eigen::Isometry3d SceneSpec::socket_pose(int k) const {
-  const double sx = (k % 2 == 0 ? -1 : 1) * socket_offset, sy = (k / 2 == 0 ? -1 : 1) * socket_offset;
+  const double sx = (k % 2 == 0 ? -1 : 1) * socket_offset,
+               sy = (k / 2 == 0 ? -1 : 1) * socket_offset;
   // standing, 2 cm deep in its socket
   return translation(table_top_center.x() + sx, table_top_center.y() + sy,
                      table_height + table_top_thickness + leg_length / 2 - 0.02);
@@ -206,8 +207,8 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     const robot::Joint& j = model_.joints()[order[i]];
     if (j.type != robot::Joint::Type::revolute) continue;
     const double effort = 60.0;  // N m bound per joint and second of motion
-    auto motor = std::make_unique<btMultiBodyJointMotor>(robot_, i, btScalar(0),
-                                                         btScalar(effort * dt));
+    auto motor =
+        std::make_unique<btMultiBodyJointMotor>(robot_, i, btScalar(0), btScalar(effort * dt));
     motors_[i] = impl_->keep(std::move(motor), impl_->motors);
     w.addMultiBodyConstraint(motors_[i]);
     motor_dof_[i] = j.dof >= 0 ? j.dof : j.mimic_dof;
@@ -232,23 +233,26 @@ btRigidBody* SimWorld::add_static(const std::string& name, const std::string& me
 void SimWorld::build_scene(MeshLibrary& meshes) {
   auto& w = *impl_->world;
   auto box = [&](double sx, double sy, double sz) {
-    return impl_->keep<btCollisionShape>(
-        std::make_unique<btBoxShape>(btVector3(btScalar(sx / 2), btScalar(sy / 2), btScalar(sz / 2))),
-        impl_->shapes);
+    return impl_->keep<btCollisionShape>(std::make_unique<btBoxShape>(btVector3(
+                                             btScalar(sx / 2), btScalar(sy / 2), btScalar(sz / 2))),
+                                         impl_->shapes);
   };
   const double h = scene_.table_height;
   const Eigen::Vector3d c = scene_.table_center;
 
   // the floor, and the table: a top and four legs (concave: decomposed into boxes)
-  add_static("floor", "", impl_->keep<btCollisionShape>(
-      std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(0)), impl_->shapes),
+  add_static(
+      "floor", "",
+      impl_->keep<btCollisionShape>(
+          std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(0)), impl_->shapes),
       Eigen::Isometry3d::Identity(), Eigen::Vector3d::Ones());
   {
     auto table = std::make_unique<btCompoundShape>();
     table->addChildShape(bt(translation(0, 0, h - 0.02)), box(0.8, 1.2, 0.04));
     for (int sx : {-1, 1})
       for (int sy : {-1, 1})
-        table->addChildShape(bt(translation(sx * 0.35, sy * 0.55, (h - 0.04) / 2)), box(0.05, 0.05, h - 0.04));
+        table->addChildShape(bt(translation(sx * 0.35, sy * 0.55, (h - 0.04) / 2)),
+                             box(0.05, 0.05, h - 0.04));
     btCollisionShape* s = impl_->keep<btCollisionShape>(std::move(table), impl_->shapes);
     // the compound is built in the table frame with the long side along y
     add_static("table", "table.glb", s, translation(c.x(), c.y(), 0), Eigen::Vector3d::Ones());
@@ -277,7 +281,8 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
              translation(scene_.shelf.x(), scene_.shelf.y(), scene_.shelf.z() - 0.02), shelf_size);
   // the user's body, across the table
   add_static("user_body", "mannequin_torso.glb", box(0.3, 0.45, 1.5),
-             translation(scene_.user_body.x(), scene_.user_body.y(), 0.75), Eigen::Vector3d::Ones());
+             translation(scene_.user_body.x(), scene_.user_body.y(), 0.75),
+             Eigen::Vector3d::Ones());
 
   // legs: dynamic, hull of the leg mesh (which runs from z = 0 to the leg's length)
   {
@@ -290,9 +295,9 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
     btVector3 inertia;
     leg_shape_->calculateLocalInertia(btScalar(scene_.leg_mass), inertia);
     auto state = std::make_unique<btDefaultMotionState>(bt(scene_.leg_rest_pose(i)));
-    btRigidBody::btRigidBodyConstructionInfo info(btScalar(scene_.leg_mass),
-                                                  impl_->keep<btMotionState>(std::move(state), impl_->states),
-                                                  leg_shape_, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(
+        btScalar(scene_.leg_mass), impl_->keep<btMotionState>(std::move(state), impl_->states),
+        leg_shape_, inertia);
     info.m_friction = btScalar(0.9);
     info.m_rollingFriction = btScalar(0.002);
     info.m_spinningFriction = btScalar(0.002);
@@ -313,9 +318,11 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
     btCollisionShape* s = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
     auto state = std::make_unique<btDefaultMotionState>(bt(translation(
         scene_.user_hand_rest.x(), scene_.user_hand_rest.y(), scene_.user_hand_rest.z())));
-    btRigidBody::btRigidBodyConstructionInfo info(0, impl_->keep<btMotionState>(std::move(state), impl_->states), s);
+    btRigidBody::btRigidBodyConstructionInfo info(
+        0, impl_->keep<btMotionState>(std::move(state), impl_->states), s);
     user_hand_ = impl_->keep(std::make_unique<btRigidBody>(info), impl_->bodies);
-    user_hand_->setCollisionFlags(user_hand_->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    user_hand_->setCollisionFlags(user_hand_->getCollisionFlags() |
+                                  btCollisionObject::CF_KINEMATIC_OBJECT);
     user_hand_->setActivationState(DISABLE_DEACTIVATION);
     w.addRigidBody(user_hand_, kUser, kAll);
   }
@@ -405,7 +412,9 @@ void SimWorld::count_contacts() {
 
 Eigen::Isometry3d SimWorld::leg_pose(int i) const { return eig(legs_.at(i)->getWorldTransform()); }
 
-Eigen::Vector3d SimWorld::leg_velocity(int i) const { return eig(legs_.at(i)->getLinearVelocity()); }
+Eigen::Vector3d SimWorld::leg_velocity(int i) const {
+  return eig(legs_.at(i)->getLinearVelocity());
+}
 
 void SimWorld::attach_to_robot(int leg, int model_link) {
   detach_from_robot();
@@ -490,7 +499,8 @@ void SimWorld::carry_with_user_hand(int leg) {
   }
   carried_leg_ = leg;
   if (leg < 0) return;
-  const btTransform X_HL = user_hand_->getWorldTransform().inverse() * legs_.at(leg)->getWorldTransform();
+  const btTransform X_HL =
+      user_hand_->getWorldTransform().inverse() * legs_.at(leg)->getWorldTransform();
   impl_->carry = std::make_unique<btFixedConstraint>(*user_hand_, *legs_[leg], X_HL,
                                                      btTransform::getIdentity());
   impl_->world->addConstraint(impl_->carry.get(), true);
@@ -609,14 +619,16 @@ std::string SimWorld::snapshot_json(const std::string& event) const {
   bool first = true;
   auto body = [&](const std::string& name, const Eigen::Isometry3d& X) {
     const Eigen::Quaterniond r(X.linear());
-    std::snprintf(buf, sizeof buf,
-                  "%s{\"name\": \"%s\", \"p\": [%.6f, %.6f, %.6f], \"q\": [%.6f, %.6f, %.6f, %.6f]}",
-                  first ? "" : ", ", name.c_str(), X.translation().x(), X.translation().y(),
-                  X.translation().z(), r.w(), r.x(), r.y(), r.z());
+    std::snprintf(
+        buf, sizeof buf,
+        "%s{\"name\": \"%s\", \"p\": [%.6f, %.6f, %.6f], \"q\": [%.6f, %.6f, %.6f, %.6f]}",
+        first ? "" : ", ", name.c_str(), X.translation().x(), X.translation().y(),
+        X.translation().z(), r.w(), r.x(), r.y(), r.z());
     s += buf;
     first = false;
   };
-  for (size_t i = 0; i < legs_.size(); ++i) body("leg" + std::to_string(i), leg_pose(static_cast<int>(i)));
+  for (size_t i = 0; i < legs_.size(); ++i)
+    body("leg" + std::to_string(i), leg_pose(static_cast<int>(i)));
   body("user_hand", user_hand());
   const int grasp = model_.link("left_grasp");
   body("left_grasp", model_.link_poses(q)[grasp]);

@@ -28,7 +28,7 @@ namespace sim {
 // where a body is: for snapshots and the renderer
 struct BodyPose {
   std::string name;
-  std::string mesh;                 // the mesh it is drawn with ("" for primitives)
+  std::string mesh;  // the mesh it is drawn with ("" for primitives)
   Eigen::Isometry3d X_WB;
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
 };

@@ -7,10 +7,10 @@
 namespace task {
 
 struct TimingModel {
-  double gaze_s = 0.6;     // one head motion
-  double hand_s = 1.2;     // opening or closing the SDH-2
-  double arm_s = 3.5;      // one arm motion
-  double plan_s = 0.4;     // planning one arm motion
+  double gaze_s = 0.6;  // one head motion
+  double hand_s = 1.2;  // opening or closing the SDH-2
+  double arm_s = 3.5;   // one arm motion
+  double plan_s = 0.4;  // planning one arm motion
 };
 
 class SymbolicWorld final : public World {

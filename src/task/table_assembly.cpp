@@ -40,14 +40,17 @@ void TableAssembly::point_at(const Target& t) {
 
 bool TableAssembly::at(Move m) const {
   switch (m) {
-    case Move::none: return true;
+    case Move::none:
+      return true;
     case Move::object: {
       const int target = object_target();
       // nothing left to fetch: reaching for an object has no effect to bring about
       return target < 0 || (place_ == Place::object && place_id_ == target);
     }
-    case Move::human: return place_ == Place::human;
-    case Move::location: return place_ == Place::location && place_id_ == location_target();
+    case Move::human:
+      return place_ == Place::human;
+    case Move::location:
+      return place_ == Place::location && place_id_ == location_target();
   }
   return false;
 }
@@ -72,7 +75,8 @@ Effect TableAssembly::apply(int action) {
 
   // first the arm
   switch (e.move) {
-    case Move::none: break;
+    case Move::none:
+      break;
     case Move::object: {
       const int target = object_target();
       if (target >= 0) {

@@ -31,11 +31,11 @@ struct TaskLayout {
 
 // what executing an action did, for the trace and the user
 struct Effect {
-  bool grasped = false;     // a leg was taken from the stack
-  bool delivered = false;   // a leg reached the user (into the palm or picked up)
-  bool returned = false;    // a held leg was put back on the stack
-  int leg = -1;             // the leg concerned
-  std::string note;         // readable: "grasped leg 3", "delivered leg 3 to palm"
+  bool grasped = false;    // a leg was taken from the stack
+  bool delivered = false;  // a leg reached the user (into the palm or picked up)
+  bool returned = false;   // a held leg was put back on the stack
+  int leg = -1;            // the leg concerned
+  std::string note;        // readable: "grasped leg 3", "delivered leg 3 to palm"
 };
 
 class TableAssembly {

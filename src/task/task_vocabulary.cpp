@@ -6,19 +6,26 @@ namespace task {
 
 const char* move_name(Move m) {
   switch (m) {
-    case Move::none: return "none";
-    case Move::object: return "object";
-    case Move::human: return "human";
-    case Move::location: return "location";
+    case Move::none:
+      return "none";
+    case Move::object:
+      return "object";
+    case Move::human:
+      return "human";
+    case Move::location:
+      return "location";
   }
   return "?";
 }
 
 const char* hand_op_name(HandOp h) {
   switch (h) {
-    case HandOp::none: return "none";
-    case HandOp::open: return "open";
-    case HandOp::close: return "close";
+    case HandOp::none:
+      return "none";
+    case HandOp::open:
+      return "open";
+    case HandOp::close:
+      return "close";
   }
   return "?";
 }
@@ -34,9 +41,8 @@ TaskVocabulary::TaskVocabulary(pil::Vocabulary vocab, std::vector<ActionEffect> 
                                   "' neither moves nor opens or closes the hand");
     for (size_t j = 0; j < i; ++j)
       if (effects_[i] == effects_[j])
-        throw std::invalid_argument("actions: '" + vocab_.action(static_cast<int>(i)) +
-                                    "' and '" + vocab_.action(static_cast<int>(j)) +
-                                    "' have the same effect");
+        throw std::invalid_argument("actions: '" + vocab_.action(static_cast<int>(i)) + "' and '" +
+                                    vocab_.action(static_cast<int>(j)) + "' have the same effect");
   }
   if (initial_ < 0 || initial_ >= vocab_.num_actions())
     throw std::invalid_argument("initial_action: not an action of the vocabulary");
@@ -54,14 +60,12 @@ TaskVocabulary TaskVocabulary::paper() {
 
 TaskVocabulary TaskVocabulary::merged() {
   pil::Vocabulary v({"pointing", "give_me", "grasp", "release"}, "thumb_up", "thumb_down",
-                    {"object", "human", "location"},
-                    {"hand", "object", "palm", "position", "face"}, {1, 2, 3}, 4,
-                    {"free", "occupied"}, 1);
-  return TaskVocabulary(std::move(v),
-                        {{Move::object, HandOp::close},
-                         {Move::human, HandOp::open},
-                         {Move::location, HandOp::open}},
-                        1);
+                    {"object", "human", "location"}, {"hand", "object", "palm", "position", "face"},
+                    {1, 2, 3}, 4, {"free", "occupied"}, 1);
+  return TaskVocabulary(
+      std::move(v),
+      {{Move::object, HandOp::close}, {Move::human, HandOp::open}, {Move::location, HandOp::open}},
+      1);
 }
 
 int TaskVocabulary::find_effect(ActionEffect e) const {

@@ -10,10 +10,10 @@
 namespace user {
 
 struct DetectorModel {
-  double rate = 1.0;            // d: chance a shown gesture is detected as itself
-  double wrong_share = 0.5;     // share of misses that are a wrong gesture (else discarded)
-  double threshold = 0.5;       // confidence below which a detection is discarded
-  double time_min_s = 1.5;      // detection time per gesture, drawn uniformly (section 4.2)
+  double rate = 1.0;         // d: chance a shown gesture is detected as itself
+  double wrong_share = 0.5;  // share of misses that are a wrong gesture (else discarded)
+  double threshold = 0.5;    // confidence below which a detection is discarded
+  double time_min_s = 1.5;   // detection time per gesture, drawn uniformly (section 4.2)
   double time_max_s = 2.5;
 };
 

@@ -75,8 +75,9 @@ Delivery VirtualUser::plan_for(int leg) {
   // drawn once per leg, when the leg first matters
   auto it = plans_.find(leg);
   if (it == plans_.end())
-    it = plans_.emplace(leg, rng_.bernoulli(profile_.palm_prob) ? Delivery::palm
-                                                                 : Delivery::location).first;
+    it = plans_
+             .emplace(leg, rng_.bernoulli(profile_.palm_prob) ? Delivery::palm : Delivery::location)
+             .first;
   return it->second;
 }
 
@@ -169,8 +170,10 @@ bool VirtualUser::relies_on_robot(Intent& intent, const task::TableAssembly& tas
   int best = -1, best_n = 0;
   bool tie = false;
   for (int g = 0; g < static_cast<int>(counts.size()); ++g) {
-    if (counts[g] > best_n) best = g, best_n = counts[g], tie = false;
-    else if (counts[g] == best_n && best_n > 0) tie = true;
+    if (counts[g] > best_n)
+      best = g, best_n = counts[g], tie = false;
+    else if (counts[g] == best_n && best_n > 0)
+      tie = true;
   }
   if (best != intent.sign.id || tie) return false;
   if (!rng_.bernoulli(profile_.trust)) return false;

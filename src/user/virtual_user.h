@@ -48,8 +48,8 @@ void validate(const UserProfile& p, const task::TaskVocabulary& v);
 
 // what the user wants now
 struct Intent {
-  int action = -1;   // the wanted next action
-  task::Sign sign;   // the gesture that asks for it, with its target
+  int action = -1;  // the wanted next action
+  task::Sign sign;  // the gesture that asks for it, with its target
 };
 
 class VirtualUser {

@@ -70,13 +70,13 @@ TEST(Scenario, ACustomVocabularyWithAnInvalidGazeIsRejected) {
 }
 
 TEST(Scenario, ExpectBlockIsParsed) {
-  const app::Scenario sc = app::parse_scenario(
-      {{"expect",
-        {{"all_legs_delivered", true},
-         {"metrics", {{"gestures", {{"max", 40}}}}},
-         {"predictions", {{{"step", 3}, {"gesture", "grasp"}}}},
-         {"rows", {{{"step", 1}, {"action", "object"}, {"feedback", "ok"}}}}}}},
-      "e.json");
+  const app::Scenario sc =
+      app::parse_scenario({{"expect",
+                            {{"all_legs_delivered", true},
+                             {"metrics", {{"gestures", {{"max", 40}}}}},
+                             {"predictions", {{{"step", 3}, {"gesture", "grasp"}}}},
+                             {"rows", {{{"step", 1}, {"action", "object"}, {"feedback", "ok"}}}}}}},
+                          "e.json");
   EXPECT_TRUE(sc.expect.all_legs_delivered.value());
   ASSERT_EQ(sc.expect.metrics.size(), 1u);
   EXPECT_EQ(*sc.expect.metrics[0].max, 40);

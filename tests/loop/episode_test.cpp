@@ -130,7 +130,8 @@ TEST(Episode, CorrectionHappensUnderANoisyDetector) {
   s.det.rate = 0.6;
   s.det.wrong_share = 1.0;
   int corrections = 0;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) corrections += run(s, "pil1", seed).counters.corrections;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed)
+    corrections += run(s, "pil1", seed).counters.corrections;
   EXPECT_GT(corrections, 0);
   int reactive = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed)

@@ -54,7 +54,10 @@ TEST(AssociationTable, ProbabilitiesStayNormalisedAndCountsNonNegativeAfterAnyUp
       const pil::State s{static_cast<int>(rng.below(4)), static_cast<int>(rng.below(5)),
                          static_cast<int>(rng.below(2))};
       const int a = static_cast<int>(rng.below(5));
-      if (rng.bernoulli(0.5)) T.reinforce(s, a); else T.complement_feedback(s, a);
+      if (rng.bernoulli(0.5))
+        T.reinforce(s, a);
+      else
+        T.complement_feedback(s, a);
       const auto p = T.probabilities(s);
       const double sum = std::accumulate(p.begin(), p.end(), 0.0);
       ASSERT_NEAR(sum, 1.0, 1e-12);

@@ -53,7 +53,9 @@ struct Upto {
         policy.feedback(s, a, true);
         task.apply(a);
         policy.executed(s, a);
-        chooser.expected = row.g_next.empty() ? -1 : v.find_gesture(row.g_next == "give me" ? "give_me" : row.g_next);
+        chooser.expected = row.g_next.empty()
+                               ? -1
+                               : v.find_gesture(row.g_next == "give me" ? "give_me" : row.g_next);
         policy.predict_next_gesture(s, a);
         s_prev = s;
         a_t = a;
@@ -93,8 +95,8 @@ TEST(GestureCorrection, Section33ExampleAtT22GraspIsCorrectedToRelease) {
 TEST(GestureCorrection, AValidGestureStands) {
   Upto u(22);
   const int release = u.v.find_gesture("release");
-  const pil::Correction c = u.policy.correct_gesture(release, u.s_prev, u.a_t,
-                                                     u.task.hand_state(), u.task.allowed(), true);
+  const pil::Correction c = u.policy.correct_gesture(release, u.s_prev, u.a_t, u.task.hand_state(),
+                                                     u.task.allowed(), true);
   EXPECT_FALSE(c.invalid);
   EXPECT_FALSE(c.corrected);
   EXPECT_EQ(c.gesture, release);
@@ -105,8 +107,8 @@ TEST(GestureCorrection, InactiveWithoutAMatchingHistoryEntry) {
   // history yet: an invalid grasp there cannot be corrected
   Upto u(17);
   const int grasp = u.v.find_gesture("grasp");
-  const pil::Correction c = u.policy.correct_gesture(grasp, u.s_prev, u.a_t,
-                                                     u.task.hand_state(), u.task.allowed(), true);
+  const pil::Correction c =
+      u.policy.correct_gesture(grasp, u.s_prev, u.a_t, u.task.hand_state(), u.task.allowed(), true);
   EXPECT_TRUE(c.invalid);
   EXPECT_FALSE(c.corrected);
 }

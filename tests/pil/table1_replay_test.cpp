@@ -113,7 +113,9 @@ TEST(Table1Replay, EveryShownRowRankedRowAndPredictionFollowsFromTheRules) {
       r.task.apply(last.action);
       r.policy.executed(s, last.action);
       a_t = last.action;
-      r.chooser.expected = row.g_next.empty() ? -1 : r.v.find_gesture(row.g_next == "give me" ? "give_me" : row.g_next);
+      r.chooser.expected = row.g_next.empty()
+                               ? -1
+                               : r.v.find_gesture(row.g_next == "give me" ? "give_me" : row.g_next);
       prediction = r.policy.predict_next_gesture(s, last.action);
       if (row.g_next.empty())
         EXPECT_FALSE(prediction.has_value()) << "no matching history entry yet";

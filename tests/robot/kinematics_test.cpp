@@ -148,8 +148,8 @@ TEST(Gaze, LooksAtTargetsOnTheTableAndAtTheUsersFace) {
   robot::Chain right(m, "torso", "right_eye_camera");
   // the five gazes aim at points like these: a leg on the table, a location, the user's palm
   // across the table, the user's face, the robot's own hand
-  const Eigen::Vector3d targets[] = {{0.6, 0.3, 0.78}, {0.7, -0.2, 0.78}, {0.9, 0.0, 1.0},
-                                     {1.2, 0.0, 1.6},  {0.4, 0.3, 1.0}};
+  const Eigen::Vector3d targets[] = {
+      {0.6, 0.3, 0.78}, {0.7, -0.2, 0.78}, {0.9, 0.0, 1.0}, {1.2, 0.0, 1.6}, {0.4, 0.3, 1.0}};
   for (const auto& p : targets) {
     const robot::GazeResult r = head.look_at(m.zero(), p);
     EXPECT_TRUE(r.reached) << p.transpose() << ": " << r.message;

@@ -10,9 +10,7 @@ namespace {
 task::TableAssembly paper_task(int tables = 1) {
   return task::TableAssembly(task::TaskVocabulary::paper(), {tables, 4, 2});
 }
-int A(const task::TableAssembly& t, const char* n) {
-  return t.vocabulary().vocab().find_action(n);
-}
+int A(const task::TableAssembly& t, const char* n) { return t.vocabulary().vocab().find_action(n); }
 
 TEST(TableAssembly, StartsOpenFreeAtHomeAndOpenIsRedundant) {
   auto t = paper_task();
@@ -94,7 +92,7 @@ TEST(TableAssembly, MergedActionsOfTheUserStudy) {
   const auto e = t.apply(v.find_action("object"));  // reach and close
   EXPECT_TRUE(e.grasped);
   EXPECT_TRUE(t.redundant(v.find_action("object")) == false);  // next leg, hand closed anyway
-  EXPECT_TRUE(t.apply(v.find_action("human")).delivered);       // move and open
+  EXPECT_TRUE(t.apply(v.find_action("human")).delivered);      // move and open
 }
 
 TEST(TableAssembly, DoneWhenEveryLegIsDelivered) {
@@ -122,9 +120,10 @@ TEST(SymbolicWorld, DurationsComeFromTheTimingModel) {
 TEST(TaskVocabulary, RejectsTwoActionsWithOneEffect) {
   pil::Vocabulary v({"a"}, "ok", "no", {"x", "y"}, {"e", "face"}, {0, 0}, 1, {"free", "occupied"},
                     1);
-  EXPECT_THROW(task::TaskVocabulary(v, {{task::Move::human, task::HandOp::none},
-                                        {task::Move::human, task::HandOp::none}}, 0),
-               std::invalid_argument);
+  EXPECT_THROW(
+      task::TaskVocabulary(
+          v, {{task::Move::human, task::HandOp::none}, {task::Move::human, task::HandOp::none}}, 0),
+      std::invalid_argument);
 }
 
 }  // namespace

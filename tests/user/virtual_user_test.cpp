@@ -14,8 +14,8 @@ TEST(VirtualUser, AsksForEachStepOfAPalmDeliveryWithThePapersGestures) {
   p.plan = {user::Delivery::palm};
   user::VirtualUser u(kTV, p, pil::Rng(1));
   task::TableAssembly t(kTV, {1, 4, 2});
-  const char* want[][2] = {{"object", "pointing"}, {"close", "grasp"}, {"human", "give_me"},
-                           {"open", "release"}};
+  const char* want[][2] = {
+      {"object", "pointing"}, {"close", "grasp"}, {"human", "give_me"}, {"open", "release"}};
   for (auto& w : want) {
     const auto it = u.intent(t);
     EXPECT_EQ(it.action, A(w[0]));
