@@ -86,21 +86,24 @@ int cmd_run(const RunArgs& a) {
   spec.start = start_from(sc, a.learnt, start);
 
   std::ostringstream state;
+  if (a.dump_state && spec.world != "physical")
+    throw InputError("--dump-state: body poses come from the physical world (--world physical)");
   if (a.dump_state) spec.dump_state = &state;
   const EpisodeRun run = run_episode(sc, spec);
   std::ostringstream trace;
   loop::write_trace_tsv(trace, run.result.trace, sc.vocab.vocab());
   nlohmann::json metrics = metrics_json(sc, spec, run.result);
-  for (const auto& [k, v] : run.world_metrics) metrics[k] = v;
+  for (const auto& [k, v] : run.world_metrics) {
+    if (k != "sim_time_s" && v == static_cast<double>(static_cast<long long>(v)))
+      metrics[k] = static_cast<long long>(v);  // counts
+    else
+      metrics[k] = v;
+  }
   std::vector<std::pair<std::string, std::string>> files{
       {"trace.tsv", trace.str()},
       {"metrics.json", metrics.dump(2) + "\n"},
       {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"}};
-  if (a.dump_state) {
-    if (spec.world != "physical")
-      throw InputError("--dump-state: body poses come from the physical world (--world physical)");
-    files.push_back({"state.jsonl", state.str()});
-  }
+  if (a.dump_state) files.push_back({"state.jsonl", state.str()});
   write_files(a.out, files);
   if (!a.quiet) {
     std::cout << summary_text(sc, spec, run.result);

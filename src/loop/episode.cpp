@@ -209,8 +209,10 @@ EpisodeResult Episode::run() {
         row.note = "failed: " + out.message;
         result_.trace.push_back(row);
         if (++failures_in_a_row >= config_.max_world_failures) {
-          result_.stop_reason = "the world could not carry out " + v.action(prop.action) + " " +
-                                std::to_string(failures_in_a_row) + " times: " + out.message;
+          result_.stop_reason = "the world could not carry out " +
+                                std::to_string(failures_in_a_row) +
+                                " actions in a row; the last, " + v.action(prop.action) + ": " +
+                                out.message;
           break;
         }
         robot_waits = true;
@@ -239,6 +241,8 @@ EpisodeResult Episode::run() {
   c.legs_delivered = world_.task().legs_delivered();
   c.legs_lost = world_.task().legs_lost();
   result_.completed = c.legs_delivered == c.legs_total;
+  if (!result_.completed && result_.stop_reason.empty() && c.legs_lost > 0)
+    result_.stop_reason = std::to_string(c.legs_lost) + " legs lost (fell or out of reach)";
   return result_;
 }
 

@@ -70,7 +70,12 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
 
   // the start: both arms at rest (hands above the table's near edge), hands open, head level
   Eigen::VectorXd q = m.zero();
-  for (int f = 0; f < 3; ++f) q[finger_prox_[f]] = kOpenProximal, q[finger_dist_[f]] = kOpenDistal;
+  for (const char* side : {"left", "right"})
+    for (int f = 1; f <= 3; ++f) {
+      const std::string p = std::string(side) + "_sdh_f" + std::to_string(f) + "_";
+      q[m.dof_of(p + "proximal_joint")] = kOpenProximal;
+      q[m.dof_of(p + "distal_joint")] = kOpenDistal;
+    }
   auto rest = [&](const robot::Chain& c, const Eigen::Vector3d& p) {
     robot::IkResult r = robot::solve_ik(c, at(p, palm_down(Eigen::Vector3d::UnitX())), c.gather(q));
     if (!r.reached)
@@ -100,12 +105,11 @@ void PhysicalWorld::hold(double seconds) {
   for (long i = 0; i < n; ++i) sim_.step();
 }
 
-bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, Eigen::VectorXd& q,
-                          std::string& why) const {
+bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& seed,
+                          Eigen::VectorXd& q, std::string& why) const {
   // a palm-down hand holds a leg as well turned half round about the vertical: try both
   Eigen::Isometry3d turned = X_W;
   turned.rotate(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
-  const Eigen::VectorXd seed = arm_.gather(sim_.targets());
   robot::IkResult r = robot::solve_ik(arm_, X_W, seed);
   if (!r.reached) r = robot::solve_ik(arm_, turned, seed);
   if (!r.reached) {
@@ -116,35 +120,39 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, Eigen::VectorXd& q,
   return true;
 }
 
-bool PhysicalWorld::move_arm(const Eigen::VectorXd& q1, const std::vector<int>& ignore,
-                             std::string& why) {
+bool PhysicalWorld::path_free(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                              const std::vector<int>& ignore, std::string& why) const {
+  // the straight path, sampled at check_step_rad per joint
   Eigen::VectorXd full = sim_.targets();
-  const Eigen::VectorXd q0 = arm_.gather(full);
   const Eigen::VectorXd dq = q1 - q0;
-  // check the straight path first: refuse a move that would hit something
-  const int samples =
-      std::max(1, static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / options_.check_step_rad)));
+  const int samples = std::max(
+      1, static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / options_.check_step_rad)));
   for (int k = 1; k <= samples; ++k) {
-    Eigen::VectorXd probe = full;
-    arm_.scatter(q0 + dq * (static_cast<double>(k) / samples), probe);
-    if (auto hit = sim_.collision_at(probe, ignore)) {
+    arm_.scatter(q0 + dq * (static_cast<double>(k) / samples), full);
+    if (auto hit = sim_.collision_at(full, ignore)) {
       why = "blocked: " + *hit;
       return false;
     }
   }
+  return true;
+}
+
+void PhysicalWorld::run_arm(const Eigen::VectorXd& q1) {
+  Eigen::VectorXd full = sim_.targets();
+  const Eigen::VectorXd q0 = arm_.gather(full);
+  const Eigen::VectorXd dq = q1 - q0;
   // duration from the joint speed limits; smooth (cubic) timing, peak speed 1.5x the mean
   double T = 0.2;
   for (int i = 0; i < arm_.size(); ++i)
     T = std::max(T, 1.5 * std::abs(dq[i]) / (arm_.limits(i).velocity * options_.speed_scale));
   const long n = std::lround(std::ceil(T / sim_.dt()));
-  Eigen::VectorXd zero = Eigen::VectorXd::Zero(full.size());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(full.size());
   for (long s = 1; s <= n; ++s) {
     const double tau = static_cast<double>(s) / static_cast<double>(n);
     const double pos = tau * tau * (3 - 2 * tau), vel = 6 * tau * (1 - tau) / T;
     Eigen::VectorXd qd = zero;
     arm_.scatter(q0 + dq * pos, full);
-    Eigen::VectorXd v = dq * vel;
-    arm_.scatter(v, qd);
+    arm_.scatter(Eigen::VectorXd(dq * vel), qd);
     sim_.set_targets(full, qd);
     sim_.step();
     if (sim_.held_leg() >= 0) {
@@ -156,7 +164,6 @@ bool PhysicalWorld::move_arm(const Eigen::VectorXd& q1, const std::vector<int>& 
   }
   sim_.set_targets(full, zero);
   hold(0.1);
-  return true;
 }
 
 Eigen::Isometry3d PhysicalWorld::hand_pose_at(const Eigen::Vector3d& p) const {
@@ -188,14 +195,19 @@ bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
     waypoints.back() = X_W;
   else
     waypoints.push_back(X_W);
+  // every waypoint solved and every segment checked before the arm moves: a refused move
+  // leaves the arm where it is
+  std::vector<Eigen::VectorXd> qs{arm_.gather(sim_.targets())};
   for (size_t k = 0; k < waypoints.size(); ++k) {
     Eigen::VectorXd q;
-    if (!solve(waypoints[k], q, why)) return false;
-    // the final descent may touch the leg it goes for
+    if (!solve(waypoints[k], qs.back(), q, why)) return false;
+    // the lift and the final descent may touch the leg the hand leaves or goes for
     const std::vector<int> none;
-    if (!move_arm(q, k + 1 == waypoints.size() ? ignore : (k == 0 ? ignore : none), why))
+    if (!path_free(qs.back(), q, (k == 0 || k + 1 == waypoints.size()) ? ignore : none, why))
       return false;
+    qs.push_back(q);
   }
+  for (size_t k = 1; k < qs.size(); ++k) run_arm(qs[k]);
   return true;
 }
 
@@ -250,7 +262,7 @@ void PhysicalWorld::restock() {
 task::ActionOutcome PhysicalWorld::execute(int action) {
   restock();
   task::ActionOutcome out;
-  const double t0 = sim_.time();
+  const double t0 = sim_.time(), user0 = user_time_;  // NT leaves the user's moves out
   const task::ActionEffect& e = task_.vocabulary().effect(action);
   std::string why;
   bool ok = true;
@@ -271,7 +283,9 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     }
   } else if (e.move == Move::human) {
     // the user holds out the open hand, palm up, where the robot brings the leg
+    const double tu = sim_.time();
     move_user_hand(sim_.scene().user_palm_handover, 0.5);
+    user_time_ += sim_.time() - tu;
     const Eigen::Vector3d p =
         sim_.scene().user_palm_handover +
         Eigen::Vector3d(0, 0, options_.handover_height + options_.grasp_depth);
@@ -286,7 +300,7 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   if (!ok) {
     out.failed = true;
     out.message = why;
-    out.duration_s = sim_.time() - t0;
+    out.duration_s = sim_.time() - t0 - (user_time_ - user0);
     dump(std::string("failed: ") + task_.vocabulary().vocab().action(action));
     return out;
   }
@@ -321,7 +335,7 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
         out.failed = true;
         out.message = "the fingers missed leg " + std::to_string(leg) + " (" +
                       std::to_string(touching) + " touching, " + std::to_string(dist) + " m away)";
-        out.duration_s = sim_.time() - t0;
+        out.duration_s = sim_.time() - t0 - (user_time_ - user0);
         dump("grasp missed");
         return out;
       }
@@ -340,14 +354,15 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     up.translation().z() += options_.approach_height;
     Eigen::VectorXd q;
     std::string ignored;
-    if (solve(up, q, ignored)) move_arm(q, {held_before}, ignored);
+    const Eigen::VectorXd now = arm_.gather(sim_.targets());
+    if (solve(up, now, q, ignored) && path_free(now, q, {held_before}, ignored)) run_arm(q);
     user_assembles(held_before);
   } else if (out.effect.returned) {
     hold(0.5);  // the leg lands where the hand let it go
   }
   const std::string faults = check_legs();
   if (!faults.empty()) out.effect.note += (out.effect.note.empty() ? "" : "; ") + faults;
-  out.duration_s = sim_.time() - t0;
+  out.duration_s = sim_.time() - t0 - (user_time_ - user0);
   dump(task_.vocabulary().vocab().action(action) + ": " + out.effect.note);
   return out;
 }
@@ -365,6 +380,7 @@ void PhysicalWorld::move_user_hand(const Eigen::Vector3d& to, double seconds) {
 }
 
 void PhysicalWorld::user_assembles(int leg) {
+  const double t0 = sim_.time();
   // the user takes the leg: from the palm, or picks it up where it was put down
   hold(0.3);
   const Eigen::Vector3d p = sim_.leg_pose(leg).translation();
@@ -399,6 +415,7 @@ void PhysicalWorld::user_assembles(int leg) {
   placement_[leg] = {table, socket};
   ++inserted_;
   move_user_hand(sim_.scene().user_hand_rest, 0.4);
+  user_time_ += sim_.time() - t0;
   // a finished table is set aside with its legs, and the next top takes its place
   if (inserted_ % 4 == 0)
     for (int l = 0; l < static_cast<int>(placement_.size()); ++l)
@@ -410,7 +427,9 @@ Eigen::Isometry3d PhysicalWorld::placement_pose(int leg) const {
   Eigen::Isometry3d X = sim_.scene().socket_pose(socket);
   const bool finished = (table + 1) * 4 <= inserted_;
   // finished tables stand aside, 2 m to the robot's right, one after another
-  if (finished) X.translation() += Eigen::Vector3d(0, -1.5 - 0.7 * table, 0);
+  // finished tables stand aside on the floor, 1.5 m and more to Robin's right
+  if (finished)
+    X.translation() += Eigen::Vector3d(0, -1.5 - 0.7 * table, -sim_.scene().table_height);
   return X;
 }
 

@@ -48,8 +48,11 @@ class PhysicalWorld final : public task::World {
   Eigen::Isometry3d placement_pose(int leg) const;
 
  private:
-  // a straight joint-space move of the left arm to q (chain positions), checked first
-  bool move_arm(const Eigen::VectorXd& q, const std::vector<int>& ignore, std::string& why);
+  // is the straight joint-space path of the left arm from q0 to q1 free (chain positions)?
+  bool path_free(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                 const std::vector<int>& ignore, std::string& why) const;
+  // moves the left arm along that path, in time with the joints' speed limits
+  void run_arm(const Eigen::VectorXd& q1);
   // moves the grasp frame to X_W (via the approach pose above it when `approach`)
   bool move_hand(const Eigen::Isometry3d& X_W, bool approach, const std::vector<int>& ignore,
                  std::string& why);
@@ -57,7 +60,8 @@ class PhysicalWorld final : public task::World {
   Eigen::Isometry3d grasp_pose(const Eigen::Isometry3d& X_WLeg) const;
   // a hand pose at p (palm down), oriented as now about the vertical
   Eigen::Isometry3d hand_pose_at(const Eigen::Vector3d& p) const;
-  bool solve(const Eigen::Isometry3d& X_W, Eigen::VectorXd& q, std::string& why) const;
+  bool solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& seed, Eigen::VectorXd& q,
+             std::string& why) const;
   void run_fingers(double proximal, double distal, bool stop_at_contact, int leg);
   void hold(double seconds);
   // the user's step: takes the delivered leg to the next free socket
@@ -81,6 +85,7 @@ class PhysicalWorld final : public task::World {
   std::vector<bool> stocked_;                   // the leg has been put out for the robot
   int inserted_ = 0;
   double max_hold_error_ = 0.0;
+  double user_time_ = 0.0;  // simulated time the user's hand moved (not the robot's NT)
 };
 
 }  // namespace physical

@@ -70,9 +70,9 @@ Eigen::Isometry3d SceneSpec::leg_rest_pose(int i) const {
 Eigen::Isometry3d SceneSpec::socket_pose(int k) const {
   const double sx = (k % 2 == 0 ? -1 : 1) * socket_offset,
                sy = (k / 2 == 0 ? -1 : 1) * socket_offset;
-  // standing, 2 cm deep in its socket
+  // standing on the top's face, inside its socket ring
   return translation(table_top_center.x() + sx, table_top_center.y() + sy,
-                     table_height + table_top_thickness + leg_length / 2 - 0.02);
+                     table_height + table_top_thickness + leg_length / 2);
 }
 
 Eigen::Vector3d SceneSpec::location(int j) const {
@@ -402,7 +402,7 @@ void SimWorld::count_contacts() {
     for (const auto& s : statics_) {
       if (s.body != other) continue;
       if (s.name == "table" || s.name.rfind("rack", 0) == 0 || s.name == "table_top") table = true;
-      if (s.name.rfind("user", 0) == 0) user = true;
+      if (s.name == "user_body") user = true;
     }
     if (other == user_hand_) user = true;
   }
@@ -584,6 +584,8 @@ std::vector<BodyPose> SimWorld::snapshot() const {
     if (s.name == "floor") continue;
     Eigen::Isometry3d X = eig(s.body->getWorldTransform());
     if (s.name == "table") X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+    // the table top lies upside down, its sockets (under the mesh's top face) facing up
+    if (s.name == "table_top") X.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
     if (s.name == "user_body") {
       // the mannequin: its mesh frame is at the waist, 1 m up, facing +x: turned to Robin
       X = translation(scene_.user_body.x(), scene_.user_body.y(), 1.0);
