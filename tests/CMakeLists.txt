@@ -39,6 +39,11 @@ target_link_libraries(test_physical PRIVATE pilsim_app physical GTest::gtest GTe
 target_compile_definitions(test_physical PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_physical PROPERTIES LABELS physical TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
+add_executable(test_plan plan/arm_planner_test.cpp)
+target_link_libraries(test_plan PRIVATE pilsim_app physical plan GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_plan PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_plan PROPERTIES LABELS physical TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
 # the physical world end to end
 add_test(NAME physical.matches_symbolic COMMAND bash ${CLI_TEST} physical_matches_symbolic
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

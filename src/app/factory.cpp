@@ -124,7 +124,10 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     run.world_metrics = {{"sim_time_s", phys->sim->time()},
                          {"physics_steps", static_cast<double>(phys->sim->steps())},
                          {"contacts_robot_table", phys->sim->contacts_robot_table()},
-                         {"contacts_robot_user", phys->sim->contacts_robot_user()}};
+                         {"contacts_robot_user", phys->sim->contacts_robot_user()},
+                         {"plan_queries", phys->world->plan_stats().queries},
+                         {"plan_searches", phys->world->plan_stats().searches},
+                         {"plan_failures", phys->world->plan_stats().failures}};
   }
   return run;
 }

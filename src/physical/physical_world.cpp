@@ -84,7 +84,7 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
   };
   const robot::IkResult left = rest(arm_, Eigen::Vector3d(0.8, 0.3, 0.97));
   robot::Chain right(m, m.link_name(m.root()), "right_grasp");
-  const robot::IkResult r = rest(right, Eigen::Vector3d(0.55, -0.6, 1.0));
+  const robot::IkResult r = rest(right, Eigen::Vector3d(0.3, -0.62, 1.08));
   if (!left.reached) throw std::invalid_argument("the left arm's rest pose: " + left.message);
   if (!r.reached) throw std::invalid_argument("the right arm's rest pose: " + r.message);
   arm_.scatter(left.q, q);
@@ -106,12 +106,20 @@ void PhysicalWorld::hold(double seconds) {
 }
 
 bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& seed,
-                          Eigen::VectorXd& q, std::string& why) const {
+                          const std::vector<int>& ignore, Eigen::VectorXd& q,
+                          std::string& why) const {
   // a palm-down hand holds a leg as well turned half round about the vertical: try both
   Eigen::Isometry3d turned = X_W;
   turned.rotate(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
-  robot::IkResult r = robot::solve_ik(arm_, X_W, seed);
-  if (!r.reached) r = robot::solve_ik(arm_, turned, seed);
+  // several seeds in turn, until a solution leaves the arm free of collisions
+  robot::IkOptions o;
+  Eigen::VectorXd full = sim_.targets();
+  o.accept = [&](const Eigen::VectorXd& qa) {
+    arm_.scatter(qa, full);
+    return !sim_.collision_at(full, ignore);
+  };
+  robot::IkResult r = robot::solve_ik(arm_, X_W, seed, o);
+  if (!r.reached) r = robot::solve_ik(arm_, turned, seed, o);
   if (!r.reached) {
     why = "the hand cannot reach the goal: " + r.message;
     return false;
@@ -120,20 +128,39 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& s
   return true;
 }
 
-bool PhysicalWorld::path_free(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                              const std::vector<int>& ignore, std::string& why) const {
-  // the straight path, sampled at check_step_rad per joint
+bool PhysicalWorld::plan_path(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                              const std::vector<int>& ignore, std::vector<Eigen::VectorXd>& path,
+                              std::string& why) {
+  // the arm is valid where the Bullet world finds nothing in the way
   Eigen::VectorXd full = sim_.targets();
-  const Eigen::VectorXd dq = q1 - q0;
-  const int samples = std::max(
-      1, static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / options_.check_step_rad)));
-  for (int k = 1; k <= samples; ++k) {
-    arm_.scatter(q0 + dq * (static_cast<double>(k) / samples), full);
-    if (auto hit = sim_.collision_at(full, ignore)) {
-      why = "blocked: " + *hit;
-      return false;
-    }
+  plan::PlannerOptions o = options_.planner;
+  o.resolution_rad = options_.check_step_rad;
+  std::vector<robot::JointLimits> usable;
+  for (int i = 0; i < arm_.size(); ++i) {
+    const auto& l = arm_.limits(i);
+    usable.emplace_back(l.lower + 10.0 * kPi / 180.0, l.upper - 10.0 * kPi / 180.0, l.velocity);
   }
+  std::string hit;
+  const plan::ArmPlanner planner(
+      usable,
+      [&](const Eigen::VectorXd& q) {
+        arm_.scatter(q, full);
+        auto h = sim_.collision_at(full, ignore);
+        if (h) hit = *h;
+        return !h;
+      },
+      o);
+  const plan::PlanResult r = planner.plan(q0, q1);
+  ++plan_stats_.queries;
+  plan_stats_.searches += r.straight ? 0 : 1;
+  plan_stats_.planning_s += r.planning_s;
+  plan_stats_.query_s.push_back(r.planning_s);
+  if (!r.solved) {
+    ++plan_stats_.failures;
+    why = r.message + (hit.empty() ? "" : " (" + hit + ")");
+    return false;
+  }
+  path = r.path;
   return true;
 }
 
@@ -197,17 +224,21 @@ bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
     waypoints.push_back(X_W);
   // every waypoint solved and every segment checked before the arm moves: a refused move
   // leaves the arm where it is
-  std::vector<Eigen::VectorXd> qs{arm_.gather(sim_.targets())};
+  std::vector<Eigen::VectorXd> route;
+  Eigen::VectorXd from = arm_.gather(sim_.targets());
   for (size_t k = 0; k < waypoints.size(); ++k) {
     Eigen::VectorXd q;
-    if (!solve(waypoints[k], qs.back(), q, why)) return false;
     // the lift and the final descent may touch the leg the hand leaves or goes for
     const std::vector<int> none;
-    if (!path_free(qs.back(), q, (k == 0 || k + 1 == waypoints.size()) ? ignore : none, why))
+    if (!solve(waypoints[k], from, (k == 0 || k + 1 == waypoints.size()) ? ignore : none, q, why))
       return false;
-    qs.push_back(q);
+    std::vector<Eigen::VectorXd> path;
+    if (!plan_path(from, q, (k == 0 || k + 1 == waypoints.size()) ? ignore : none, path, why))
+      return false;
+    route.insert(route.end(), path.begin() + 1, path.end());
+    from = q;
   }
-  for (size_t k = 1; k < qs.size(); ++k) run_arm(qs[k]);
+  for (const auto& q : route) run_arm(q);
   return true;
 }
 
@@ -262,6 +293,13 @@ void PhysicalWorld::restock() {
 task::ActionOutcome PhysicalWorld::execute(int action) {
   restock();
   task::ActionOutcome out;
+  // a slip or a fall since the last action changes what can be done: report it first
+  if (const std::string faults = check_legs(); !faults.empty()) {
+    out.failed = true;
+    out.message = faults;
+    dump("fault: " + faults);
+    return out;
+  }
   const double t0 = sim_.time(), user0 = user_time_;  // NT leaves the user's moves out
   const task::ActionEffect& e = task_.vocabulary().effect(action);
   std::string why;
@@ -294,7 +332,7 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     const Eigen::Vector3d p =
         sim_.scene().location(task_.location_target()) +
         Eigen::Vector3d(
-            0, 0, sim_.scene().leg_radius + options_.place_height / 1.5 + options_.grasp_depth);
+            0, 0, sim_.scene().leg_radius + options_.place_height + options_.grasp_depth);
     ok = move_hand(hand_pose_at(p), true, {}, why);
   }
   if (!ok) {
@@ -351,11 +389,13 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   if (out.effect.delivered) {
     // the robot takes its hand away before the user reaches for the leg
     Eigen::Isometry3d up = sim_.model().link_poses(sim_.targets())[grasp_link_];
-    up.translation().z() += options_.approach_height;
+    up.translation().z() += 2 * options_.approach_height;
     Eigen::VectorXd q;
     std::string ignored;
     const Eigen::VectorXd now = arm_.gather(sim_.targets());
-    if (solve(up, now, q, ignored) && path_free(now, q, {held_before}, ignored)) run_arm(q);
+    std::vector<Eigen::VectorXd> path;
+    if (solve(up, now, {}, q, ignored) && plan_path(now, q, {}, path, ignored))
+      for (size_t k = 1; k < path.size(); ++k) run_arm(path[k]);
     user_assembles(held_before);
   } else if (out.effect.returned) {
     hold(0.5);  // the leg lands where the hand let it go
@@ -384,10 +424,13 @@ void PhysicalWorld::user_assembles(int leg) {
   // the user takes the leg: from the palm, or picks it up where it was put down
   hold(0.3);
   const Eigen::Vector3d p = sim_.leg_pose(leg).translation();
-  const Eigen::Vector3d side = p + Eigen::Vector3d(0.35, 0, 0.03);  // towards the user
+  // from the user's side, just above the leg, then down onto it, so the hand does not push
+  // the leg before it holds it; away again the same way
+  const Eigen::Vector3d side = p + Eigen::Vector3d(0.35, 0, 0.06);
   if (task_.place() == task::Place::location) {
     move_user_hand(side, 0.6);
-    move_user_hand(p, 0.3);
+    move_user_hand(p + Eigen::Vector3d(0, 0, 0.06), 0.4);
+    move_user_hand(p + Eigen::Vector3d(0, 0, 0.035), 0.2);
   }
   Eigen::Isometry3d grip = sim_.user_hand();
   sim_.carry_with_user_hand(leg);
@@ -460,7 +503,7 @@ std::string PhysicalWorld::check_legs() {
     // on the stack: still on the table, within reach?
     const bool on_table = p.z() > sc.table_height - 0.05 &&
                           std::abs(p.x() - sc.table_center.x()) < 0.45 &&
-                          std::abs(p.y() - sc.table_center.y()) < 0.65;
+                          std::abs(p.y() - sc.table_center.y()) < 0.75;
     if (!on_table) {
       task_.lose(i);
       notes += (notes.empty() ? "" : "; ") + std::string("leg ") + std::to_string(i) +

@@ -44,6 +44,7 @@ IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen
 
   IkResult best;
   best.position_error_m = best.rotation_error_rad = INFINITY;
+  int rejected = 0;  // solutions the accept test turned down
   std::uint64_t rng = 0x9E3779B97F4A7C15ull;
   auto score = [&](const IkResult& r) { return r.position_error_m + 0.1 * r.rotation_error_rad; };
 
@@ -65,7 +66,9 @@ IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen
       pose_error(X, goal, r.position_error_m, r.rotation_error_rad);
       if (r.position_error_m < o.position_tolerance_m &&
           r.rotation_error_rad < o.rotation_tolerance_rad) {
-        r.reached = true;
+        // reached; a rejected solution sends the search on to the next seed
+        r.reached = !o.accept || o.accept(q);
+        if (!r.reached) ++rejected;
         break;
       }
       // damped least squares step, plus the rest posture in the null space
@@ -93,6 +96,11 @@ IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen
       best = r;
       best.iterations = iterations;
     }
+  }
+  if (rejected > 0) {
+    best.message = "every solution found (" + std::to_string(rejected) +
+                   ") was turned down, e.g. in collision";
+    return best;
   }
   best.message = "unreachable within the usable joint limits: best " +
                  std::to_string(best.position_error_m * 1000.0) + " mm, " +

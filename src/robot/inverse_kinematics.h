@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <string>
 
 #include "robot/chain.h"
@@ -20,6 +21,9 @@ struct IkOptions {
   int max_iterations = 300;
   int restarts = 30;     // extra seeds after the given one and the rest posture
   Eigen::VectorXd rest;  // preferred posture; empty: the middle of the usable range
+  // a solution must also pass this test (a collision-free arm, say); the next seed is tried
+  // when it does not. Empty: every solution is taken
+  std::function<bool(const Eigen::VectorXd&)> accept;
 };
 
 struct IkResult {

@@ -36,7 +36,7 @@ struct SceneSpec {
   Eigen::Vector3d table_top_center{1.3, -0.5, 0.0};
   double table_top_size = 0.5, table_top_thickness = 0.03, socket_offset = 0.2;
   // places where Robin may put a leg down, on the table
-  std::vector<Eigen::Vector2d> locations{{0.5, -0.38}, {0.45, -0.28}};
+  std::vector<Eigen::Vector2d> locations{{0.9, 0.56}, {0.8, 0.6}};
   // the user across the table: the hand's rest and handover poses, the face
   Eigen::Vector3d user_hand_rest{1.35, 0.1, 0.95};
   Eigen::Vector3d user_palm_handover{0.85, 0.5, 0.86};

@@ -25,6 +25,8 @@ namespace {
 // collision groups
 constexpr int kRobot = 1 << 6, kStatic = 1 << 7, kLeg = 1 << 8, kUser = 1 << 9;
 constexpr int kAll = kRobot | kStatic | kLeg | kUser;
+// the assembly table: 0.8 m deep, this long along y
+constexpr double kTableLength = 1.4;
 
 btVector3 bt(const Eigen::Vector3d& v) {
   return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
@@ -206,7 +208,7 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
   for (int i = 0; i < n; ++i) {
     const robot::Joint& j = model_.joints()[order[i]];
     if (j.type != robot::Joint::Type::revolute) continue;
-    const double effort = 60.0;  // N m bound per joint and second of motion
+    const double effort = 250.0;  // N m: the LWR 4+ joints hold the arm against gravity
     auto motor =
         std::make_unique<btMultiBodyJointMotor>(robot_, i, btScalar(0), btScalar(effort * dt));
     motors_[i] = impl_->keep(std::move(motor), impl_->motors);
@@ -248,14 +250,16 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
       Eigen::Isometry3d::Identity(), Eigen::Vector3d::Ones());
   {
     auto table = std::make_unique<btCompoundShape>();
-    table->addChildShape(bt(translation(0, 0, h - 0.02)), box(0.8, 1.2, 0.04));
+    table->addChildShape(bt(translation(0, 0, h - 0.02)), box(0.8, kTableLength, 0.04));
     for (int sx : {-1, 1})
       for (int sy : {-1, 1})
-        table->addChildShape(bt(translation(sx * 0.35, sy * 0.55, (h - 0.04) / 2)),
+        table->addChildShape(bt(translation(sx * 0.35, sy * (kTableLength / 2 - 0.05), (h - 0.04) / 2)),
                              box(0.05, 0.05, h - 0.04));
     btCollisionShape* s = impl_->keep<btCollisionShape>(std::move(table), impl_->shapes);
     // the compound is built in the table frame with the long side along y
-    add_static("table", "table.glb", s, translation(c.x(), c.y(), 0), Eigen::Vector3d::Ones());
+    // the mesh is 1.2 m long: drawn stretched to the table's length
+    add_static("table", "table.glb", s, translation(c.x(), c.y(), 0),
+               Eigen::Vector3d(kTableLength / 1.2, 1, 1));
   }
   // the rack: two bars across the legs, 0.15 m either side of their middle
   const double y0 = scene_.first_leg_y - 0.06;
@@ -299,8 +303,10 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
         btScalar(scene_.leg_mass), impl_->keep<btMotionState>(std::move(state), impl_->states),
         leg_shape_, inertia);
     info.m_friction = btScalar(0.9);
-    info.m_rollingFriction = btScalar(0.002);
-    info.m_spinningFriction = btScalar(0.002);
+    // wood on wood: a leg put down does not roll away
+    info.m_rollingFriction = btScalar(0.02);
+    info.m_spinningFriction = btScalar(0.02);
+    info.m_angularDamping = btScalar(0.3);
     btRigidBody* b = impl_->keep(std::make_unique<btRigidBody>(info), impl_->bodies);
     b->setActivationState(DISABLE_DEACTIVATION);
     w.addRigidBody(b, kLeg, kAll);
@@ -514,7 +520,8 @@ std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
     std::vector<const btCollisionObject*> right_arm;  // robot links that still collide
     btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                              const btCollisionObjectWrapper* b, int, int) override {
-      if (cp.getDistance() >= btScalar(0)) return 0;
+      // touching is not hitting: resting contact stays within a few millimetres
+      if (cp.getDistance() >= btScalar(-0.003)) return 0;
       const btCollisionObject* other = b->getCollisionObject();
       if (other == probe) other = a->getCollisionObject();
       if (btMultiBodyLinkCollider::upcast(other) &&
@@ -539,6 +546,10 @@ std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
   };
   const std::vector<Eigen::Isometry3d> X_WL = model_.link_poses(q);
   Hit hit;
+  // the query passes Bullet's group filter of every body it may hit (as a static body
+  // would), the right arm's links included; the acting arm's own links are skipped above
+  hit.m_collisionFilterGroup = kStatic;
+  hit.m_collisionFilterMask = kAll;
   for (int leg : ignore) hit.skip.push_back(legs_.at(leg));
   // the acting (left) arm must not hit the right arm, which stands at rest
   for (int l = 0; l < model_.num_links(); ++l)

@@ -40,6 +40,7 @@ TEST(PhysicalWorld, AGraspedLegStaysInTheHandThroughFullSpeedMotions) {
   // to the user, to a location, back to the user: the leg must not move in the hand
   const int palm = robin().link("left_sdh_palm");
   for (const char* a : {"human", "location", "human"}) {
+    if (std::string(a) == "location") r.world.point_at({task::Target::Kind::location, 1});
     const auto out = r.world.execute(A(a));
     ASSERT_FALSE(out.failed) << a << ": " << out.message;
     const Eigen::Isometry3d want = r.sim.link_pose(palm) * r.sim.held_offset();
@@ -56,8 +57,8 @@ TEST(PhysicalWorld, ALegKnockedOffTheTableIsDetectedAndReported) {
   for (int s = 0; s < 480; ++s) r.sim.step();
   ASSERT_LT(r.sim.leg_pose(3).translation().z(), r.scene.table_height - 0.1);
   const auto out = r.world.execute(A("object"));
-  EXPECT_NE(out.effect.note.find("leg 3 fell off the table: lost"), std::string::npos)
-      << out.effect.note;
+  EXPECT_NE(out.message.find("leg 3 fell off the table: lost"), std::string::npos)
+      << out.message;
   EXPECT_EQ(r.world.task().legs_lost(), 1);
   EXPECT_EQ(r.world.task().leg(3), task::LegState::lost);
 }
@@ -68,8 +69,10 @@ TEST(PhysicalWorld, ASlippedLegIsNoticedAndGraspedAgain) {
   ASSERT_TRUE(r.world.execute(A("close")).effect.grasped);
   // the grasp gives way: the leg drops back onto the rack
   r.sim.detach_from_robot();
+  // the next action finds the slip first, reports it and is not carried out
   const auto out = r.world.execute(A("human"));
-  EXPECT_NE(out.effect.note.find("leg 0 slipped"), std::string::npos) << out.effect.note;
+  EXPECT_TRUE(out.failed);
+  EXPECT_NE(out.message.find("leg 0 slipped"), std::string::npos) << out.message;
   EXPECT_EQ(r.world.task().held_leg(), -1);
   ASSERT_EQ(r.world.task().leg(0), task::LegState::stack) << "it landed within reach";
   // the user asks again: open, reach, grasp
