@@ -2,7 +2,13 @@
 // wall second = steps/s / 240), and the wall time of a 3-table physical episode.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "app/factory.h"
+#include "loop/episode.h"
+#include "pil/policy.h"
+#include "user/noisy_oracle.h"
+#include "user/virtual_user.h"
 #include "app/scenario.h"
 #include "physical/physical_world.h"
 #include "robot/robot_model.h"

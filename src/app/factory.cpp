@@ -67,6 +67,8 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
     physical::PhysicalOptions o;
     o.dump = dump;
     o.speed_scale = sc.physics.speed_scale;
+    o.planner.planner = sc.physics.planner;
+    o.planner.time_budget_s = sc.physics.plan_time_s;
     p->world = std::make_unique<physical::PhysicalWorld>(task::TableAssembly(sc.vocab, sc.layout),
                                                          *p->sim, o);
   } catch (const robot::ModelError& e) {

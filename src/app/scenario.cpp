@@ -4,6 +4,7 @@
 #include <map>
 
 #include "pil/policy.h"
+#include "plan/arm_planner.h"
 
 namespace app {
 namespace {
@@ -303,6 +304,12 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.physics.speed_scale = ph.number("speed_scale", sc.physics.speed_scale);
   if (!(sc.physics.speed_scale > 0.0 && sc.physics.speed_scale <= 1.0))
     ph.fail("speed_scale", "a share of the speed limits in (0, 1]");
+  sc.physics.planner = ph.string("planner", sc.physics.planner);
+  if (!plan::ArmPlanner::known_planner(sc.physics.planner))
+    ph.fail("planner", "rrt_connect, rrt, prm or kpiece");
+  sc.physics.plan_time_s = ph.number("plan_time_s", sc.physics.plan_time_s);
+  if (!(sc.physics.plan_time_s > 0.0 && sc.physics.plan_time_s <= 60.0))
+    ph.fail("plan_time_s", "a time budget in (0, 60] seconds");
   ph.finish();
 
   JsonReader sw = r.object("sweep");

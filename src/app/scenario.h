@@ -63,6 +63,8 @@ struct Scenario {
     double rate_hz = 240.0;
     int solver_iterations = 50;
     double speed_scale = 0.5;  // share of the joints' speed limits the arm uses
+    std::string planner = "rrt_connect";  // OMPL planner for moves whose straight path is blocked
+    double plan_time_s = 1.0;             // time budget of one planning query
   } physics;
   struct Sweep {
     std::vector<std::string> methods;
