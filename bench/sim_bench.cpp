@@ -4,7 +4,13 @@
 
 #include <algorithm>
 
+#include <algorithm>
+
 #include "app/factory.h"
+#include "loop/episode.h"
+#include "pil/policy.h"
+#include "user/noisy_oracle.h"
+#include "user/virtual_user.h"
 #include "loop/episode.h"
 #include "pil/policy.h"
 #include "user/noisy_oracle.h"
@@ -49,5 +55,31 @@ void BM_PhysicalEpisode3Tables(benchmark::State& st) {
   st.counters["sim_time_s"] = sim_s;
 }
 BENCHMARK(BM_PhysicalEpisode3Tables)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// issue 4: planning time per query over the default scenario's moves (median, 95th
+// percentile, wall clock) and the share of NT it would take
+void BM_PlanningQueriesOfTheDefaultEpisode(benchmark::State& st) {
+  const task::TaskVocabulary tv = task::TaskVocabulary::paper();
+  for (auto _ : st) {
+    sim::SceneSpec scene;
+    sim::SimWorld w(robin(), scene, app::asset_root());
+    physical::PhysicalWorld pw(task::TableAssembly(tv, {3, 4, 2}), w);
+    user::NoisyOracle oracle({}, tv.vocab().num_gestures(), pil::Rng::derive(1, "detector"));
+    user::VirtualUser person(tv, {}, pil::Rng::derive(1, "user"));
+    pil::RngChooser chooser(pil::Rng::derive(1, "policy"));
+    auto policy = pil::make_policy("pil2", tv.vocab(), chooser, user::paper_meanings(tv));
+    loop::Episode ep(tv, pw, oracle, person, *policy, {});
+    const loop::EpisodeResult r = ep.run();
+    std::vector<double> q = pw.plan_stats().query_s;
+    std::sort(q.begin(), q.end());
+    if (q.empty()) continue;
+    st.counters["queries"] = static_cast<double>(q.size());
+    st.counters["searches"] = pw.plan_stats().searches;
+    st.counters["median_ms"] = 1e3 * q[q.size() / 2];
+    st.counters["p95_ms"] = 1e3 * q[std::min(q.size() - 1, q.size() * 95 / 100)];
+    st.counters["share_of_nt"] = pw.plan_stats().planning_s / r.counters.nt_s;
+  }
+}
+BENCHMARK(BM_PlanningQueriesOfTheDefaultEpisode)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
