@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "physical/physical_world.h"
+#include "plan/trajectory.h"
 #include "robot/inverse_kinematics.h"
 #include "robot/robot_model.h"
 
@@ -61,10 +64,11 @@ TEST(ArmPlanner, APathAroundTheRackIsCheckedDenselyAndFoundFree) {
   // densely: 0.01 rad per joint and 1 cm at the hand
   for (size_t k = 1; k < r.path.size(); ++k) {
     const Eigen::VectorXd d = r.path[k] - r.path[k - 1];
-    const double hand = (w.arm.forward(r.path[k]).translation() -
-                         w.arm.forward(r.path[k - 1]).translation()).norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(std::max(
-                                  d.cwiseAbs().maxCoeff() / 0.01, hand / 0.01))));
+    const double hand =
+        (w.arm.forward(r.path[k]).translation() - w.arm.forward(r.path[k - 1]).translation())
+            .norm();
+    const int n = std::max(
+        1, static_cast<int>(std::ceil(std::max(d.cwiseAbs().maxCoeff() / 0.01, hand / 0.01))));
     for (int s = 0; s <= n; ++s)
       ASSERT_TRUE(w.free(r.path[k - 1] + d * (static_cast<double>(s) / n)))
           << "segment " << k << " sample " << s;
@@ -79,11 +83,115 @@ TEST(ArmPlanner, AGoalInsideAnObstacleFailsWithinTheBudget) {
   ASSERT_FALSE(w.free(inside));
   plan::PlannerOptions o;
   o.time_budget_s = 0.5;
-  plan::ArmPlanner planner(w.usable(), [&](const Eigen::VectorXd& q) { return w.free(q); }, o);
+  plan::ArmPlanner planner(
+      w.usable(), [&](const Eigen::VectorXd& q) { return w.free(q); }, o);
   const plan::PlanResult r = planner.plan(a, inside);
   EXPECT_FALSE(r.solved);
   EXPECT_NE(r.message.find("in collision"), std::string::npos) << r.message;
   EXPECT_LT(r.planning_s, o.time_budget_s);
+}
+
+// the LWR 4+ speed limits (rad/s) and the acceleration limits pilsim assumes (full speed in
+// 0.25 s)
+Eigen::VectorXd lwr_speeds() {
+  Eigen::VectorXd v(7);
+  v << 110, 110, 128, 128, 204, 184, 184;
+  return v * kPi / 180.0;
+}
+Eigen::VectorXd lwr_accelerations() { return lwr_speeds() / 0.25; }
+
+Eigen::VectorXd joints(std::initializer_list<double> v) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(v.size()));
+  int i = 0;
+  for (double x : v) q[i++] = x;
+  return q;
+}
+
+TEST(TimedPath, ASingleSegmentTakesTheAnalyticTrapezoidTime) {
+  const Eigen::VectorXd v = lwr_speeds(), a = lwr_accelerations();
+  // a long move of joint 1 alone: accelerate 0.25 s, cruise, decelerate 0.25 s
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(7), q1 = joints({2.0, 0, 0, 0, 0, 0, 0});
+  const plan::TimedPath p({q0, q1}, v, a);
+  EXPECT_NEAR(p.duration(), 2.0 / v[0] + v[0] / a[0], 1e-12);
+  EXPECT_NEAR(p.duration(), plan::TimedPath::segment_time(q1 - q0, v, a), 1e-12);
+  // a short one never reaches full speed: a triangle, 2 sqrt(d / a)
+  const Eigen::VectorXd q2 = joints({0, 0, 0, 0, 0.1, 0, 0});
+  const plan::TimedPath s({q0, q2}, v, a);
+  EXPECT_NEAR(s.duration(), 2.0 * std::sqrt(0.1 / a[4]), 1e-12);
+  EXPECT_LT(s.sample(s.duration() / 2).qd.cwiseAbs().maxCoeff(), v[4]);
+  // several joints: the one that needs longest sets the time, the others follow in step
+  const Eigen::VectorXd q3 = joints({0.5, -1.0, 0.2, 0, 1.5, 0, 0});
+  const plan::TimedPath m({q0, q3}, v, a);
+  double slowest = 0;
+  for (int i = 0; i < 7; ++i) {
+    if (q3[i] == 0) continue;
+    const double d = std::abs(q3[i]);
+    slowest = std::max(
+        slowest, d / v[i] >= v[i] / a[i] ? d / v[i] + v[i] / a[i] : 2.0 * std::sqrt(d / a[i]));
+  }
+  EXPECT_NEAR(m.duration(), slowest, 1e-12);
+}
+
+TEST(TimedPath, StaysWithinTheSpeedAndAccelerationLimitsAndHitsEveryWaypoint) {
+  const Eigen::VectorXd v = lwr_speeds(), a = lwr_accelerations();
+  const std::vector<Eigen::VectorXd> path{
+      joints({0, 0, 0, 0, 0, 0, 0}), joints({0.4, -0.8, 0.1, 1.2, 0, 0.3, -0.2}),
+      joints({0.4, -0.8, 0.1, 1.2, 0, 0.3, -0.2}),  // repeated: dropped
+      joints({-1.0, 0.2, 0.9, 0.4, 1.7, -0.6, 0.8}),
+      joints({-1.02, 0.2, 0.9, 0.4, 1.7, -0.6, 0.8})};
+  const plan::TimedPath p(path, v, a);
+  ASSERT_EQ(p.waypoints().size(), 4u);
+  // the endpoints and every waypoint, at rest
+  EXPECT_LT((p.sample(0).q - path.front()).norm(), 1e-12);
+  EXPECT_LT((p.sample(p.duration()).q - path.back()).norm(), 1e-12);
+  for (int k = 0; k < 4; ++k) {
+    const plan::TrajectorySample s = p.sample(p.arrival(k));
+    EXPECT_LT((s.q - p.waypoints()[k]).norm(), 1e-12) << k;
+    EXPECT_LT(s.qd.norm(), 1e-12) << k;
+  }
+  EXPECT_NEAR(p.arrival(3), p.duration(), 1e-12);
+  // sampled at 1 ms: within the limits, and the finite differences agree
+  const double dt = 1e-3;
+  plan::TrajectorySample prev = p.sample(0);
+  double total = 0;
+  for (int k = 1; k < 4; ++k)
+    total += plan::TimedPath::segment_time(p.waypoints()[k] - p.waypoints()[k - 1], v, a);
+  EXPECT_NEAR(p.duration(), total, 1e-12) << "rest to rest at each waypoint, no slack";
+  for (double t = dt; t <= p.duration() + dt; t += dt) {
+    const plan::TrajectorySample s = p.sample(t);
+    for (int i = 0; i < 7; ++i) {
+      ASSERT_LE(std::abs(s.qd[i]), v[i] * (1 + 1e-9)) << "t " << t << " joint " << i;
+      ASSERT_LE(std::abs(s.qdd[i]), a[i] * (1 + 1e-9)) << "t " << t << " joint " << i;
+      // speeds from positions, accelerations from speeds
+      ASSERT_LE(std::abs(s.q[i] - prev.q[i]), v[i] * dt * (1 + 1e-9)) << t;
+      ASSERT_LE(std::abs(s.qd[i] - prev.qd[i]), a[i] * dt * (1 + 1e-9)) << t;
+    }
+    prev = s;
+  }
+}
+
+TEST(TimedPath, BrakingStopsOnThePathWithinTheAccelerationLimit) {
+  const Eigen::VectorXd v = lwr_speeds(), a = lwr_accelerations();
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(7), q1 = joints({1.5, -1.0, 0, 0.5, 0, 0, 0});
+  const plan::TimedPath p({q0, q1}, v, a);
+  const double tb = p.duration() * 0.4;  // cruising
+  const double stop = p.braking_time(tb);
+  ASSERT_GT(stop, 0.0);
+  EXPECT_LT(stop, p.duration() - tb);
+  plan::TrajectorySample prev = p.braking(tb, 0);
+  EXPECT_LT((prev.q - p.sample(tb).q).norm(), 1e-12);
+  EXPECT_LT((prev.qd - p.sample(tb).qd).norm(), 1e-12);
+  for (double tau = 1e-3; tau <= stop + 0.01; tau += 1e-3) {
+    const plan::TrajectorySample s = p.braking(tb, tau);
+    for (int i = 0; i < 7; ++i) ASSERT_LE(std::abs(s.qdd[i]), a[i] * (1 + 1e-9));
+    // on the segment from q0 to q1, going forward
+    const double u = (s.q - q0).dot(q1 - q0) / (q1 - q0).squaredNorm();
+    ASSERT_LT((q0 + (q1 - q0) * u - s.q).norm(), 1e-9);
+    ASSERT_GE(u + 1e-12, (prev.q - q0).dot(q1 - q0) / (q1 - q0).squaredNorm());
+    prev = s;
+  }
+  EXPECT_LT(prev.qd.norm(), 1e-12) << "at rest after braking";
+  EXPECT_LT((prev.q - q1).norm(), (p.sample(tb).q - q1).norm());
 }
 
 TEST(ArmPlanner, UnknownPlannersAreRefused) {
