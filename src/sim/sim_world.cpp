@@ -612,8 +612,15 @@ std::vector<BodyPose> SimWorld::snapshot() const {
     X.translate(Eigen::Vector3d(0, 0, -scene_.leg_length / 2));  // the mesh starts at the end
     out.push_back({"leg" + std::to_string(i), "leg.glb", X, Eigen::Vector3d::Ones()});
   }
-  out.push_back({"user_hand", "hand_palm.glb", user_hand(), Eigen::Vector3d::Ones()});
+  if (user_hand_shape_)
+    out.insert(out.end(), user_hand_shape_->begin(), user_hand_shape_->end());
+  else
+    out.push_back({"user_hand", "hand_palm.glb", user_hand(), Eigen::Vector3d::Ones()});
   return out;
+}
+
+void SimWorld::set_user_hand_shape(std::optional<std::vector<BodyPose>> bodies) {
+  user_hand_shape_ = std::move(bodies);
 }
 
 std::string SimWorld::snapshot_json(const std::string& event) const {

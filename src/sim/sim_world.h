@@ -31,6 +31,8 @@ struct BodyPose {
   std::string mesh;  // the mesh it is drawn with ("" for primitives)
   Eigen::Isometry3d X_WB;
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  // drawn in this colour instead of the mesh's materials (e.g. a user's skin tone)
+  std::optional<Eigen::Vector3d> colour;
 };
 
 class SimWorld {
@@ -86,6 +88,11 @@ class SimWorld {
   Eigen::Isometry3d user_hand() const;
   void carry_with_user_hand(int leg);  // -1: none
   int carried_leg() const { return carried_leg_; }
+  // how the user's hand is drawn: these bodies (world poses, e.g. sim::hand_bodies() of a
+  // posed gesture) in snapshot() instead of the single "user_hand" palm; nullopt: the palm
+  // again. Drawing only: the kinematic hand's physics and pose (user_hand()) stay as they are.
+  void set_user_hand_shape(std::optional<std::vector<BodyPose>> bodies);
+  const std::optional<std::vector<BodyPose>>& user_hand_shape() const { return user_hand_shape_; }
 
   // the first thing the robot at configuration q would hit (the arm and hand links and the
   // held leg against the table, racks, legs, the table top and the user), or nothing;
@@ -137,6 +144,7 @@ class SimWorld {
   btMultiBodyFixedConstraint* grasp_ = nullptr;
   btTypedConstraint* carry_ = nullptr;
   int held_leg_ = -1, held_link_ = -1, carried_leg_ = -1;
+  std::optional<std::vector<BodyPose>> user_hand_shape_;
   Eigen::Isometry3d X_LLeg_ = Eigen::Isometry3d::Identity();
   long steps_ = 0;
   int contacts_table_ = 0, contacts_user_ = 0;
