@@ -77,7 +77,7 @@ struct HandParams {
 };
 // a user's hand drawn from rng: length in [0.18, 0.20], a skin tone on a light-to-dark ramp,
 // wrist offsets (flexion and roll within +-6 deg, deviation within +-10 deg), pose noise in
-// [0.01, 0.04] rad; throws std::invalid_argument for nothing, draws a fixed number of values
+// [0.01, 0.04) rad; always the same number of draws
 HandParams draw_hand_params(pil::Rng& rng, bool right = true);
 // throws std::invalid_argument naming a NaN or out-of-range field
 void check_hand_params(const HandParams& p);
