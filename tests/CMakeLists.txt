@@ -49,6 +49,13 @@ target_link_libraries(test_plan PRIVATE pilsim_app physical plan GTest::gtest GT
 target_compile_definitions(test_plan PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_plan PROPERTIES LABELS physical TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
+add_test(NAME cli.render_writes_pngs COMMAND bash ${CLI_TEST} render_writes_pngs
+         $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.render_writes_pngs PROPERTIES LABELS render)
+add_test(NAME physical.dump_images_one_table COMMAND bash ${CLI_TEST} dump_images_one_table
+         $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(physical.dump_images_one_table PROPERTIES LABELS physical TIMEOUT 600)
+
 # the physical world end to end
 add_test(NAME physical.matches_symbolic COMMAND bash ${CLI_TEST} physical_matches_symbolic
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -61,3 +68,11 @@ foreach(scene ${SCENES})
   add_test(NAME check.${stem} COMMAND pilsim check ${scene} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(check.${stem} PROPERTIES LABELS cli)
 endforeach()
+
+# the renderer, headless (EGL device or Mesa surfaceless): DISPLAY is unset on purpose
+add_executable(test_render render/render_test.cpp)
+target_link_libraries(test_render PRIVATE pilsim_app perception render physical GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_render PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PILSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_render PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_TIMEOUT 60
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

@@ -15,6 +15,7 @@
 #include "app/figure.h"
 #include "app/knowledge_json.h"
 #include "app/outputs.h"
+#include "app/render_cmd.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
 #include "loop/trace.h"
@@ -43,7 +44,7 @@ const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
 }
 
 struct RunArgs {
-  std::string scenario, out = "out", method, world, perception, learnt;
+  std::string scenario, out = "out", method, world, perception, learnt, dump_images;
   std::uint64_t seed = 0;
   double rate = -1.0;
   bool seed_set = false, quiet = false, dump_state = false;
@@ -89,6 +90,9 @@ int cmd_run(const RunArgs& a) {
   if (a.dump_state && spec.world != "physical")
     throw InputError("--dump-state: body poses come from the physical world (--world physical)");
   if (a.dump_state) spec.dump_state = &state;
+  if (!a.dump_images.empty() && spec.world != "physical")
+    throw InputError("--dump-images: images come from the physical world (--world physical)");
+  spec.dump_images = a.dump_images;
   const EpisodeRun run = run_episode(sc, spec);
   std::ostringstream trace;
   loop::write_trace_tsv(trace, run.result.trace, sc.vocab.vocab());
@@ -217,6 +221,9 @@ int main(int argc, char** argv) {
   run->add_option("--learnt", ra.learnt, "start from the associations of a learnt.json");
   run->add_flag("--dump-state", ra.dump_state,
                 "physical world: write state.jsonl, the body poses after every action and gaze");
+  run->add_option("--dump-images", ra.dump_images,
+                  "physical world: write the head and overview views at every step into this "
+                  "folder (step_NNNN_{start,gaze,end}_{head,overview}_{rgb,depth,ids}.png)");
   run->add_flag("--quiet,-q", ra.quiet, "print nothing");
 
   SweepArgs sa;
@@ -242,6 +249,16 @@ int main(int argc, char** argv) {
       cli.add_subcommand("check", "run scenarios and compare them with their expect blocks");
   check->add_option("scenarios", check_files, "scenario files")->required();
 
+  RenderArgs rna;
+  auto* render_sc = cli.add_subcommand(
+      "render", "draw what a camera sees of the scenario's physical world, as PNGs");
+  render_sc->add_option("scenario", rna.scenario,
+                        "scenario file (default assets/scenes/table_assembly.json)");
+  render_sc->add_option("--camera", rna.cameras, "head, overview (repeatable)")
+      ->check(CLI::IsMember({"head", "overview"}));
+  render_sc->add_option("--out", rna.out, "output folder")->capture_default_str();
+  render_sc->add_flag("--quiet,-q", rna.quiet, "print nothing");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -253,6 +270,7 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(ra);
     if (*sweep) return cmd_sweep(sa);
     if (*check) return cmd_check(check_files);
+    if (*render_sc) return cmd_render(rna, default_scenario());
   } catch (const InputError& e) {
     std::cerr << "pilsim: " << e.what() << "\n";
     return 2;

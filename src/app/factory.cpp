@@ -1,8 +1,11 @@
 #include "app/factory.h"
 
+#include <cstdio>
+
 #include <filesystem>
 #include <memory>
 
+#include "app/render_cmd.h"
 #include "physical/physical_world.h"
 #include "pil/chooser.h"
 #include "pil/policy.h"
@@ -36,15 +39,6 @@ std::string asset_root() {
   return PILSIM_SOURCE_DIR;
 }
 
-namespace {
-
-// the physical world's parts, owned together
-struct Physical {
-  robot::RobotModel model;
-  std::unique_ptr<sim::SimWorld> sim;
-  std::unique_ptr<physical::PhysicalWorld> world;
-};
-
 std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) {
   auto p = std::make_unique<Physical>();
   const std::string root = asset_root();
@@ -69,6 +63,8 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
     o.speed_scale = sc.physics.speed_scale;
     o.planner.planner = sc.physics.planner;
     o.planner.time_budget_s = sc.physics.plan_time_s;
+    o.user_margin_m = sc.physics.user_margin_m;
+    o.asset_root = root;
     p->world = std::make_unique<physical::PhysicalWorld>(task::TableAssembly(sc.vocab, sc.layout),
                                                          *p->sim, o);
   } catch (const robot::ModelError& e) {
@@ -80,8 +76,6 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
   }
   return p;
 }
-
-}  // namespace
 
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   if (spec.world != "symbolic" && spec.world != "physical")
@@ -119,6 +113,16 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   }
 
   loop::Episode episode(sc.vocab, *world, perception, person, *policy, sc.protocol);
+  std::unique_ptr<ImageDumper> images;
+  if (!spec.dump_images.empty()) {
+    if (!phys) throw InputError("--dump-images: images come from the physical world (--world physical)");
+    images = std::make_unique<ImageDumper>(sc, spec.dump_images);  // fails here without EGL
+    episode.set_observer([&](int step, const std::string& phase) {
+      char stem[64];
+      std::snprintf(stem, sizeof stem, "step_%04d_%s", step, phase.c_str());
+      images->dump(*phys->sim, stem);
+    });
+  }
   EpisodeRun run;
   run.result = episode.run();
   run.learnt = policy->knowledge();
@@ -129,7 +133,13 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
                          {"contacts_robot_user", phys->sim->contacts_robot_user()},
                          {"plan_queries", phys->world->plan_stats().queries},
                          {"plan_searches", phys->world->plan_stats().searches},
-                         {"plan_failures", phys->world->plan_stats().failures}};
+                         {"plan_failures", phys->world->plan_stats().failures},
+                         {"plan_rechecks", phys->world->plan_stats().rechecks},
+                         {"plan_replans", phys->world->plan_stats().replans},
+                         {"motions_blocked", phys->world->plan_stats().blocked},
+                         {"max_tracking_error_rad", phys->world->max_tracking_error()},
+                         {"nt_plan_s", phys->world->nt_plan_s()},
+                         {"nt_exec_s", phys->world->nt_exec_s()}};
   }
   return run;
 }

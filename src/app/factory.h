@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -11,7 +12,10 @@
 
 #include "app/scenario.h"
 #include "loop/episode.h"
+#include "physical/physical_world.h"
 #include "pil/knowledge.h"
+#include "robot/robot_model.h"
+#include "sim/sim_world.h"
 
 namespace app {
 
@@ -23,6 +27,7 @@ struct EpisodeSpec {
   std::string perception = "oracle";
   const pil::Knowledge* start = nullptr;  // learnt associations to begin with
   std::ostream* dump_state = nullptr;     // physical world: a JSON line per action and gaze
+  std::string dump_images;                // physical world: head and overview PNGs per step
 };
 
 struct EpisodeRun {
@@ -37,6 +42,16 @@ EpisodeSpec default_spec(const Scenario& sc);
 
 // the folder assets/ is found in: the working folder if it has them, else the source tree
 std::string asset_root();
+
+// the physical world's parts, owned together (the sim world refers to the model)
+struct Physical {
+  robot::RobotModel model;
+  std::unique_ptr<sim::SimWorld> sim;
+  std::unique_ptr<physical::PhysicalWorld> world;
+};
+
+// the physical world of a scenario, Robin at its start pose; throws InputError
+std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump);
 
 // runs one episode; throws InputError for a world or perception that cannot be built
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec);

@@ -310,7 +310,18 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.physics.plan_time_s = ph.number("plan_time_s", sc.physics.plan_time_s);
   if (!(sc.physics.plan_time_s > 0.0 && sc.physics.plan_time_s <= 60.0))
     ph.fail("plan_time_s", "a time budget in (0, 60] seconds");
+  sc.physics.user_margin_m = ph.number("user_margin_m", sc.physics.user_margin_m);
+  if (!(sc.physics.user_margin_m >= 0.0 && sc.physics.user_margin_m <= 0.1))
+    ph.fail("user_margin_m", "a distance in [0, 0.1] m");
   ph.finish();
+
+  JsonReader cam = r.object("camera");
+  sc.camera.width = cam.integer("width", sc.camera.width, 16, 4096);
+  sc.camera.height = cam.integer("height", sc.camera.height, 16, 4096);
+  sc.camera.hfov_deg = cam.number("hfov_deg", sc.camera.hfov_deg);
+  if (!(sc.camera.hfov_deg >= 20.0 && sc.camera.hfov_deg <= 150.0))
+    cam.fail("hfov_deg", "a horizontal field of view in [20, 150] degrees");
+  cam.finish();
 
   JsonReader sw = r.object("sweep");
   sc.sweep.methods = sw.strings("methods", pil::paper_methods());

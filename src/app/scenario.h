@@ -65,7 +65,15 @@ struct Scenario {
     double speed_scale = 0.5;  // share of the joints' speed limits the arm uses
     std::string planner = "rrt_connect";  // OMPL planner for moves whose straight path is blocked
     double plan_time_s = 1.0;             // time budget of one planning query
+    double user_margin_m = 0.03;  // the arm keeps this far from the user's body and hand
   } physics;
+  // the robot-head camera (robin-facts.md: the left eye's wide-angle camera) and the
+  // overview camera: image size and horizontal field of view
+  struct Camera {
+    int width = 640;
+    int height = 480;
+    double hfov_deg = 65.0;
+  } camera;
   struct Sweep {
     std::vector<std::string> methods;
     std::vector<double> rates{0.6, 0.8, 1.0};

@@ -48,6 +48,11 @@ void Episode::face_gaze() {
   ++result_.counters.face_gazes;
 }
 
+void Episode::record(const TraceRow& row) {
+  result_.trace.push_back(row);
+  if (observer_) observer_(static_cast<int>(result_.trace.size()), "end");
+}
+
 EpisodeResult Episode::run() {
   result_ = {};
   Counters& c = result_.counters;
@@ -56,6 +61,7 @@ EpisodeResult Episode::run() {
   // start: hand open and free at home, a_0 = open (section 2.2); the robot looks up, ready
   int a_t = vocab_.initial_action();
   int h_t = world_.task().hand_state();
+  if (observer_) observer_(0, "start");
   face_gaze();
 
   std::optional<pil::State> s_prev;  // s_{t-1} of the last executed step
@@ -165,6 +171,7 @@ EpisodeResult Episode::run() {
       // the gaze announces the action (section 2.1); the user answers or stays silent
       c.nt_s += world_.gaze(row.gaze);
       ++c.action_gazes;
+      if (observer_) observer_(static_cast<int>(result_.trace.size()) + 1, "gaze");
       bool ok = true;
       if (const auto fb = user_.feedback_for(prop.action, want)) {
         row.shown_feedback = fb->id;
@@ -172,7 +179,7 @@ EpisodeResult Episode::run() {
         if (!det) {
           result_.stop_reason = "feedback was not detected after " +
                                 std::to_string(config_.max_repeats) + " attempts";
-          result_.trace.push_back(row);
+          record(row);
           break;
         }
         ok = det->sign.id == 0;
@@ -182,7 +189,7 @@ EpisodeResult Episode::run() {
       row.ok = ok;
 
       if (!ok) {
-        result_.trace.push_back(row);
+        record(row);
         if (predicted) {
           // a wrong prediction: drop it, look at the user and wait for the gesture
           ++c.predictions_rejected;
@@ -207,7 +214,7 @@ EpisodeResult Episode::run() {
         // the world could not do it: the robot stops, looks at the user, waits
         ++c.world_failures;
         row.note = "failed: " + out.message;
-        result_.trace.push_back(row);
+        record(row);
         if (++failures_in_a_row >= config_.max_world_failures) {
           result_.stop_reason = "the world could not carry out " +
                                 std::to_string(failures_in_a_row) +
@@ -229,7 +236,7 @@ EpisodeResult Episode::run() {
       prediction = policy_.predict_next_gesture(s, prop.action);
       row.predicted = prediction;
       row.note = out.effect.note;
-      result_.trace.push_back(row);
+      record(row);
       face_gaze();
       break;
     }

@@ -3,6 +3,7 @@
 // metrics of section 4.2. It knows the world and the perception only through task/'s seams.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,10 +80,17 @@ class Episode {
           user::VirtualUser& user, pil::Policy& policy, EpisodeConfig config);
   EpisodeResult run();
 
+  // called with the step (1 + the trace row's index) and the phase: "gaze" once the gaze
+  // announcing the row's candidate is held, "end" once the row is settled (executed,
+  // rejected or failed); step 0 "start" before the first gesture. For image dumps.
+  using Observer = std::function<void(int step, const std::string& phase)>;
+  void set_observer(Observer o) { observer_ = std::move(o); }
+
  private:
   // the user shows a sign until it is detected (discarded ones are repeated)
   std::optional<task::Detection> show(const task::Sign& sign);
   void face_gaze();
+  void record(const TraceRow& row);
 
   const task::TaskVocabulary& vocab_;
   task::World& world_;
@@ -91,6 +99,7 @@ class Episode {
   pil::Policy& policy_;
   EpisodeConfig config_;
   EpisodeResult result_;
+  Observer observer_;
 };
 
 }  // namespace loop

@@ -73,6 +73,55 @@ physical_matches_symbolic)
   "$pilsim" run "$scene" --world physical --dump-state --out "$tmp/p2" -q || fail "physical 2"
   cmp "$tmp/p/state.jsonl" "$tmp/p2/state.jsonl" || fail "state dumps differ"
   ;;
+render_writes_pngs)
+  # issue 5: pilsim render writes RGB, 16-bit depth and id PNGs of the scenario's size
+  printf '{"camera": {"width": 320, "height": 200, "hfov_deg": 60}}' > "$tmp/cam.json"
+  env -u DISPLAY "$pilsim" render "$tmp/cam.json" --camera head --camera overview \
+    --out "$tmp/r" > "$tmp/stdout" 2> "$tmp/err" || fail "render exited $?: $(cat "$tmp/err")"
+  grep -q "OpenGL 4" "$tmp/err" || fail "no driver line: $(cat "$tmp/err")"
+  for v in head overview; do
+    for k in rgb depth ids; do [ -s "$tmp/r/${v}_$k.png" ] || fail "no ${v}_$k.png"; done
+  done
+  python3 - "$tmp/r" <<'PY' || fail "png headers"
+import struct, sys
+def hdr(f):
+    b = open(f, 'rb').read(33)
+    assert b[:8] == b'\x89PNG\r\n\x1a\n', f
+    w, h, depth, colour = struct.unpack('>IIBB', b[16:26])
+    return w, h, depth, colour
+d = sys.argv[1]
+for v in ('head', 'overview'):
+    assert hdr(f'{d}/{v}_rgb.png') == (320, 200, 8, 2), hdr(f'{d}/{v}_rgb.png')
+    assert hdr(f'{d}/{v}_depth.png') == (320, 200, 16, 0), hdr(f'{d}/{v}_depth.png')
+    assert hdr(f'{d}/{v}_ids.png')[:2] == (320, 200)
+PY
+  printf '{"camera": {"hfov_deg": 200}}' > "$tmp/bad.json"
+  "$pilsim" render "$tmp/bad.json" --out "$tmp/b" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "bad camera: exit $rc"
+  grep -q "bad.json: /camera/hfov_deg: expected a horizontal field of view" "$tmp/err" \
+    || fail "$(cat "$tmp/err")"
+  [ ! -e "$tmp/b" ] || fail "output written for bad input"
+  ;;
+dump_images_one_table)
+  # issue 5: run --dump-images writes the head view and the overview at every step
+  printf '{"task": {"tables": 1}, "camera": {"width": 160, "height": 120}}' > "$tmp/one.json"
+  env -u DISPLAY "$pilsim" run "$tmp/one.json" --world physical --dump-images "$tmp/img" \
+    --out "$tmp/o" -q || fail "run exited $?"
+  rows=$(($(wc -l < "$tmp/o/trace.tsv") - 1))
+  [ "$rows" -gt 5 ] || fail "only $rows rows"
+  for v in head overview; do
+    [ -s "$tmp/img/step_0000_start_${v}_rgb.png" ] || fail "no start $v"
+    n=$(ls "$tmp/img" | grep -c "_${v}_rgb.png")
+    [ "$n" -eq $((2 * rows + 1)) ] || fail "$n $v images for $rows rows"
+  done
+  [ -s "$tmp/img/step_0001_gaze_head_depth.png" ] || fail "no first gaze depth"
+  # two images of the head camera differ when the robot has gazed elsewhere
+  cmp -s "$tmp/img/step_0000_start_head_rgb.png" "$tmp/img/step_0001_gaze_head_rgb.png" \
+    && fail "the gaze did not move the head camera's view"
+  "$pilsim" run "$scene" --dump-images "$tmp/x" --out "$tmp/o2" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "symbolic --dump-images: exit $rc"
+  [ ! -e "$tmp/x" ] || fail "images written for the symbolic world"
+  ;;
 sweep_jobs_independent)
   "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"
   "$pilsim" sweep "$scene" --reps 3 --jobs 2 --out "$tmp/j2" -q || fail "jobs 2"

@@ -1,0 +1,45 @@
+// The renderer's frame rate: the default scene at the start of an episode, 640x480, one pass
+// filling RGB + linear depth + instance ids, read back into OpenCV matrices. Reports frames
+// per second and the driver (llvmpipe on a machine without a GPU).
+#include <benchmark/benchmark.h>
+
+#include "perception/scene_view.h"
+#include "physical/physical_world.h"
+#include "render/context.h"
+#include "render/renderer.h"
+#include "robot/robot_model.h"
+#include "sim/sim_world.h"
+#include "task/table_assembly.h"
+#include "task/task_vocabulary.h"
+
+namespace {
+
+void render_frames(benchmark::State& st, bool head) {
+  auto context = render::HeadlessContext::create();
+  st.SetLabel(context->renderer());
+  const robot::RobotModel model =
+      robot::RobotModel::load(std::string(PILSIM_SOURCE_DIR) + "/assets/robots/robin.urdf");
+  sim::SceneSpec spec;
+  sim::SimWorld sim(model, spec, PILSIM_SOURCE_DIR);
+  physical::PhysicalWorld world(
+      task::TableAssembly(task::TaskVocabulary::paper(), task::TaskLayout{}), sim, {});
+  render::Renderer renderer(PILSIM_SOURCE_DIR);
+  const auto K = render::Intrinsics::from_hfov(640, 480, 65.0);
+  const auto bodies = perception::to_bodies(sim.snapshot());
+  const render::Camera cam = head ? perception::head_camera(sim, K) : perception::overview_camera(K);
+  renderer.render(bodies, cam);  // meshes uploaded once, outside the timing
+  for (auto _ : st) {
+    render::Frame f = renderer.render(bodies, cam);
+    benchmark::DoNotOptimize(f.ids.data);
+  }
+  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()),
+                                          benchmark::Counter::kIsRate);
+  st.counters["bodies"] = static_cast<double>(bodies.size());
+}
+
+void BM_RenderOverview640x480(benchmark::State& st) { render_frames(st, false); }
+void BM_RenderHead640x480(benchmark::State& st) { render_frames(st, true); }
+BENCHMARK(BM_RenderOverview640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderHead640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

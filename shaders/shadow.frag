@@ -1,0 +1,3 @@
+#version 430 core
+// pilsim shadow pass: only the depth buffer is written
+void main() {}

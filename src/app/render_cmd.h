@@ -1,0 +1,41 @@
+// pilsim render: what a camera sees of a scenario's physical world at its start, as PNGs;
+// and the per-step image dumps of pilsim run --dump-images.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/scenario.h"
+#include "render/camera.h"
+#include "sim/sim_world.h"
+
+namespace app {
+
+struct RenderArgs {
+  std::string scenario, out = "out/render";
+  std::vector<std::string> cameras{"head"};
+  bool quiet = false;
+};
+
+int cmd_render(const RenderArgs& a, const std::string& default_scenario);
+
+render::Intrinsics intrinsics(const Scenario& sc);
+
+// renders the head and overview views of a sim world into <dir>/<stem>_{head,overview}_*.png;
+// the context and renderer are made at once (so a missing EGL fails before the episode)
+class ImageDumper {
+ public:
+  ImageDumper(const Scenario& sc, std::string dir);
+  ~ImageDumper();
+  void dump(const sim::SimWorld& world, const std::string& stem);
+  int frames() const { return frames_; }
+  const std::string& driver() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int frames_ = 0;
+};
+
+}  // namespace app

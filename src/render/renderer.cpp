@@ -1,0 +1,518 @@
+#include "render/renderer.h"
+
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "render/gl.h"
+
+namespace render {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw RenderError(file + ": cannot read the shader");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+GLuint compile(GLenum type, const std::string& file) {
+  const std::string src = read_text(file);
+  const char* p = src.c_str();
+  GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    glDeleteShader(s);
+    throw RenderError(file + ": does not compile: " + log);
+  }
+  return s;
+}
+
+Eigen::Matrix4f light_view_projection(const Light& L) {
+  const Eigen::Vector3d d = L.direction.normalized();
+  const Eigen::Vector3d eye = L.scene_centre - d * (2.0 * L.scene_radius);
+  Eigen::Vector3d x = d.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  const Eigen::Vector3d y = x.cross(-d);  // up in the light's image
+  Eigen::Matrix4d V = Eigen::Matrix4d::Identity();
+  V.block<1, 3>(0, 0) = x.transpose();
+  V.block<1, 3>(1, 0) = y.transpose();
+  V.block<1, 3>(2, 0) = d.transpose() * -1.0;  // the light looks down its -z
+  V.block<3, 1>(0, 3) = -V.block<3, 3>(0, 0) * eye;
+  const double r = L.scene_radius, n = 0.1, f = 4.0 * L.scene_radius;
+  Eigen::Matrix4d P = Eigen::Matrix4d::Identity();
+  P(0, 0) = 1.0 / r;
+  P(1, 1) = 1.0 / r;
+  P(2, 2) = -2.0 / (f - n);
+  P(2, 3) = -(f + n) / (f - n);
+  return (P * V).cast<float>();
+}
+
+struct Vertex {
+  float p[3];
+  float n[3];
+};
+
+}  // namespace
+
+struct Renderer::Program {
+  GLuint id = 0;
+  std::map<std::string, GLint> locations;
+  Program(const std::string& dir, const std::string& name) {
+    const std::string vs = dir + "/" + name + ".vert", fs_ = dir + "/" + name + ".frag";
+    GLuint v = compile(GL_VERTEX_SHADER, vs);
+    GLuint f = 0;
+    try {
+      f = compile(GL_FRAGMENT_SHADER, fs_);
+    } catch (...) {
+      glDeleteShader(v);
+      throw;
+    }
+    id = glCreateProgram();
+    glAttachShader(id, v);
+    glAttachShader(id, f);
+    glLinkProgram(id);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[4096];
+      glGetProgramInfoLog(id, sizeof log, nullptr, log);
+      glDeleteProgram(id);
+      throw RenderError(vs + " + " + fs_ + ": do not link: " + log);
+    }
+  }
+  ~Program() { glDeleteProgram(id); }
+  GLint at(const std::string& u) {
+    auto it = locations.find(u);
+    if (it == locations.end()) it = locations.emplace(u, glGetUniformLocation(id, u.c_str())).first;
+    return it->second;
+  }
+  void set(const std::string& u, const Eigen::Matrix4f& m) {
+    glUniformMatrix4fv(at(u), 1, GL_FALSE, m.data());
+  }
+  void set(const std::string& u, const Eigen::Matrix3f& m) {
+    glUniformMatrix3fv(at(u), 1, GL_FALSE, m.data());
+  }
+  void set(const std::string& u, const Eigen::Vector3d& v) {
+    glUniform3f(at(u), static_cast<float>(v.x()), static_cast<float>(v.y()),
+                static_cast<float>(v.z()));
+  }
+  void set(const std::string& u, float x) { glUniform1f(at(u), x); }
+  void set_int(const std::string& u, int x) { glUniform1i(at(u), x); }
+  void set_uint(const std::string& u, unsigned x) { glUniform1ui(at(u), x); }
+};
+
+struct Renderer::Part {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei count = 0;
+  Eigen::Vector3d colour{0.6, 0.6, 0.6};
+  double roughness = 0.6;
+};
+
+struct Renderer::Mesh {
+  std::vector<Part> parts;
+  ~Mesh() {
+    for (Part& p : parts) {
+      glDeleteVertexArrays(1, &p.vao);
+      glDeleteBuffers(1, &p.vbo);
+      glDeleteBuffers(1, &p.ebo);
+    }
+  }
+  void add(const std::vector<Vertex>& v, const std::vector<unsigned>& idx,
+           const Eigen::Vector3d& colour, double roughness) {
+    Part p;
+    p.colour = colour;
+    p.roughness = roughness;
+    p.count = static_cast<GLsizei>(idx.size());
+    glGenVertexArrays(1, &p.vao);
+    glBindVertexArray(p.vao);
+    glGenBuffers(1, &p.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, p.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(),
+                 GL_STATIC_DRAW);
+    glGenBuffers(1, &p.ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)),
+                 idx.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, p)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, n)));
+    glBindVertexArray(0);
+    parts.push_back(p);
+  }
+};
+
+namespace {
+
+void box_mesh(std::vector<Vertex>& v, std::vector<unsigned>& idx) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign : {-1, 1}) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      const auto base = static_cast<unsigned>(v.size());
+      for (int k = 0; k < 4; ++k) {
+        Vertex x{};
+        x.p[axis] = 0.5f * static_cast<float>(sign);
+        x.p[a] = (k == 1 || k == 2) ? 0.5f : -0.5f;
+        x.p[b] = (k >= 2) ? 0.5f : -0.5f;
+        x.n[axis] = static_cast<float>(sign);
+        v.push_back(x);
+      }
+      for (unsigned t : {0u, 1u, 2u, 0u, 2u, 3u}) idx.push_back(base + t);
+    }
+  }
+}
+
+void sphere_mesh(std::vector<Vertex>& v, std::vector<unsigned>& idx, int n = 24) {
+  for (int i = 0; i <= n; ++i) {
+    const double th = M_PI * i / n;
+    for (int j = 0; j <= 2 * n; ++j) {
+      const double ph = M_PI * j / n;
+      const Eigen::Vector3d d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
+                              std::cos(th));
+      Vertex x{};
+      for (int k = 0; k < 3; ++k) {
+        x.p[k] = static_cast<float>(0.5 * d[k]);
+        x.n[k] = static_cast<float>(d[k]);
+      }
+      v.push_back(x);
+    }
+  }
+  const auto row = static_cast<unsigned>(2 * n + 1);
+  for (unsigned i = 0; i < static_cast<unsigned>(n); ++i)
+    for (unsigned j = 0; j < static_cast<unsigned>(2 * n); ++j) {
+      const unsigned a = i * row + j, b = a + row;
+      for (unsigned t : {a, b, a + 1, a + 1, b, b + 1}) idx.push_back(t);
+    }
+}
+
+void cylinder_mesh(std::vector<Vertex>& v, std::vector<unsigned>& idx, int n = 32) {
+  for (int j = 0; j <= n; ++j) {
+    const double ph = 2 * M_PI * j / n;
+    const float c = static_cast<float>(std::cos(ph)), s = static_cast<float>(std::sin(ph));
+    for (float z : {-0.5f, 0.5f}) v.push_back(Vertex{{0.5f * c, 0.5f * s, z}, {c, s, 0}});
+  }
+  for (unsigned j = 0; j < static_cast<unsigned>(n); ++j) {
+    const unsigned a = 2 * j;
+    for (unsigned t : {a, a + 2, a + 1, a + 1, a + 2, a + 3}) idx.push_back(t);
+  }
+  for (float z : {-0.5f, 0.5f}) {
+    const auto centre = static_cast<unsigned>(v.size());
+    v.push_back(Vertex{{0, 0, z}, {0, 0, z * 2}});
+    for (int j = 0; j <= n; ++j) {
+      const double ph = 2 * M_PI * j / n;
+      v.push_back(Vertex{{static_cast<float>(0.5 * std::cos(ph)),
+                          static_cast<float>(0.5 * std::sin(ph)), z},
+                         {0, 0, z * 2}});
+    }
+    for (unsigned j = 0; j < static_cast<unsigned>(n); ++j) {
+      idx.push_back(centre);
+      idx.push_back(centre + 1 + j);
+      idx.push_back(centre + 2 + j);
+    }
+  }
+}
+
+}  // namespace
+
+std::string resolve_mesh(const std::string& asset_root, const std::string& name) {
+  const std::string pkg = "package://pilsim/";
+  if (name.rfind(pkg, 0) == 0) return (fs::path(asset_root) / name.substr(pkg.size())).string();
+  if (fs::path(name).is_absolute()) return name;
+  if (name.find('/') == std::string::npos)
+    return (fs::path(asset_root) / "assets" / "meshes" / name).string();
+  return (fs::path(asset_root) / name).string();
+}
+
+std::string find_shader_dir() {
+  std::vector<std::string> tried;
+  auto ok = [](const fs::path& d) { return fs::exists(d / "scene.vert"); };
+  if (const char* env = std::getenv("PILSIM_SHADER_DIR"); env && *env) {
+    if (ok(env)) return env;
+    throw RenderError(std::string("PILSIM_SHADER_DIR=") + env + ": no scene.vert there");
+  }
+#ifdef PILSIM_SHADER_INSTALL_DIR
+  if (ok(PILSIM_SHADER_INSTALL_DIR)) return PILSIM_SHADER_INSTALL_DIR;
+  tried.push_back(PILSIM_SHADER_INSTALL_DIR);
+#endif
+#ifdef PILSIM_SOURCE_DIR
+  if (ok(fs::path(PILSIM_SOURCE_DIR) / "shaders"))
+    return (fs::path(PILSIM_SOURCE_DIR) / "shaders").string();
+  tried.push_back(std::string(PILSIM_SOURCE_DIR) + "/shaders");
+#endif
+  std::string msg = "no GLSL programs found; tried:";
+  for (const auto& t : tried) msg += " " + t;
+  throw RenderError(msg + " (set PILSIM_SHADER_DIR to the shaders/ folder)");
+}
+
+Renderer::Renderer(std::string asset_root, std::string shader_dir, RenderOptions options)
+    : asset_root_(std::move(asset_root)), options_(options) {
+  if (shader_dir.empty()) shader_dir = find_shader_dir();
+  scene_ = std::make_unique<Program>(shader_dir, "scene");
+  shadow_ = std::make_unique<Program>(shader_dir, "shadow");
+
+  const int S = options_.shadow_map_size;
+  glGenTextures(1, &shadow_tex_);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, S, S, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+               nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glGenFramebuffers(1, &shadow_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError("the shadow-map framebuffer is incomplete");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Renderer::~Renderer() {
+  meshes_.clear();
+  GLuint tex[] = {colour_tex_, depth_tex_, id_tex_, shadow_tex_};
+  glDeleteTextures(4, tex);
+  glDeleteRenderbuffers(1, &depth_rb_);
+  GLuint fbos[] = {fbo_, shadow_fbo_};
+  glDeleteFramebuffers(2, fbos);
+}
+
+const Renderer::Mesh& Renderer::mesh(const std::string& name) {
+  if (auto it = meshes_.find(name); it != meshes_.end()) return *it->second;
+  auto m = std::make_unique<Mesh>();
+  std::vector<Vertex> v;
+  std::vector<unsigned> idx;
+  if (name == "primitive:box") {
+    box_mesh(v, idx);
+    m->add(v, idx, {0.6, 0.6, 0.6}, 0.7);
+  } else if (name == "primitive:sphere") {
+    sphere_mesh(v, idx);
+    m->add(v, idx, {0.6, 0.6, 0.6}, 0.5);
+  } else if (name == "primitive:cylinder") {
+    cylinder_mesh(v, idx);
+    m->add(v, idx, {0.6, 0.6, 0.6}, 0.5);
+  } else if (name.rfind("primitive:", 0) == 0) {
+    throw RenderError("mesh \"" + name + "\": unknown primitive (box, sphere, cylinder)");
+  } else {
+    const std::string file = resolve_mesh(asset_root_, name);
+    if (!fs::exists(file))
+      throw RenderError(file + ": mesh not found (regenerate with build/pilsim_mesh_gen "
+                               "assets/meshes)");
+    Assimp::Importer importer;
+    const aiScene* s = importer.ReadFile(
+        file, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices |
+                  aiProcess_JoinIdenticalVertices);
+    if (!s || !s->mRootNode || s->mNumMeshes == 0)
+      throw RenderError(file + ": cannot read the mesh (" + importer.GetErrorString() + ")");
+    for (unsigned i = 0; i < s->mNumMeshes; ++i) {
+      const aiMesh* am = s->mMeshes[i];
+      v.clear();
+      idx.clear();
+      for (unsigned k = 0; k < am->mNumVertices; ++k) {
+        Vertex x{};
+        x.p[0] = am->mVertices[k].x;
+        x.p[1] = am->mVertices[k].y;
+        x.p[2] = am->mVertices[k].z;
+        if (am->mNormals) {
+          x.n[0] = am->mNormals[k].x;
+          x.n[1] = am->mNormals[k].y;
+          x.n[2] = am->mNormals[k].z;
+        }
+        v.push_back(x);
+      }
+      for (unsigned f = 0; f < am->mNumFaces; ++f)
+        if (am->mFaces[f].mNumIndices == 3)
+          for (unsigned k = 0; k < 3; ++k) idx.push_back(am->mFaces[f].mIndices[k]);
+      Eigen::Vector3d colour(0.6, 0.6, 0.6);
+      double roughness = 0.6;
+      if (am->mMaterialIndex < s->mNumMaterials) {
+        const aiMaterial* mat = s->mMaterials[am->mMaterialIndex];
+        aiColor4D c;
+        if (mat->Get(AI_MATKEY_BASE_COLOR, c) == aiReturn_SUCCESS ||
+            mat->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS)
+          colour = Eigen::Vector3d(c.r, c.g, c.b);
+        ai_real r = 0;
+        if (mat->Get(AI_MATKEY_ROUGHNESS_FACTOR, r) == aiReturn_SUCCESS) roughness = r;
+      }
+      if (!idx.empty()) m->add(v, idx, colour, roughness);
+    }
+  }
+  return *meshes_.emplace(name, std::move(m)).first->second;
+}
+
+void Renderer::ensure_targets(int width, int height) {
+  if (width == width_ && height == height_ && fbo_) return;
+  GLuint tex[] = {colour_tex_, depth_tex_, id_tex_};
+  if (fbo_) {
+    glDeleteTextures(3, tex);
+    glDeleteRenderbuffers(1, &depth_rb_);
+    glDeleteFramebuffers(1, &fbo_);
+  }
+  width_ = width;
+  height_ = height;
+  auto texture = [&](GLenum internal, GLenum format, GLenum type) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), width, height, 0, format, type,
+                 nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return t;
+  };
+  colour_tex_ = texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+  depth_tex_ = texture(GL_R32F, GL_RED, GL_FLOAT);
+  id_tex_ = texture(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+  glGenRenderbuffers(1, &depth_rb_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_tex_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, depth_tex_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, id_tex_, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  glDrawBuffers(3, bufs);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError("the offscreen framebuffer (" + std::to_string(width) + "x" +
+                      std::to_string(height) + ") is incomplete");
+}
+
+namespace {
+Eigen::Matrix4f model_matrix(const Body& b) {
+  Eigen::Affine3d M = Eigen::Affine3d(b.X_WB.matrix()) * Eigen::Scaling(b.scale);
+  return M.matrix().cast<float>();
+}
+}  // namespace
+
+void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp) {
+  const int S = options_.shadow_map_size;
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glViewport(0, 0, S, S);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glUseProgram(shadow_->id);
+  shadow_->set("u_light_view_projection", light_vp);
+  for (const Body& b : bodies) {
+    if (b.unlit) continue;  // markers cast no shadows
+    shadow_->set("u_model", model_matrix(b));
+    for (const Part& p : mesh(b.mesh).parts) {
+      glBindVertexArray(p.vao);
+      glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+}
+
+void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
+  for (const Body& b : bodies) mesh(b.mesh);  // load (and fail) before drawing anything
+  ensure_targets(camera.K.width, camera.K.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  const Eigen::Matrix4f light_vp = light_view_projection(options_.light);
+  shadow_pass(bodies, light_vp);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+  const Eigen::Vector3d& bg = options_.background;
+  const GLfloat colour[] = {static_cast<float>(bg.x()), static_cast<float>(bg.y()),
+                            static_cast<float>(bg.z()), 1.0f};
+  const GLfloat zero_f[] = {0, 0, 0, 0};
+  const GLuint zero_u[] = {0, 0, 0, 0};
+  const GLfloat one = 1.0f;
+  glClearBufferfv(GL_COLOR, 0, colour);
+  glClearBufferfv(GL_COLOR, 1, zero_f);
+  glClearBufferuiv(GL_COLOR, 2, zero_u);
+  glClearBufferfv(GL_DEPTH, 0, &one);
+
+  Program& P = *scene_;
+  glUseProgram(P.id);
+  P.set("u_view", camera.view_matrix());
+  P.set("u_projection", camera.projection_matrix());
+  P.set("u_light_view_projection", light_vp);
+  P.set("u_light_dir", options_.light.direction.normalized());
+  P.set("u_light_colour", options_.light.colour);
+  P.set("u_ambient", options_.light.ambient);
+  P.set("u_camera_pos", Eigen::Vector3d(camera.X_WC.translation()));
+  P.set("u_shadow_texel", 1.0f / static_cast<float>(options_.shadow_map_size));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  P.set_int("u_shadow_map", 0);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const Body& b = bodies[i];
+    const Eigen::Matrix4f M = model_matrix(b);
+    P.set("u_model", M);
+    P.set("u_normal_matrix", Eigen::Matrix3f(M.block<3, 3>(0, 0).inverse().transpose()));
+    P.set_uint("u_instance", static_cast<unsigned>(i + 1));
+    P.set_int("u_unlit", b.unlit ? 1 : 0);
+    for (const Part& p : mesh(b.mesh).parts) {
+      P.set("u_colour", b.colour.value_or(p.colour));
+      P.set("u_roughness", static_cast<float>(p.roughness));
+      glBindVertexArray(p.vao);
+      glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+  glBindVertexArray(0);
+}
+
+Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera) {
+  draw(bodies, camera);
+  Frame f;
+  const int W = width_, H = height_;
+  cv::Mat rgba(H, W, CV_8UC4);
+  f.depth.create(H, W, CV_32FC1);
+  f.ids.create(H, W, CV_32SC1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, f.depth.data);
+  glReadBuffer(GL_COLOR_ATTACHMENT2);
+  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, f.ids.data);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // OpenGL's rows run bottom up
+  cv::Mat flipped;
+  cv::flip(rgba, flipped, 0);
+  f.rgb.create(H, W, CV_8UC3);
+  const int from_to[] = {0, 2, 1, 1, 2, 0};
+  cv::mixChannels(&flipped, 1, &f.rgb, 1, from_to, 3);
+  cv::flip(f.depth, f.depth, 0);
+  cv::flip(f.ids, f.ids, 0);
+  f.names.reserve(bodies.size());
+  for (const Body& b : bodies) f.names.push_back(b.name);
+  return f;
+}
+
+void Renderer::blit(int x, int y, int width, int height) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
+                    GL_LINEAR);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
+}  // namespace render

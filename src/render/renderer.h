@@ -1,0 +1,98 @@
+// Draws a snapshot of a world (bodies with meshes and poses) from a camera into an offscreen
+// framebuffer and reads back colour, linear depth and per-pixel instance ids. It knows
+// nothing of PIL, the task or Bullet: whoever owns a world turns its snapshot into Bodies.
+// Needs a current OpenGL 4.3+ core context (a HeadlessContext, or the viewer's window).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/context.h"
+
+namespace render {
+
+struct Body {
+  std::string name;
+  // a glTF/assimp file: "x.glb" (in assets/meshes/), "package://pilsim/<path>", an absolute
+  // path; or "primitive:box" (unit cube), "primitive:sphere" (unit diameter),
+  // "primitive:cylinder" (unit diameter and height, along z), centred on the body frame
+  std::string mesh;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  std::optional<Eigen::Vector3d> colour;  // overrides the mesh's material colours
+  bool unlit = false;                     // drawn flat in its colour (markers, rays)
+};
+
+struct Light {
+  Eigen::Vector3d direction{-0.35, 0.45, -0.82};  // from the light towards the scene
+  Eigen::Vector3d colour{0.95, 0.92, 0.86};
+  Eigen::Vector3d ambient{0.32, 0.34, 0.38};
+  Eigen::Vector3d scene_centre{0.7, 0.0, 0.8};  // what the shadow map covers
+  double scene_radius = 2.2;
+};
+
+struct Frame {
+  cv::Mat rgb;    // CV_8UC3, OpenCV's BGR order
+  cv::Mat depth;  // CV_32FC1, the camera-frame z in metres; 0 where nothing was drawn
+  cv::Mat ids;    // CV_32SC1, 0 where nothing was drawn, else 1 + the body's index
+  std::vector<std::string> names;  // names[id - 1]
+};
+
+struct RenderOptions {
+  Light light;
+  Eigen::Vector3d background{0.80, 0.83, 0.86};  // sRGB
+  int shadow_map_size = 2048;
+};
+
+class Renderer {
+ public:
+  // asset_root: the folder that holds assets/ (mesh names resolve against it); shader_dir:
+  // where the GLSL programs are ("" = find_shader_dir()). Throws RenderError naming the file.
+  Renderer(std::string asset_root, std::string shader_dir = "", RenderOptions options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // draws and reads back; throws RenderError for a missing or unreadable mesh
+  Frame render(const std::vector<Body>& bodies, const Camera& camera);
+  // draws into the offscreen framebuffer without reading back; then blit() copies its colour
+  // into the framebuffer bound for drawing (the viewer's window) at the given rectangle
+  void draw(const std::vector<Body>& bodies, const Camera& camera);
+  void blit(int x, int y, int width, int height) const;
+
+  const RenderOptions& options() const { return options_; }
+  RenderOptions& options() { return options_; }
+  // meshes uploaded so far (each file once)
+  int meshes_loaded() const { return static_cast<int>(meshes_.size()); }
+
+ private:
+  struct Part;
+  struct Mesh;
+  struct Program;
+  const Mesh& mesh(const std::string& name);
+  void ensure_targets(int width, int height);
+  void shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp);
+
+  std::string asset_root_;
+  RenderOptions options_;
+  std::unique_ptr<Program> scene_, shadow_;
+  std::map<std::string, std::unique_ptr<Mesh>> meshes_;
+  unsigned fbo_ = 0, colour_tex_ = 0, depth_tex_ = 0, id_tex_ = 0, depth_rb_ = 0;
+  unsigned shadow_fbo_ = 0, shadow_tex_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+// the folder of the GLSL programs: $PILSIM_SHADER_DIR, else the installed share/pilsim/shaders,
+// else the source tree's shaders/; throws RenderError naming the folders tried
+std::string find_shader_dir();
+
+// the mesh file a Body's mesh name refers to
+std::string resolve_mesh(const std::string& asset_root, const std::string& name);
+
+}  // namespace render

@@ -1,0 +1,358 @@
+// The renderer (src/render) and the cameras of the scene (src/perception/scene_view):
+// projection to the pixel and the millimetre, golden images, ids against depth edges, a gaze
+// that moves the head camera's view, and clear errors. Runs headless: DISPLAY is unset.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "perception/scene_view.h"
+#include "physical/physical_world.h"
+#include "render/context.h"
+#include "render/image_io.h"
+#include "render/renderer.h"
+#include "robot/gaze.h"
+#include "robot/robot_model.h"
+#include "sim/sim_world.h"
+#include "task/table_assembly.h"
+#include "task/task_vocabulary.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+render::HeadlessContext& context() {
+  static std::unique_ptr<render::HeadlessContext> c = render::HeadlessContext::create();
+  return *c;
+}
+
+render::Renderer& renderer() {
+  context();
+  static render::Renderer r(PILSIM_SOURCE_DIR);
+  return r;
+}
+
+const robot::RobotModel& robin() {
+  static const robot::RobotModel m =
+      robot::RobotModel::load(std::string(PILSIM_SOURCE_DIR) + "/assets/robots/robin.urdf");
+  return m;
+}
+
+// the default scene at the start of an episode: Robin at rest, 12 legs on the rack
+struct StartScene {
+  sim::SceneSpec spec;
+  sim::SimWorld sim;
+  physical::PhysicalWorld world;
+  StartScene()
+      : sim(robin(), spec, PILSIM_SOURCE_DIR),
+        world(task::TableAssembly(task::TaskVocabulary::paper(), task::TaskLayout{}), sim, {}) {}
+};
+
+StartScene& start_scene() {
+  static StartScene s;
+  return s;
+}
+
+// the centroid of the pixels with instance id `id`, and how many there are
+std::pair<Eigen::Vector2d, int> centroid(const cv::Mat& ids, int id) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (int r = 0; r < ids.rows; ++r)
+    for (int c = 0; c < ids.cols; ++c)
+      if (ids.at<int32_t>(r, c) == id) {
+        sum += Eigen::Vector2d(c, r);
+        ++n;
+      }
+  return {n ? Eigen::Vector2d(sum / n) : sum, n};
+}
+
+TEST(Context, HeadlessWithoutDisplay) {
+  // ctest runs this program with DISPLAY unset: the context needs no X server
+  EXPECT_EQ(std::getenv("DISPLAY"), nullptr);
+  const render::HeadlessContext& c = context();
+  EXPECT_FALSE(c.renderer().empty());
+  EXPECT_TRUE(c.platform() == "device" || c.platform() == "surfaceless") << c.platform();
+  EXPECT_NE(c.description().find("OpenGL 4."), std::string::npos) << c.description();
+}
+
+TEST(Context, AWrongDeviceIndexIsNamed) {
+  context();
+  setenv("PILSIM_EGL_DEVICE", "97", 1);
+  try {
+    render::HeadlessContext::create();
+    ADD_FAILURE() << "expected a RenderError";
+  } catch (const render::RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("PILSIM_EGL_DEVICE=97"), std::string::npos) << e.what();
+  }
+  setenv("PILSIM_EGL_DEVICE", "one", 1);
+  EXPECT_THROW(render::HeadlessContext::create(), render::RenderError);
+  unsetenv("PILSIM_EGL_DEVICE");
+  context().make_current();
+}
+
+TEST(Camera, ProjectAndUnprojectAgree) {
+  const auto K = render::Intrinsics::from_hfov(640, 480, 65.0);
+  EXPECT_NEAR(K.hfov_deg(), 65.0, 1e-9);
+  const render::Camera cam = render::Camera::look_at({0.2, -1.0, 1.4}, {0.8, 0.2, 0.7}, K);
+  const Eigen::Vector3d p(0.9, 0.1, 0.75);
+  const auto uvz = cam.project(p);
+  ASSERT_TRUE(uvz);
+  EXPECT_LT((cam.unproject(uvz->x(), uvz->y(), uvz->z()) - p).norm(), 1e-12);
+  EXPECT_FALSE(cam.project(Eigen::Vector3d(0.2, -3.0, 1.4)));  // behind the camera
+  // the target of look_at lands on the principal point
+  const auto c = cam.project({0.8, 0.2, 0.7});
+  EXPECT_NEAR(c->x(), K.cx, 1e-9);
+  EXPECT_NEAR(c->y(), K.cy, 1e-9);
+}
+
+// a known 3D point lands on its computed pixel within 1 px, and its depth within 1 mm
+TEST(Renderer, KnownPointsLandOnTheirPixelAndDepth) {
+  const auto K = render::Intrinsics::from_hfov(640, 480, 65.0);
+  const render::Camera cam = render::Camera::look_at({0.1, -0.9, 1.3}, {0.7, 0.1, 0.8}, K);
+  // points given in the camera frame, spread over the image and over depth
+  const std::vector<Eigen::Vector3d> in_camera{{0, 0, 1.0},       {0.31, -0.22, 1.1},
+                                               {-0.37, 0.26, 0.9}, {0.05, 0.12, 2.3},
+                                               {-0.61, -0.41, 1.6}, {0.72, 0.5, 1.5}};
+  std::vector<render::Body> bodies;
+  const double half = 0.001;  // the plates are 2 mm thick
+  for (std::size_t i = 0; i < in_camera.size(); ++i) {
+    render::Body b;
+    b.name = "plate" + std::to_string(i);
+    b.mesh = "primitive:box";
+    b.X_WB.linear() = cam.X_WC.linear();  // faces parallel to the image plane
+    b.X_WB.translation() = cam.X_WC * (in_camera[i] + Eigen::Vector3d(0, 0, half));
+    const double side = 0.01 * in_camera[i].z();  // about 5 px wide at any depth
+    b.scale = Eigen::Vector3d(side, side, 2 * half);
+    b.colour = Eigen::Vector3d(0.9, 0.2, 0.1);
+    bodies.push_back(b);
+  }
+  const render::Frame f = renderer().render(bodies, cam);
+  ASSERT_EQ(f.rgb.cols, 640);
+  ASSERT_EQ(f.rgb.rows, 480);
+  for (std::size_t i = 0; i < in_camera.size(); ++i) {
+    const Eigen::Vector3d p_W = cam.X_WC * in_camera[i];
+    const auto uvz = cam.project(p_W);
+    ASSERT_TRUE(uvz);
+    const auto [c, n] = centroid(f.ids, static_cast<int>(i + 1));
+    ASSERT_GT(n, 4) << "plate " << i << " not seen";
+    EXPECT_LT((c - uvz->head<2>()).norm(), 1.0)
+        << "plate " << i << " at " << c.transpose() << ", computed " << uvz->head<2>().transpose();
+    const int u = static_cast<int>(std::lround(uvz->x())), v = static_cast<int>(std::lround(uvz->y()));
+    EXPECT_NEAR(f.depth.at<float>(v, u), in_camera[i].z(), 1e-3) << "plate " << i;
+    EXPECT_EQ(f.names[i], "plate" + std::to_string(i));
+  }
+}
+
+// every pixel has an id exactly where it has a depth; depth jumps are id edges
+TEST(Renderer, InstanceMaskAgreesWithDepthEdges) {
+  StartScene& s = start_scene();
+  const auto K = render::Intrinsics::from_hfov(640, 480, 65.0);
+  const auto bodies = perception::to_bodies(s.sim.snapshot());
+  for (const render::Camera& cam :
+       {perception::overview_camera(K), perception::head_camera(s.sim, K),
+        render::Camera::look_at({0.3, -0.3, 1.9}, {0.85, 0.2, 0.8}, K)}) {
+    const render::Frame f = renderer().render(bodies, cam);
+    int jumps = 0, jumps_on_id_edges = 0, drawn = 0;
+    for (int r = 0; r < f.ids.rows; ++r)
+      for (int c = 0; c < f.ids.cols; ++c) {
+        const int id = f.ids.at<int32_t>(r, c);
+        const float z = f.depth.at<float>(r, c);
+        ASSERT_EQ(id == 0, z == 0.0f) << "pixel " << c << "," << r;
+        drawn += id != 0;
+        for (auto [dr, dc] : {std::pair{0, 1}, std::pair{1, 0}}) {
+          if (r + dr >= f.ids.rows || c + dc >= f.ids.cols) continue;
+          const float z2 = f.depth.at<float>(r + dr, c + dc);
+          if (z == 0.0f || z2 == 0.0f) continue;
+          if (std::abs(z - z2) > 0.15f * std::min(z, z2)) {
+            ++jumps;
+            jumps_on_id_edges += id != f.ids.at<int32_t>(r + dr, c + dc);
+          }
+        }
+      }
+    EXPECT_GT(drawn, 640 * 480 / 5);
+    ASSERT_GT(jumps, 100);
+    EXPECT_GE(jumps_on_id_edges, 0.95 * jumps) << jumps_on_id_edges << " of " << jumps;
+  }
+}
+
+// the head camera follows the KIT head's kinematics: after a gaze the target is in the
+// middle of the image, and a marker there is what the centre pixel shows
+TEST(Renderer, AGazeMovesTheHeadCameraView) {
+  StartScene& s = start_scene();
+  const auto K = render::Intrinsics::from_hfov(640, 480, 65.0);
+  const robot::HeadGaze gaze(robin());
+  const Eigen::VectorXd q0 = s.sim.joint_positions();
+  const render::Camera before = perception::head_camera(s.sim, K);
+  for (const Eigen::Vector3d target :
+       {Eigen::Vector3d(0.9, 0.0, 1.0), Eigen::Vector3d(1.2, -0.35, 1.1)}) {
+    const robot::GazeResult g = gaze.look_at(q0, target);
+    ASSERT_TRUE(g.reached) << g.message;
+    s.sim.reset_joints(g.q);
+    const render::Camera cam = perception::head_camera(s.sim, K);
+    const auto uv = cam.project(target);
+    ASSERT_TRUE(uv);
+    EXPECT_NEAR(uv->x(), K.cx, 6.0);  // the gaze tolerance, 0.5 degrees, is about 4.4 px
+    EXPECT_NEAR(uv->y(), K.cy, 6.0);
+    EXPECT_GT((cam.X_WC.translation() - before.X_WC.translation()).norm() +
+                  Eigen::AngleAxisd(cam.X_WC.linear().transpose() * before.X_WC.linear()).angle(),
+              0.05);
+    auto bodies = perception::to_bodies(s.sim.snapshot());
+    render::Body marker;
+    marker.name = "marker";
+    marker.mesh = "primitive:sphere";
+    marker.X_WB.translation() = target;
+    marker.scale = Eigen::Vector3d::Constant(0.03);
+    marker.colour = Eigen::Vector3d(1, 0, 1);
+    marker.unlit = true;
+    bodies.push_back(marker);
+    const render::Frame f = renderer().render(bodies, cam);
+    const int centre_id = f.ids.at<int32_t>(static_cast<int>(std::lround(uv->y())),
+                                            static_cast<int>(std::lround(uv->x())));
+    ASSERT_GT(centre_id, 0);
+    EXPECT_EQ(f.names[centre_id - 1], "marker");
+    const cv::Vec3b px = f.rgb.at<cv::Vec3b>(static_cast<int>(std::lround(uv->y())),
+                                             static_cast<int>(std::lround(uv->x())));
+    EXPECT_EQ(px, cv::Vec3b(255, 0, 255));  // unlit magenta, in BGR
+  }
+  s.sim.reset_joints(q0);
+}
+
+double mean_abs_diff(const cv::Mat& a, const cv::Mat& b, double* max_diff, double* share_over) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  cv::Mat flat = d.reshape(1);
+  double mx = 0;
+  cv::minMaxLoc(flat, nullptr, &mx);
+  *max_diff = mx;
+  *share_over = static_cast<double>(cv::countNonZero(flat > 32)) / static_cast<double>(flat.total());
+  return cv::mean(flat)[0];
+}
+
+// golden images of the start scene, compared with a tolerance; regenerated only on purpose:
+// PILSIM_UPDATE_GOLDEN=1 build/test_render --gtest_filter=Golden.*
+TEST(Golden, StartSceneFromTheHeadAndTheOverview) {
+  StartScene& s = start_scene();
+  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
+  const auto bodies = perception::to_bodies(s.sim.snapshot());
+  const bool update = std::getenv("PILSIM_UPDATE_GOLDEN") != nullptr;
+  for (const auto& [name, cam] :
+       {std::pair{std::string("head"), perception::head_camera(s.sim, K)},
+        std::pair{std::string("overview"), perception::overview_camera(K)}}) {
+    const render::Frame f = renderer().render(bodies, cam);
+    const std::string file = std::string(PILSIM_TEST_DATA) + "/golden/" + name + "_rgb.png";
+    const std::string dfile = std::string(PILSIM_TEST_DATA) + "/golden/" + name + "_depth.png";
+    if (update) {
+      fs::create_directories(fs::path(file).parent_path());
+      render::write_png(f.rgb, file);
+      render::write_png(render::depth_to_mm16(f.depth), dfile);
+      continue;
+    }
+    const cv::Mat want = cv::imread(file, cv::IMREAD_COLOR);
+    const cv::Mat want_depth = cv::imread(dfile, cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(want.empty()) << file << " missing (PILSIM_UPDATE_GOLDEN=1 writes it)";
+    ASSERT_EQ(want.size(), f.rgb.size());
+    double mx = 0, over = 0;
+    const double mean = mean_abs_diff(f.rgb, want, &mx, &over);
+    if (mean > 1.0 || over > 0.005) {
+      const std::string got = (fs::temp_directory_path() / ("pilsim_golden_" + name + ".png")).string();
+      render::write_png(f.rgb, got);
+      ADD_FAILURE() << name << ": mean " << mean << ", max " << mx << ", share over 32: " << over
+                    << "; this render is " << got;
+    }
+    EXPECT_LE(mx, 255.0);
+    // depth: at most 1 mm apart where both drew, and the same pixels drawn but for edges
+    const cv::Mat got_depth = render::depth_to_mm16(f.depth);
+    int both = 0, close = 0, differ = 0;
+    for (int r = 0; r < got_depth.rows; ++r)
+      for (int c = 0; c < got_depth.cols; ++c) {
+        const int a = got_depth.at<uint16_t>(r, c), b = want_depth.at<uint16_t>(r, c);
+        if (a && b) {
+          ++both;
+          close += std::abs(a - b) <= 1;
+        } else {
+          differ += (a != 0) != (b != 0);
+        }
+      }
+    EXPECT_GE(close, 0.995 * both) << name;
+    EXPECT_LE(differ, 0.002 * got_depth.total()) << name;
+  }
+}
+
+TEST(Renderer, RendersTheSceneNotABlank) {
+  StartScene& s = start_scene();
+  const auto K = render::Intrinsics::from_hfov(640, 480, 65.0);
+  const render::Frame f = renderer().render(perception::to_bodies(s.sim.snapshot()),
+                                            perception::overview_camera(K));
+  // Robin's links and the user are in view, each with pixels of its own
+  std::map<std::string, int> count;
+  for (int r = 0; r < f.ids.rows; ++r)
+    for (int c = 0; c < f.ids.cols; ++c)
+      if (int id = f.ids.at<int32_t>(r, c)) ++count[f.names[id - 1]];
+  for (const char* name : {"left_link4", "right_link2", "table", "user_body", "leg0", "floor"})
+    EXPECT_GT(count[name], 50) << name;
+  cv::Scalar mean, sd;
+  cv::meanStdDev(f.rgb, mean, sd);
+  EXPECT_GT(sd[0], 20.0);
+}
+
+TEST(Errors, AMissingMeshIsNamed) {
+  render::Body b;
+  b.name = "ghost";
+  b.mesh = "no_such_mesh.glb";
+  const auto K = render::Intrinsics::from_hfov(64, 48, 65.0);
+  try {
+    renderer().render({b}, render::Camera::look_at({0, 0, 1}, {1, 0, 1}, K));
+    ADD_FAILURE() << "expected a RenderError";
+  } catch (const render::RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("assets/meshes/no_such_mesh.glb"), std::string::npos)
+        << e.what();
+  }
+  b.mesh = "primitive:torus";
+  EXPECT_THROW(renderer().render({b}, render::Camera::look_at({0, 0, 1}, {1, 0, 1}, K)),
+               render::RenderError);
+}
+
+TEST(Errors, ABrokenShaderIsNamed) {
+  context();
+  const fs::path dir = fs::temp_directory_path() / "pilsim_bad_shaders";
+  fs::create_directories(dir);
+  for (const char* f : {"shadow.vert", "shadow.frag", "scene.frag"})
+    fs::copy_file(fs::path(PILSIM_SOURCE_DIR) / "shaders" / f, dir / f,
+                  fs::copy_options::overwrite_existing);
+  std::ofstream(dir / "scene.vert") << "#version 430 core\nvoid main() { this is not glsl }\n";
+  try {
+    render::Renderer r(PILSIM_SOURCE_DIR, dir.string());
+    ADD_FAILURE() << "expected a RenderError";
+  } catch (const render::RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "scene.vert").string()), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ImageIo, DepthIsSixteenBitMillimetres) {
+  cv::Mat d(1, 4, CV_32FC1);
+  d.at<float>(0, 0) = 0.0f;
+  d.at<float>(0, 1) = 1.2346f;
+  d.at<float>(0, 2) = 70.0f;
+  d.at<float>(0, 3) = 0.0004f;
+  const cv::Mat mm = render::depth_to_mm16(d);
+  ASSERT_EQ(mm.type(), CV_16UC1);
+  EXPECT_EQ(mm.at<uint16_t>(0, 0), 0);
+  EXPECT_EQ(mm.at<uint16_t>(0, 1), 1235);
+  EXPECT_EQ(mm.at<uint16_t>(0, 2), 65535);
+  EXPECT_EQ(mm.at<uint16_t>(0, 3), 0);
+  cv::Mat ids(1, 3, CV_32SC1);
+  ids.at<int32_t>(0, 0) = 0;
+  ids.at<int32_t>(0, 1) = 1;
+  ids.at<int32_t>(0, 2) = 2;
+  const cv::Mat c = render::ids_to_colour(ids);
+  EXPECT_EQ(c.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
+  EXPECT_NE(c.at<cv::Vec3b>(0, 1), c.at<cv::Vec3b>(0, 2));
+}
+
+}  // namespace
