@@ -11,7 +11,7 @@ pkgs=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
   libopencv-dev
-  libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libgles-dev libglx-mesa0
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libopengl-dev libgles-dev libglx-mesa0
   libglfw3-dev libimgui-dev
   xvfb xauth python3
 )
