@@ -36,7 +36,7 @@ nlohmann::json metrics_json(const Scenario& sc, const EpisodeSpec& spec,
   j["scenario"] = sc.name;
   j["method"] = spec.method;
   j["seed"] = spec.seed;
-  j["detection_rate"] = spec.detection_rate;
+  j["detection_rate"] = spec.detection_rate;  // configured (the oracle's d)
   j["world"] = spec.world;
   j["perception"] = spec.perception;
   j["completed"] = r.completed;
@@ -48,6 +48,8 @@ nlohmann::json metrics_json(const Scenario& sc, const EpisodeSpec& spec,
     else
       j[name] = static_cast<long long>(v);
   }
+  j["detection_rate_measured"] = r.counters.detection_rate_measured();
+  j["detected_correctly"] = r.counters.detected_correctly;
   j["wait_s"] = r.counters.wait_s;
   j["episode_s"] = r.counters.ie_s + r.counters.nt_s + r.counters.wait_s;
   j["invalid_uncorrected"] = r.counters.invalid_uncorrected;

@@ -33,11 +33,22 @@ std::optional<task::Detection> Episode::show(const task::Sign& sign) {
       ++c.feedback_gestures;
     const task::Detection d = perception_.perceive(sign);
     c.ie_s += d.duration_s;
+    char conf[16];
+    std::snprintf(conf, sizeof conf, "@%.2f", d.confidence);
     if (d.discarded) {
       ++c.discarded;
+      detected_.push_back(std::string("discard") + conf);
       continue;
     }
-    if (d.sign.id != sign.id || d.sign.kind != sign.kind) ++c.misdetections;
+    const pil::Vocabulary& v = vocab_.vocab();
+    detected_.push_back((d.sign.kind == task::Sign::Kind::instruction
+                             ? v.gesture(d.sign.id)
+                             : std::string(d.sign.id == 0 ? "thumb_up" : "thumb_down")) +
+                        conf);
+    if (d.sign.id != sign.id || d.sign.kind != sign.kind)
+      ++c.misdetections;
+    else
+      ++c.detected_correctly;
     return d;
   }
   return std::nullopt;
@@ -48,7 +59,9 @@ void Episode::face_gaze() {
   ++result_.counters.face_gazes;
 }
 
-void Episode::record(const TraceRow& row) {
+void Episode::record(TraceRow& row) {
+  row.detected = std::move(detected_);
+  detected_.clear();
   result_.trace.push_back(row);
   if (observer_) observer_(static_cast<int>(result_.trace.size()), "end");
 }
@@ -86,7 +99,12 @@ EpisodeResult Episode::run() {
       break;
     }
     const bool busy = user_.busy_now();
-    const bool silent = busy || user_.relies_on_robot(want, world_.task());
+    bool silent = busy || user_.relies_on_robot(want, world_.task());
+    if (person_) {  // a person in the loop overrides the virtual user
+      const PersonChoice pc = person_->instruction(want, silent, false);
+      if (pc.kind == PersonChoice::Kind::silence) silent = true;
+      if (pc.kind == PersonChoice::Kind::sign) silent = false, want.sign = pc.sign;
+    }
 
     pil::State s;
     Source source = Source::shown;
@@ -105,6 +123,10 @@ EpisodeResult Episode::run() {
     if (!predicted) {
       // the robot waits; a silent user shows its gesture once the window has passed
       if (silent) c.wait_s += busy ? user_.busy_s() : config_.ready_window_s;
+      if (silent && person_) {
+        const PersonChoice pc = person_->instruction(want, true, true);
+        if (pc.kind == PersonChoice::Kind::sign) want.sign = pc.sign;
+      }
       const auto det = show(want.sign);
       if (!det) {
         result_.stop_reason =
@@ -173,7 +195,13 @@ EpisodeResult Episode::run() {
       ++c.action_gazes;
       if (observer_) observer_(static_cast<int>(result_.trace.size()) + 1, "gaze");
       bool ok = true;
-      if (const auto fb = user_.feedback_for(prop.action, want)) {
+      std::optional<task::Sign> fb = user_.feedback_for(prop.action, want);
+      if (person_) {
+        const PersonChoice pc = person_->feedback(prop.action, fb);
+        if (pc.kind == PersonChoice::Kind::silence) fb.reset();
+        if (pc.kind == PersonChoice::Kind::sign) fb = pc.sign;
+      }
+      if (fb) {
         row.shown_feedback = fb->id;
         const auto det = show(*fb);
         if (!det) {

@@ -40,6 +40,9 @@ struct TraceRow {
   int meant_gesture = -1;   // the gesture the user meant (differs when misdetected)
   int shown_feedback = -1;  // -1 silence, 0 thumb_up, 1 thumb_down (as shown)
   std::string note;         // the action's effect, when executed
+  // what the perception made of each sign shown for this row, attempt by attempt:
+  // "pointing@0.93", "discard@0.41" (the instruction gesture, then the feedback)
+  std::vector<std::string> detected;
 };
 
 struct Counters {
@@ -50,6 +53,7 @@ struct Counters {
   int face_gazes = 0;            // ready gazes, apart
   int discarded = 0;             // low-confidence detections the user repeated
   int misdetections = 0;         // gestures detected as another one
+  int detected_correctly = 0;    // signs detected as the one shown (repeats included)
   int predictions_used = 0;      // steps that went on from a predicted gesture
   int predictions_rejected = 0;  // of those, rejected by the user
   int corrections = 0;           // invalid gestures corrected (section 3.3)
@@ -63,6 +67,10 @@ struct Counters {
   int legs_lost = 0;  // on the floor or out of reach (a physical world's fault)
 
   int gestures() const { return instruction_gestures + feedback_gestures; }
+  // the share of shown signs detected as shown: the measured detection rate d
+  double detection_rate_measured() const {
+    return gestures() > 0 ? static_cast<double>(detected_correctly) / gestures() : 0.0;
+  }
   int robot_actions() const { return manipulations + action_gazes; }
   double rad() const { return ie_s + nt_s > 0.0 ? ie_s / (ie_s + nt_s) : 0.0; }  // eq. 8
 };
@@ -72,6 +80,24 @@ struct EpisodeResult {
   std::vector<TraceRow> trace;
   bool completed = false;   // every leg delivered
   std::string stop_reason;  // why it ended early, when it did
+};
+
+// A person in the loop (pilsim view): asked at each ready window and each feedback window,
+// before the virtual user's choice is used, so that a person can show the gestures instead.
+struct PersonChoice {
+  enum class Kind { pass, silence, sign };  // pass: the virtual user's choice stands
+  Kind kind = Kind::pass;
+  task::Sign sign;
+};
+class Person {
+ public:
+  virtual ~Person() = default;
+  // a ready window: the virtual user would show want.sign, or stay silent when `silent`;
+  // asked again with `robot_waits` when the user stayed silent and the robot cannot go on
+  // by itself (then silence or pass lets the virtual user show its gesture)
+  virtual PersonChoice instruction(const user::Intent& want, bool silent, bool robot_waits) = 0;
+  // the gaze announces `action`; the virtual user would show `would` (nullopt: silence)
+  virtual PersonChoice feedback(int action, const std::optional<task::Sign>& would) = 0;
 };
 
 class Episode {
@@ -85,12 +111,17 @@ class Episode {
   // rejected or failed); step 0 "start" before the first gesture. For image dumps.
   using Observer = std::function<void(int step, const std::string& phase)>;
   void set_observer(Observer o) { observer_ = std::move(o); }
+  // a person in the loop, or nullptr (the virtual user alone); not owned
+  void set_person(Person* p) { person_ = p; }
+  // the trace and the counters so far (for an observer while run() is under way)
+  const EpisodeResult& progress() const { return result_; }
 
  private:
   // the user shows a sign until it is detected (discarded ones are repeated)
   std::optional<task::Detection> show(const task::Sign& sign);
+  std::vector<std::string> detected_;  // show()'s attempts since the last row began
   void face_gaze();
-  void record(const TraceRow& row);
+  void record(TraceRow& row);
 
   const task::TaskVocabulary& vocab_;
   task::World& world_;
@@ -100,6 +131,7 @@ class Episode {
   EpisodeConfig config_;
   EpisodeResult result_;
   Observer observer_;
+  Person* person_ = nullptr;
 };
 
 }  // namespace loop

@@ -5,7 +5,7 @@ namespace loop {
 void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
                      const pil::Vocabulary& v) {
   out << "t\tg_t\ta_t\th_t\te_next\tf_next\ta_next\tg_next\tmodule\tsource\tmeant\tfeedback"
-         "\tnote\n";
+         "\tdetected\tnote\n";
   static const char* kFeedback[] = {"none", "thumb_up", "thumb_down"};
   for (const TraceRow& r : trace) {
     out << r.t << '\t' << v.gesture(r.s.g) << '\t' << v.action(r.s.a) << '\t' << v.hand_state(r.s.h)
@@ -13,7 +13,9 @@ void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
         << '\t' << (r.predicted ? v.gesture(*r.predicted) : "") << '\t'
         << pil::module_name(r.module) << '\t' << source_name(r.source) << '\t'
         << (r.meant_gesture >= 0 ? v.gesture(r.meant_gesture) : "") << '\t'
-        << kFeedback[r.shown_feedback + 1] << '\t' << r.note << '\n';
+        << kFeedback[r.shown_feedback + 1] << '\t';
+    for (std::size_t i = 0; i < r.detected.size(); ++i) out << (i ? ";" : "") << r.detected[i];
+    out << '\t' << r.note << '\n';
   }
 }
 

@@ -187,7 +187,7 @@ TEST(Renderer, AGazeMovesTheHeadCameraView) {
   const robot::HeadGaze gaze(robin());
   const Eigen::VectorXd q0 = s.sim.joint_positions();
   const render::Camera before = perception::head_camera(s.sim, K);
-  for (const Eigen::Vector3d target :
+  for (const Eigen::Vector3d& target :
        {Eigen::Vector3d(0.9, 0.0, 1.0), Eigen::Vector3d(1.2, -0.35, 1.1)}) {
     const robot::GazeResult g = gaze.look_at(q0, target);
     ASSERT_TRUE(g.reached) << g.message;
@@ -278,7 +278,7 @@ TEST(Golden, StartSceneFromTheHeadAndTheOverview) {
         }
       }
     EXPECT_GE(close, 0.995 * both) << name;
-    EXPECT_LE(differ, 0.002 * got_depth.total()) << name;
+    EXPECT_LE(differ, 0.002 * static_cast<double>(got_depth.total())) << name;
   }
 }
 
