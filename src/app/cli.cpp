@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/check.h"
+#include "app/dataset_cmd.h"
 #include "app/factory.h"
 #include "app/figure.h"
 #include "app/knowledge_json.h"
@@ -259,6 +260,37 @@ int main(int argc, char** argv) {
   render_sc->add_option("--out", rna.out, "output folder")->capture_default_str();
   render_sc->add_flag("--quiet,-q", rna.quiet, "print nothing");
 
+  DatasetArgs dsa;
+  auto* dataset_sc = cli.add_subcommand(
+      "dataset", "render labelled gesture images of the user's hand (head camera) with their truth");
+  dataset_sc->add_option("scenario", dsa.scenario,
+                         "scenario file (default assets/scenes/table_assembly.json)");
+  dataset_sc->add_option("--out", dsa.out, "output folder (new or empty)")->required();
+  dataset_sc->add_option("--n", dsa.n, "samples")->capture_default_str()->check(CLI::Range(1, 1000000));
+  dataset_sc->add_option("--seed", dsa.seed, "seed")->capture_default_str();
+  dataset_sc->add_option("--split", dsa.split, "users and lighting: train, held_out or any")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"train", "held_out", "any"}));
+  dataset_sc->add_flag("--quiet,-q", dsa.quiet, "print nothing");
+
+  TrainArgs tra;
+  auto* train_sc =
+      cli.add_subcommand("train-detector", "train the gesture detector's classifier on a dataset");
+  train_sc->add_option("dir", tra.dir, "dataset folder (pilsim dataset)")->required();
+  train_sc->add_option("--out", tra.out, "model file")->capture_default_str();
+  train_sc->add_flag("--quiet,-q", tra.quiet, "print nothing");
+
+  EvalArgs eva;
+  auto* eval_sc = cli.add_subcommand(
+      "eval-detector", "accuracy, confusion matrix and pointing error of the detector on a dataset");
+  eval_sc->add_option("dir", eva.dir, "dataset folder (pilsim dataset)")->required();
+  eval_sc->add_option("--model", eva.model,
+                      "model file (default assets/models/gesture_detector.yml.gz)");
+  eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
+  eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.6)")
+      ->check(CLI::Range(0.0, 1.0));
+  eval_sc->add_flag("--quiet,-q", eva.quiet, "print nothing");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -271,6 +303,9 @@ int main(int argc, char** argv) {
     if (*sweep) return cmd_sweep(sa);
     if (*check) return cmd_check(check_files);
     if (*render_sc) return cmd_render(rna, default_scenario());
+    if (*dataset_sc) return cmd_dataset(dsa, default_scenario());
+    if (*train_sc) return cmd_train_detector(tra);
+    if (*eval_sc) return cmd_eval_detector(eva);
   } catch (const InputError& e) {
     std::cerr << "pilsim: " << e.what() << "\n";
     return 2;

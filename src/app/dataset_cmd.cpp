@@ -1,0 +1,419 @@
+#include "app/dataset_cmd.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "app/factory.h"
+#include "app/json_reader.h"
+#include "app/outputs.h"
+#include "app/render_cmd.h"
+#include "render/context.h"
+#include "render/image_io.h"
+#include "render/renderer.h"
+
+namespace app {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormat = "pilsim-gestures-1";
+
+json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+Eigen::Vector3d to_vec(const json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
+
+perception::Split parse_split(const std::string& s) {
+  if (s == "train") return perception::Split::train;
+  if (s == "held_out") return perception::Split::held_out;
+  if (s == "any") return perception::Split::any;
+  throw InputError("--split: expected train, held_out or any, got '" + s + "'");
+}
+
+std::string stem(int i) {
+  std::ostringstream s;
+  s << std::setw(5) << std::setfill('0') << i;
+  return s.str();
+}
+
+// one labelled view of a dataset as read back
+struct Labelled {
+  std::string id;
+  int gesture = 0;
+  vision::PinholeCamera cam;
+  perception::GestureTruth truth;
+};
+
+struct Dataset {
+  std::string dir;
+  json meta;
+  std::vector<Labelled> items;
+};
+
+Dataset read_dataset(const std::string& dir) {
+  Dataset d;
+  d.dir = dir;
+  const fs::path meta = fs::path(dir) / "dataset.json";
+  std::ifstream m(meta);
+  if (!m) throw InputError(meta.string() + ": no dataset here (expected dataset.json)");
+  try {
+    d.meta = json::parse(m);
+    if (d.meta.value("format", "") != kFormat)
+      throw InputError(meta.string() + ": expected format '" + kFormat + "'");
+  } catch (const json::exception& e) {
+    throw InputError(meta.string() + ": " + e.what());
+  }
+  const fs::path labels = fs::path(dir) / "labels.jsonl";
+  std::ifstream l(labels);
+  if (!l) throw InputError(labels.string() + ": cannot be read");
+  std::string line;
+  int no = 0;
+  const double fx = d.meta.at("fx"), fy = d.meta.at("fy"), cx = d.meta.at("cx"),
+               cy = d.meta.at("cy");
+  while (std::getline(l, line)) {
+    ++no;
+    if (line.empty()) continue;
+    try {
+      const json j = json::parse(line);
+      Labelled it;
+      it.id = j.at("id").get<std::string>();
+      const auto g = vision::gesture_from_name(j.at("gesture").get<std::string>());
+      if (!g || *g < 0) throw InputError("unknown gesture '" + j.at("gesture").dump() + "'");
+      it.gesture = *g;
+      it.cam.fx = fx;
+      it.cam.fy = fy;
+      it.cam.cx = cx;
+      it.cam.cy = cy;
+      const json& X = j.at("X_WC");
+      Eigen::Matrix4d M;
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) M(r, c) = X.at(4 * r + c).get<double>();
+      it.cam.X_WC.matrix() = M;
+      it.truth.gesture = static_cast<sim::Gesture>(it.gesture);
+      it.truth.palm_W = to_vec(j.at("palm"));
+      if (j.contains("target") && !j.at("target").is_null())
+        it.truth.target = to_vec(j.at("target"));
+      d.items.push_back(std::move(it));
+    } catch (const json::exception& e) {
+      throw InputError(labels.string() + ": line " + std::to_string(no) + ": " + e.what());
+    } catch (const InputError& e) {
+      throw InputError(labels.string() + ": line " + std::to_string(no) + ": " + e.what());
+    }
+  }
+  if (d.items.empty()) throw InputError(labels.string() + ": no samples");
+  return d;
+}
+
+// the colour and depth images of a sample
+std::pair<cv::Mat, cv::Mat> read_images(const Dataset& d, const Labelled& it) {
+  const std::string base = (fs::path(d.dir) / it.id).string();
+  cv::Mat rgb = cv::imread(base + "_rgb.png", cv::IMREAD_COLOR);
+  if (rgb.empty()) throw InputError(base + "_rgb.png: cannot be read");
+  cv::Mat depth = cv::imread(base + "_depth.png", cv::IMREAD_UNCHANGED);
+  if (depth.empty() || depth.type() != CV_16UC1)
+    throw InputError(base + "_depth.png: cannot be read as 16-bit depth");
+  return {rgb, depth};
+}
+
+}  // namespace
+
+std::string default_detector_model() {
+  return (fs::path(asset_root()) / "assets/models/gesture_detector.yml.gz").string();
+}
+
+struct GestureScene::Impl {
+  std::unique_ptr<Physical> phys;
+  render::Intrinsics K;
+  std::unique_ptr<render::HeadlessContext> context;
+  std::unique_ptr<render::Renderer> renderer;
+};
+
+GestureScene::GestureScene(const Scenario& sc) : impl_(std::make_unique<Impl>()) {
+  impl_->phys = make_physical(sc, nullptr);
+  impl_->K = intrinsics(sc);
+  impl_->context = render::HeadlessContext::create();
+  impl_->renderer = std::make_unique<render::Renderer>(asset_root());
+}
+
+GestureScene::~GestureScene() = default;
+
+const std::string& GestureScene::driver() const { return impl_->context->description(); }
+
+GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception::Split split) {
+  Sample s;
+  const std::string n = std::to_string(i);
+  pil::Rng user_rng = pil::Rng::derive(seed, "gesture_user/" + n);
+  pil::Rng scene_rng = pil::Rng::derive(seed, "gesture_scene/" + n);
+  pil::Rng pose_rng = pil::Rng::derive(seed, "gesture_pose/" + n);
+  s.user = perception::draw_gesture_user(user_rng, split);
+  sim::SimWorld& world = *impl_->phys->sim;
+  perception::ShownGesture shown;
+  shown.gesture = static_cast<sim::Gesture>(i % sim::kGestures);
+  const auto targets = perception::pointing_targets(world);
+  const Eigen::Vector3d target = targets[scene_rng.below(targets.size())];
+  if (shown.gesture == sim::Gesture::pointing) shown.target = target;
+  s.gaze_offset = Eigen::Vector3d(scene_rng.uniform(-0.05, 0.05), scene_rng.uniform(-0.05, 0.05),
+                                  scene_rng.uniform(-0.05, 0.05));
+  perception::look_for_gesture(world, s.gaze_offset);
+  s.view = perception::render_gesture(world, *impl_->renderer, impl_->K, shown, s.user, pose_rng);
+  return s;
+}
+
+void EvalTally::add(int shown, const vision::HandDetection& d, const perception::GestureTruth& t,
+                    double secs) {
+  const int col = d.gesture >= 0 ? d.gesture : vision::kGestures;
+  confusion.at(shown).at(col) += 1;
+  seconds.push_back(secs);
+  if (shown == vision::kPointing && t.target) {
+    target_distance_m.push_back((*t.target - t.palm_W).norm());
+    if (d.gesture == vision::kPointing) {
+      // a ray that misses the table counts as 1 m off
+      pointing_error_m.push_back(d.table_point_W ? (*d.table_point_W - *t.target).norm() : 1.0);
+    }
+  }
+  if (shown == vision::kGiveMe && d.gesture == vision::kGiveMe)
+    palm_error_m.push_back((d.palm_W - t.palm_W).norm());
+}
+
+double EvalTally::accuracy(int g) const {
+  int n = 0;
+  for (int v : confusion.at(g)) n += v;
+  return n ? static_cast<double>(confusion[g][g]) / n : 0.0;
+}
+
+double quantile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double x = p * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(x);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (x - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+json EvalTally::json() const {
+  nlohmann::json j;
+  int total = 0, right = 0;
+  nlohmann::json per = nlohmann::json::object(), conf = nlohmann::json::array();
+  for (int g = 0; g < vision::kGestures; ++g) {
+    int n = 0;
+    for (int v : confusion[g]) n += v;
+    total += n;
+    right += confusion[g][g];
+    per[vision::gesture_name(g)] = {{"n", n}, {"accuracy", accuracy(g)}};
+    conf.push_back(confusion[g]);
+  }
+  j["samples"] = total;
+  j["accuracy"] = total ? static_cast<double>(right) / total : 0.0;
+  j["per_class"] = per;
+  nlohmann::json cols = nlohmann::json::array();
+  for (int g = 0; g < vision::kGestures; ++g) cols.push_back(vision::gesture_name(g));
+  cols.push_back("none");
+  j["confusion"] = {{"rows", "shown"}, {"columns", cols}, {"counts", conf}};
+  j["pointing_error_m"] = {{"n", pointing_error_m.size()},
+                           {"median", quantile(pointing_error_m, 0.5)},
+                           {"p95", quantile(pointing_error_m, 0.95)},
+                           {"max", quantile(pointing_error_m, 1.0)},
+                           {"median_target_distance", quantile(target_distance_m, 0.5)}};
+  j["palm_error_m"] = {{"n", palm_error_m.size()},
+                       {"median", quantile(palm_error_m, 0.5)},
+                       {"p95", quantile(palm_error_m, 0.95)}};
+  j["detect_ms"] = {{"median", 1e3 * quantile(seconds, 0.5)},
+                    {"p95", 1e3 * quantile(seconds, 0.95)}};
+  return j;
+}
+
+std::string EvalTally::text() const {
+  std::ostringstream o;
+  o << std::fixed;
+  for (int g = 0; g < vision::kGestures; ++g) {
+    int n = 0;
+    for (int v : confusion[g]) n += v;
+    o << "  " << std::left << std::setw(11) << vision::gesture_name(g) << std::right
+      << std::setprecision(1) << std::setw(6) << 100.0 * accuracy(g) << " %  (" << confusion[g][g]
+      << "/" << n << ")\n";
+  }
+  o << "  confusion (rows shown, columns detected):\n  " << std::setw(11) << "";
+  for (int g = 0; g <= vision::kGestures; ++g) o << std::setw(11) << vision::gesture_name(g);
+  o << "\n";
+  for (int g = 0; g < vision::kGestures; ++g) {
+    o << "  " << std::left << std::setw(11) << vision::gesture_name(g) << std::right;
+    for (int v : confusion[g]) o << std::setw(11) << v;
+    o << "\n";
+  }
+  o << std::setprecision(1) << "  pointing-target error: median "
+    << 100 * quantile(pointing_error_m, 0.5) << " cm, p95 "
+    << 100 * quantile(pointing_error_m, 0.95) << " cm (" << pointing_error_m.size()
+    << " rays; targets a median " << std::setprecision(2) << quantile(target_distance_m, 0.5)
+    << " m from the palm)\n"
+    << std::setprecision(1) << "  palm error (give_me): median "
+    << 100 * quantile(palm_error_m, 0.5) << " cm, p95 " << 100 * quantile(palm_error_m, 0.95)
+    << " cm\n"
+    << std::setprecision(2) << "  detector time per frame: median " << 1e3 * quantile(seconds, 0.5)
+    << " ms, p95 " << 1e3 * quantile(seconds, 0.95) << " ms\n";
+  return o.str();
+}
+
+int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
+  if (a.out.empty()) throw InputError("dataset: --out DIR is required");
+  if (a.n < 1) throw InputError("--n: expected at least 1 sample");
+  const perception::Split split = parse_split(a.split);
+  if (fs::exists(a.out) && !(fs::is_directory(a.out) && fs::is_empty(a.out)))
+    throw InputError(a.out + ": exists and is not an empty folder");
+  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
+  GestureScene scene(sc);
+  if (!a.quiet) std::cerr << "pilsim dataset: " << scene.driver() << "\n";
+  const render::Intrinsics K = intrinsics(sc);
+  // everything goes into a temporary folder beside the output, renamed at the end
+  const fs::path out = fs::absolute(a.out);
+  const fs::path tmp = out.parent_path() / (out.filename().string() + ".partial");
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  try {
+    std::ostringstream labels;
+    for (int i = 0; i < a.n; ++i) {
+      const GestureScene::Sample s = scene.sample(a.seed, i, split);
+      const std::string id = stem(i);
+      render::write_png(s.view.frame.rgb, (tmp / (id + "_rgb.png")).string());
+      render::write_png(render::depth_to_mm16(s.view.frame.depth),
+                        (tmp / (id + "_depth.png")).string());
+      const perception::GestureTruth& t = s.view.truth;
+      const sim::HandShape& h = t.hand.world;
+      json j;
+      j["id"] = id;
+      j["split"] = perception::split_name(split);
+      j["gesture"] = sim::gesture_name(t.gesture);
+      j["target"] = t.target ? vec(*t.target) : json(nullptr);
+      j["palm"] = vec(t.palm_W);
+      j["palm_normal"] = vec(h.palm_normal);
+      j["ray_origin"] = vec(h.index_ray_origin);
+      j["ray_dir"] = vec(h.index_ray_dir);
+      j["thumb_dir"] = vec(h.thumb_dir);
+      j["in_view"] = t.in_view;
+      json X = json::array();
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) X.push_back(s.view.camera.X_WC.matrix()(r, c));
+      j["X_WC"] = X;
+      json q = json::array();
+      for (double v : t.hand.q) q.push_back(v);
+      j["joints"] = q;
+      const sim::HandParams& p = s.user.hand;
+      const perception::SceneVariation& v = s.user.scene;
+      j["user"] = {{"length", p.length},
+                   {"skin", vec(p.skin)},
+                   {"wrist_offset", vec(p.wrist_offset)},
+                   {"pose_noise", p.pose_noise}};
+      j["scene"] = {{"light_direction", vec(v.light.direction)},
+                    {"light_colour", vec(v.light.colour)},
+                    {"ambient", vec(v.light.ambient)},
+                    {"background", vec(v.background)},
+                    {"shirt", vec(v.shirt)},
+                    {"distance", v.distance},
+                    {"offset", vec(v.offset)},
+                    {"gaze_offset", vec(s.gaze_offset)}};
+      labels << j.dump() << "\n";
+      if (!a.quiet && (i + 1) % 100 == 0) std::cerr << "  " << (i + 1) << "/" << a.n << "\n";
+    }
+    json meta = {{"format", kFormat},
+                 {"n", a.n},
+                 {"seed", a.seed},
+                 {"split", perception::split_name(split)},
+                 {"width", K.width},
+                 {"height", K.height},
+                 {"fx", K.fx},
+                 {"fy", K.fy},
+                 {"cx", K.cx},
+                 {"cy", K.cy},
+                 {"gestures", json::array()}};
+    for (int g = 0; g < vision::kGestures; ++g) meta["gestures"].push_back(vision::gesture_name(g));
+    write_files(tmp.string(),
+                {{"labels.jsonl", labels.str()}, {"dataset.json", meta.dump(2) + "\n"}});
+    if (fs::exists(out)) fs::remove(out);  // an empty folder
+    fs::rename(tmp, out);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  if (!a.quiet) std::cout << "  wrote " << a.n << " samples into " << a.out << "\n";
+  return 0;
+}
+
+int cmd_train_detector(const TrainArgs& a) {
+  const Dataset d = read_dataset(a.dir);
+  vision::GestureDetector det;
+  std::vector<std::vector<float>> X;
+  std::vector<int> y;
+  int missed = 0;
+  for (const Labelled& it : d.items) {
+    const auto [rgb, depth] = read_images(d, it);
+    const vision::HandObservation o = det.observe(rgb, depth, it.cam);
+    if (!o.found) {
+      ++missed;
+      continue;
+    }
+    X.push_back(o.features);
+    y.push_back(it.gesture);
+  }
+  if (X.empty()) throw InputError(a.dir + ": no hand found in any sample");
+  det.train(X, y);
+  const fs::path out = fs::absolute(a.out);
+  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+  // written beside, then renamed: nothing half-written
+  const std::string ext = out.string().ends_with(".gz") ? ".yml.gz" : out.extension().string();
+  const std::string tmp = out.string() + ".partial" + ext;
+  try {
+    det.save(tmp);
+    fs::rename(tmp, out);
+  } catch (const vision::ModelError& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw InputError(e.what());
+  }
+  if (!a.quiet)
+    std::cout << "  trained on " << X.size() << " samples (" << missed
+              << " without a hand found); wrote " << a.out << " (" << fs::file_size(out)
+              << " bytes)\n";
+  return 0;
+}
+
+int cmd_eval_detector(const EvalArgs& a) {
+  const Dataset d = read_dataset(a.dir);
+  const std::string model = a.model.empty() ? default_detector_model() : a.model;
+  vision::GestureDetector det = [&] {
+    try {
+      return vision::GestureDetector::load(model);
+    } catch (const vision::ModelError& e) {
+      throw InputError(e.what());
+    }
+  }();
+  if (a.threshold >= 0) det.options().confidence_threshold = a.threshold;
+  EvalTally tally;
+  for (const Labelled& it : d.items) {
+    const auto [rgb, depth] = read_images(d, it);
+    const auto t0 = std::chrono::steady_clock::now();
+    const vision::HandDetection det_r = det.detect(rgb, depth, it.cam);
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    tally.add(it.gesture, det_r, it.truth, secs);
+  }
+  json j = tally.json();
+  j["dataset"] = a.dir;
+  j["model"] = model;
+  j["confidence_threshold"] = det.options().confidence_threshold;
+  const std::string out = a.json.empty() ? (fs::path(a.dir) / "eval.json").string() : a.json;
+  const fs::path op = fs::absolute(out);
+  write_files(op.parent_path().string(), {{op.filename().string(), j.dump(2) + "\n"}});
+  if (!a.quiet)
+    std::cout << "eval-detector " << a.dir << ":\n" << tally.text() << "  wrote " << out << "\n";
+  return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,81 @@
+// pilsim dataset, train-detector and eval-detector: rendered, labelled gesture images of the
+// virtual user's hand (perception/gesture_view.h), the detector's classifier trained on them
+// (vision/gesture_detector.h), and its accuracy, confusion and pointing error. See
+// docs/vision.md for the dataset's format.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/scenario.h"
+#include "perception/gesture_view.h"
+#include "vision/gesture_detector.h"
+
+namespace app {
+
+struct DatasetArgs {
+  std::string scenario, out;
+  int n = 600;
+  std::uint64_t seed = 1;
+  std::string split = "train";  // train, held_out, any
+  bool quiet = false;
+};
+struct TrainArgs {
+  std::string dir, out = "assets/models/gesture_detector.yml.gz";
+  bool quiet = false;
+};
+struct EvalArgs {
+  std::string dir, model, json;  // model "": the shipped one; json "": <dir>/eval.json
+  double threshold = -1;         // < 0: the detector's default
+  bool quiet = false;
+};
+
+int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario);
+int cmd_train_detector(const TrainArgs& a);
+int cmd_eval_detector(const EvalArgs& a);
+
+// the shipped model: assets/models/gesture_detector.yml.gz under the asset root
+std::string default_detector_model();
+
+// The scene the samples are drawn in: the scenario's physical world with Robin at its start,
+// a headless context and a renderer. Sample i of (seed, split) is the same whenever drawn.
+class GestureScene {
+ public:
+  explicit GestureScene(const Scenario& sc);
+  ~GestureScene();
+  struct Sample {
+    perception::GestureUser user;
+    perception::GestureView view;
+    Eigen::Vector3d gaze_offset;
+  };
+  Sample sample(std::uint64_t seed, int i, perception::Split split);
+  const std::string& driver() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// the tally of an evaluation
+struct EvalTally {
+  // rows: the shown gesture; columns: the detected one, the last "none" (discarded or no hand)
+  std::array<std::array<int, vision::kGestures + 1>, vision::kGestures> confusion{};
+  std::vector<double> pointing_error_m;   // table point to target, pointing detected as such
+  std::vector<double> palm_error_m;       // give_me detected as such
+  std::vector<double> target_distance_m;  // palm to target of the pointing samples
+  std::vector<double> seconds;            // detector time per frame
+  void add(int shown, const vision::HandDetection& d, const perception::GestureTruth& t,
+           double seconds);
+  double accuracy(int g) const;  // detected as itself / shown
+  nlohmann::json json() const;
+  std::string text() const;
+};
+
+// the median and the p-th quantile (p in [0, 1]) of values (0 when empty)
+double quantile(std::vector<double> v, double p);
+
+}  // namespace app

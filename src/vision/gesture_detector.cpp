@@ -1,0 +1,459 @@
+#include "vision/gesture_detector.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ml.hpp>
+
+namespace vision {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr const char* kNames[kGestures] = {"pointing", "give_me",  "grasp",
+                                           "release",  "thumb_up", "thumb_down"};
+// the model file's tag and the features' version: a model of other features is refused
+constexpr const char* kModelTag = "pilsim_gesture_detector";
+constexpr int kFeatureVersion = 1;
+
+// the feature grid: kGrid x kGrid cells over a square of kWindow metres across the line of
+// sight, centred on the hand, world up at the top
+constexpr int kGrid = 12;
+constexpr double kWindow = 0.30;
+constexpr int kGlobal = 16;
+constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
+
+// the finger of a pointing hand: points this far from the palm centre (m)
+constexpr double kFingerRadius = 0.075;
+
+cv::Mat depth_in_metres(const cv::Mat& depth) {
+  if (depth.type() == CV_32FC1) return depth;
+  if (depth.type() == CV_16UC1) {
+    cv::Mat m;
+    depth.convertTo(m, CV_32FC1, 0.001);
+    return m;
+  }
+  throw std::invalid_argument("vision: depth must be CV_32FC1 (m) or CV_16UC1 (mm)");
+}
+
+void check_images(const cv::Mat& bgr, const cv::Mat& depth) {
+  if (bgr.type() != CV_8UC3)
+    throw std::invalid_argument("vision: the colour image must be CV_8UC3");
+  if (depth.size() != bgr.size())
+    throw std::invalid_argument("vision: the colour and depth images differ in size");
+}
+
+// skin: hue red to orange-yellow, saturated but not fully, not too dark
+cv::Mat skin_mask(const cv::Mat& bgr) {
+  cv::Mat hsv;
+  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  cv::Mat a, b;
+  cv::inRange(hsv, cv::Scalar(0, 45, 25), cv::Scalar(24, 215, 255), a);
+  cv::inRange(hsv, cv::Scalar(172, 45, 25), cv::Scalar(180, 215, 255), b);
+  return a | b;
+}
+
+// pixels where depth jumps (an object's outline): 3x3 max - min beyond 3 cm
+cv::Mat depth_edges(const cv::Mat& z) {
+  cv::Mat mx, mn, edge;
+  const cv::Mat k = cv::Mat::ones(3, 3, CV_8U);
+  cv::dilate(z, mx, k);
+  cv::erode(z, mn, k);
+  cv::compare(mx - mn, 0.03, edge, cv::CMP_GT);
+  return edge;
+}
+
+struct Frame3 {
+  Vector3d c;      // the hand's centroid
+  Vector3d v;      // line of sight (camera to hand)
+  Vector3d up;     // world up across the line of sight
+  Vector3d right;  // v x up
+};
+
+Frame3 view_frame(const Vector3d& c, const PinholeCamera& cam) {
+  Frame3 f;
+  f.c = c;
+  f.v = (c - cam.X_WC.translation()).normalized();
+  Vector3d up = Vector3d::UnitZ() - Vector3d::UnitZ().dot(f.v) * f.v;
+  if (up.norm() < 1e-6) up = cam.X_WC.linear() * Vector3d(0, -1, 0);
+  f.up = up.normalized();
+  f.right = f.v.cross(f.up);
+  return f;
+}
+
+// principal axes of points (columns by decreasing variance) and their standard deviations
+void pca(const std::vector<Vector3d>& pts, const Vector3d& mean, Eigen::Matrix3d& axes,
+         Vector3d& sd) {
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const Vector3d& p : pts) C += (p - mean) * (p - mean).transpose();
+  C /= std::max<double>(1.0, static_cast<double>(pts.size()));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  for (int i = 0; i < 3; ++i) {
+    axes.col(i) = es.eigenvectors().col(2 - i);
+    sd[i] = std::sqrt(std::max(0.0, es.eigenvalues()[2 - i]));
+  }
+}
+
+}  // namespace
+
+const char* gesture_name(int g) {
+  if (g >= 0 && g < kGestures) return kNames[g];
+  return "none";
+}
+
+std::optional<int> gesture_from_name(std::string_view name) {
+  if (name == "none") return kNone;
+  for (int g = 0; g < kGestures; ++g)
+    if (name == kNames[g]) return g;
+  return std::nullopt;
+}
+
+Eigen::Vector3d PinholeCamera::unproject(double u, double v, double z) const {
+  return X_WC * Vector3d((u - cx) / fx * z, (v - cy) / fy * z, z);
+}
+
+std::optional<Eigen::Vector3d> PinholeCamera::project(const Eigen::Vector3d& p_W) const {
+  const Vector3d p = X_WC.inverse() * p_W;
+  if (p.z() <= 0) return std::nullopt;
+  return Vector3d(fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy, p.z());
+}
+
+std::optional<Eigen::Vector3d> intersect_plane_z(const Eigen::Vector3d& origin,
+                                                 const Eigen::Vector3d& dir, double height) {
+  if (std::abs(dir.z()) < 1e-9) return std::nullopt;
+  const double t = (height - origin.z()) / dir.z();
+  if (!(t > 0)) return std::nullopt;
+  return origin + t * dir;
+}
+
+std::optional<Eigen::Vector3d> median_point(const cv::Mat& depth_m, const cv::Mat& mask,
+                                            const PinholeCamera& cam) {
+  std::vector<float> zs;
+  double su = 0, sv = 0;
+  for (int r = 0; r < mask.rows; ++r)
+    for (int c = 0; c < mask.cols; ++c) {
+      const float z = depth_m.at<float>(r, c);
+      if (mask.at<uchar>(r, c) && z > 0) {
+        zs.push_back(z);
+        su += c;
+        sv += r;
+      }
+    }
+  if (zs.empty()) return std::nullopt;
+  const double n = static_cast<double>(zs.size());
+  std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+  return cam.unproject(su / n, sv / n, zs[zs.size() / 2]);
+}
+
+struct GestureDetector::Model {
+  cv::Ptr<cv::ml::RTrees> trees;
+};
+
+int GestureDetector::feature_size() { return kFeatures; }
+
+GestureDetector::GestureDetector(DetectorOptions options) : options_(options) {}
+GestureDetector::~GestureDetector() = default;
+GestureDetector::GestureDetector(GestureDetector&&) noexcept = default;
+GestureDetector& GestureDetector::operator=(GestureDetector&&) noexcept = default;
+
+bool GestureDetector::trained() const {
+  return model_ && model_->trees && model_->trees->isTrained();
+}
+
+HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& depth_in,
+                                         const PinholeCamera& cam) const {
+  check_images(bgr, depth_in);
+  const cv::Mat z = depth_in_metres(depth_in);
+  HandObservation obs;
+  obs.mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
+  cv::Mat valid;
+  cv::inRange(z, 1e-3, options_.max_depth_m, valid);
+  const cv::Mat skin = skin_mask(bgr) & valid;
+  const cv::Mat cut = skin & ~depth_edges(z);
+
+  // candidates: skin blobs of a hand's metric size, held above the table; the nearest wins
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(cut, labels, stats, centroids, 8, CV_32S);
+  int best = -1;
+  double best_z = 1e9;
+  for (int l = 1; l < n; ++l) {
+    const int area = stats.at<int>(l, cv::CC_STAT_AREA);
+    if (area < options_.min_hand_pixels / 2) continue;
+    std::vector<float> zs;
+    zs.reserve(static_cast<std::size_t>(area));
+    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    for (int r = box.y; r < box.y + box.height; ++r)
+      for (int c = box.x; c < box.x + box.width; ++c)
+        if (labels.at<int>(r, c) == l) zs.push_back(z.at<float>(r, c));
+    std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+    const double zm = zs[zs.size() / 2];
+    const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
+    if (m2 < 0.002 || m2 > 0.05) continue;
+    const Vector3d p = cam.unproject(centroids.at<double>(l, 0), centroids.at<double>(l, 1), zm);
+    if (p.z() < options_.table_height + 0.1) continue;
+    if (zm < best_z) {
+      best_z = zm;
+      best = l;
+    }
+  }
+  if (best < 0) return obs;
+
+  // the hand: skin pixels near the chosen blob, within 12 cm of its depth
+  cv::Mat seed = labels == best;
+  cv::Mat grown;
+  cv::dilate(seed, grown, cv::Mat::ones(7, 7, CV_8U));
+  cv::Mat near;
+  cv::inRange(z, best_z - 0.12, best_z + 0.12, near);
+  cv::Mat hand = skin & near & grown;
+  // keep the largest connected part
+  const int m = cv::connectedComponentsWithStats(hand, labels, stats, centroids, 8, CV_32S);
+  int big = -1, big_area = 0;
+  for (int l = 1; l < m; ++l)
+    if (stats.at<int>(l, cv::CC_STAT_AREA) > big_area) {
+      big_area = stats.at<int>(l, cv::CC_STAT_AREA);
+      big = l;
+    }
+  if (big < 0 || big_area < options_.min_hand_pixels) return obs;
+  obs.mask = labels == big;
+  obs.box = cv::Rect(stats.at<int>(big, cv::CC_STAT_LEFT), stats.at<int>(big, cv::CC_STAT_TOP),
+                     stats.at<int>(big, cv::CC_STAT_WIDTH), stats.at<int>(big, cv::CC_STAT_HEIGHT));
+  obs.pixels = big_area;
+  obs.found = true;
+
+  // 3D points (world)
+  obs.points_W.reserve(static_cast<std::size_t>(big_area));
+  Vector3d sum = Vector3d::Zero();
+  for (int r = obs.box.y; r < obs.box.y + obs.box.height; ++r)
+    for (int c = obs.box.x; c < obs.box.x + obs.box.width; ++c)
+      if (obs.mask.at<uchar>(r, c)) {
+        const Vector3d p = cam.unproject(c, r, z.at<float>(r, c));
+        obs.points_W.push_back(p);
+        sum += p;
+      }
+  obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
+
+  // features: occupancy and relative depth on a metric grid across the line of sight, world
+  // up at the top; then global shape values
+  const Frame3 f = view_frame(obs.centroid_W, cam);
+  obs.features.assign(kFeatures, 0.0f);
+  std::vector<double> occ(kGrid * kGrid, 0.0), dep(kGrid * kGrid, 0.0);
+  double m3 = 0, m2u = 0, m3r = 0, m2r = 0;
+  for (const Vector3d& p : obs.points_W) {
+    const Vector3d d = p - f.c;
+    const double a = d.dot(f.right), b = d.dot(f.up), w = d.dot(f.v);
+    m2u += b * b;
+    m3 += b * b * b;
+    m2r += a * a;
+    m3r += a * a * a;
+    const int gx = static_cast<int>(std::floor((a / kWindow + 0.5) * kGrid));
+    const int gy = static_cast<int>(std::floor((0.5 - b / kWindow) * kGrid));
+    if (gx < 0 || gy < 0 || gx >= kGrid || gy >= kGrid) continue;
+    occ[gy * kGrid + gx] += 1;
+    dep[gy * kGrid + gx] += w;
+  }
+  const double np = static_cast<double>(obs.points_W.size());
+  for (int i = 0; i < kGrid * kGrid; ++i) {
+    obs.features[i] = static_cast<float>(occ[i] / np * kGrid * kGrid / 4.0);
+    obs.features[kGrid * kGrid + i] = static_cast<float>(occ[i] > 0 ? dep[i] / occ[i] * 20.0 : 0.0);
+  }
+  Eigen::Matrix3d axes;
+  Vector3d sd;
+  pca(obs.points_W, obs.centroid_W, axes, sd);
+  // orient the least axis (the surface normal) towards the camera, the others upwards
+  if (axes.col(2).dot(f.v) > 0) axes.col(2) = -axes.col(2);
+  for (int i = 0; i < 2; ++i)
+    if (axes.col(i).z() < 0) axes.col(i) = -axes.col(i);
+  float* g = obs.features.data() + 2 * kGrid * kGrid;
+  int k = 0;
+  for (int i = 0; i < 3; ++i) g[k++] = static_cast<float>(sd[i] * 20.0);
+  for (int i = 0; i < 3; ++i) g[k++] = static_cast<float>(axes.col(i).z());
+  g[k++] = static_cast<float>(axes.col(2).dot(-f.v));
+  g[k++] = static_cast<float>(m3 / np / std::pow(std::max(m2u / np, 1e-9), 1.5));
+  g[k++] = static_cast<float>(m3r / np / std::pow(std::max(m2r / np, 1e-9), 1.5));
+  // the outline: solidity, and how far the farthest point reaches from the centroid
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(obs.mask(obs.box).clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  double solidity = 0;
+  if (!contours.empty()) {
+    const auto& ct =
+        *std::max_element(contours.begin(), contours.end(),
+                          [](const auto& x, const auto& y) { return x.size() < y.size(); });
+    std::vector<cv::Point> hull;
+    cv::convexHull(ct, hull);
+    const double ha = cv::contourArea(hull);
+    solidity = ha > 0 ? cv::contourArea(ct) / ha : 0;
+  }
+  g[k++] = static_cast<float>(solidity);
+  double reach = 0, reach_up = 0, reach_down = 0;
+  for (const Vector3d& p : obs.points_W) {
+    const Vector3d d = p - f.c;
+    reach = std::max(reach, d.norm());
+    reach_up = std::max(reach_up, d.dot(f.up));
+    reach_down = std::max(reach_down, -d.dot(f.up));
+  }
+  g[k++] = static_cast<float>(reach * 10.0);
+  g[k++] = static_cast<float>(reach_up * 10.0);
+  g[k++] = static_cast<float>(reach_down * 10.0);
+  g[k++] = static_cast<float>(np * (best_z / cam.fx) * (best_z / cam.fy) * 100.0);
+  g[k++] = static_cast<float>((obs.centroid_W.z() - options_.table_height) * 2.0);
+  g[k++] = static_cast<float>(obs.box.width > 0 ? double(obs.box.height) / obs.box.width : 0);
+  return obs;
+}
+
+HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
+                                      const PinholeCamera& cam) const {
+  HandDetection det;
+  const HandObservation obs = observe(bgr, depth, cam);
+  if (!obs.found) return det;
+  det.hand_found = true;
+  det.box = obs.box;
+  det.pixels = obs.pixels;
+  const Frame3 f = view_frame(obs.centroid_W, cam);
+  if (trained()) {
+    cv::Mat sample(1, kFeatures, CV_32F, const_cast<float*>(obs.features.data()));
+    cv::Mat votes;
+    model_->trees->getVotes(sample, votes, 0);
+    // row 0: the class labels; row 1: the votes for each
+    double total = 0;
+    for (int j = 0; j < votes.cols; ++j) total += votes.at<int>(1, j);
+    for (int j = 0; j < votes.cols; ++j) {
+      const int cls = votes.at<int>(0, j);
+      if (cls >= 0 && cls < kGestures && total > 0) det.scores[cls] = votes.at<int>(1, j) / total;
+    }
+    det.best = static_cast<int>(std::max_element(det.scores.begin(), det.scores.end()) -
+                                det.scores.begin());
+    det.confidence = det.scores[det.best];
+    det.gesture = det.confidence >= options_.confidence_threshold ? det.best : kNone;
+  }
+  // the palm: the centroid of the hand's points (with the pointing finger left out), half a
+  // palm's thickness behind the visible surface
+  std::vector<Vector3d> palm_pts;
+  palm_pts.reserve(obs.points_W.size());
+  // a first guess of the palm centre: the point of the mask deepest inside (distance transform)
+  cv::Mat dt;
+  cv::distanceTransform(obs.mask, dt, cv::DIST_L2, 5);
+  cv::Point in;
+  cv::minMaxLoc(dt, nullptr, nullptr, nullptr, &in);
+  const cv::Mat z = depth_in_metres(depth);
+  Vector3d core = cam.unproject(in.x, in.y, z.at<float>(in.y, in.x));
+  Vector3d sum = Vector3d::Zero();
+  for (const Vector3d& p : obs.points_W)
+    if ((p - core).norm() < kFingerRadius) {
+      palm_pts.push_back(p);
+      sum += p;
+    }
+  const Vector3d palm_surface =
+      palm_pts.empty() ? obs.centroid_W : Vector3d(sum / static_cast<double>(palm_pts.size()));
+  det.palm_W = palm_surface + 0.012 * f.v;
+  if (det.best == kPointing) {
+    // the index finger: the hand's points beyond kFingerRadius of the palm core; its axis by
+    // PCA, pointing away from the palm; the surface seen lies about a finger's radius in front
+    // of the axis
+    std::vector<Vector3d> fp;
+    Vector3d fs = Vector3d::Zero();
+    for (const Vector3d& p : obs.points_W)
+      if ((p - core).norm() >= kFingerRadius) {
+        fp.push_back(p);
+        fs += p;
+      }
+    if (fp.size() >= 8) {
+      const Vector3d fc = fs / static_cast<double>(fp.size());
+      Eigen::Matrix3d axes;
+      Vector3d sd;
+      pca(fp, fc, axes, sd);
+      Vector3d d = axes.col(0);
+      if (d.dot(fc - core) < 0) d = -d;
+      det.has_ray = true;
+      det.ray_dir_W = d.normalized();
+      const Vector3d toward = (fc - cam.X_WC.translation()).normalized();
+      det.ray_origin_W = fc + 0.008 * (toward - toward.dot(d) * d);
+      det.table_point_W = intersect_plane_z(det.ray_origin_W, det.ray_dir_W, options_.table_height);
+    }
+  }
+  return det;
+}
+
+void GestureDetector::train(const std::vector<std::vector<float>>& features,
+                            const std::vector<int>& labels) {
+  if (features.size() != labels.size() || features.empty())
+    throw std::invalid_argument("vision: training needs as many labels as feature vectors (> 0)");
+  cv::Mat X(static_cast<int>(features.size()), kFeatures, CV_32F);
+  cv::Mat y(static_cast<int>(labels.size()), 1, CV_32S);
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    if (static_cast<int>(features[i].size()) != kFeatures)
+      throw std::invalid_argument("vision: a feature vector of the wrong length");
+    if (labels[i] < 0 || labels[i] >= kGestures)
+      throw std::invalid_argument("vision: a label outside 0..5");
+    std::copy(features[i].begin(), features[i].end(), X.ptr<float>(static_cast<int>(i)));
+    y.at<int>(static_cast<int>(i)) = labels[i];
+  }
+  auto trees = cv::ml::RTrees::create();
+  trees->setMaxDepth(14);
+  trees->setMinSampleCount(2);
+  trees->setRegressionAccuracy(0);
+  trees->setUseSurrogates(false);
+  trees->setMaxCategories(kGestures);
+  trees->setCVFolds(0);
+  trees->setCalculateVarImportance(false);
+  trees->setActiveVarCount(0);
+  trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, 60, 0));
+  trees->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
+  model_ = std::make_unique<Model>();
+  model_->trees = trees;
+}
+
+void GestureDetector::save(const std::string& file) const {
+  if (!trained()) throw ModelError(file + ": no trained model to save");
+  try {
+    cv::FileStorage fs(file, cv::FileStorage::WRITE);
+    if (!fs.isOpened()) throw ModelError(file + ": cannot be written");
+    fs << "tag" << kModelTag;
+    fs << "feature_version" << kFeatureVersion;
+    fs << "feature_size" << kFeatures;
+    fs << "classes"
+       << "[";
+    for (const char* n : kNames) fs << n;
+    fs << "]";
+    fs << "classifier"
+       << "{";
+    model_->trees->write(fs);
+    fs << "}";
+    fs.release();
+  } catch (const cv::Exception& e) {
+    throw ModelError(file + ": cannot be written: " + e.what());
+  }
+}
+
+GestureDetector GestureDetector::load(const std::string& file, DetectorOptions options) {
+  if (!std::filesystem::is_regular_file(file)) throw ModelError(file + ": no such model file");
+  GestureDetector d(options);
+  try {
+    cv::FileStorage fs(file, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw ModelError(file + ": not a readable model (OpenCV FileStorage)");
+    std::string tag;
+    fs["tag"] >> tag;
+    if (tag != kModelTag) throw ModelError(file + ": not a pilsim gesture detector model");
+    int version = 0, size = 0;
+    fs["feature_version"] >> version;
+    fs["feature_size"] >> size;
+    if (version != kFeatureVersion || size != kFeatures)
+      throw ModelError(file + ": a model of feature version " + std::to_string(version) + " (" +
+                       std::to_string(size) + " features); this detector needs version " +
+                       std::to_string(kFeatureVersion) + " (" + std::to_string(kFeatures) + ")");
+    auto trees = cv::ml::RTrees::create();
+    trees->read(fs["classifier"]);
+    if (!trees->isTrained() || trees->getVarCount() != kFeatures)
+      throw ModelError(file + ": the classifier is missing or broken");
+    d.model_ = std::make_unique<Model>();
+    d.model_->trees = trees;
+  } catch (const cv::Exception& e) {
+    throw ModelError(file + ": not a readable model: " + e.what());
+  }
+  return d;
+}
+
+}  // namespace vision
