@@ -8,3 +8,13 @@ target_compile_definitions(pilsim_app PUBLIC PILSIM_SOURCE_DIR="${PILSIM_SOURCE_
 
 add_executable(pilsim main.cpp)
 target_link_libraries(pilsim PRIVATE pilsim_app)
+
+# pilsim view and pilsim demo (issue 7): a GLFW window with Dear ImGui panels (Debian's
+# libimgui.a holds the GLFW and OpenGL3 backends), video through OpenCV's videoio
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS videoio)
+target_sources(pilsim_app PRIVATE view/cue.cpp view/session.cpp view/viewer.cpp view/demo.cpp)
+target_include_directories(pilsim_app SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
+target_link_libraries(pilsim_app PUBLIC PkgConfig::IMGUI glfw opencv_videoio ${CMAKE_DL_LIBS})

@@ -19,6 +19,8 @@
 #include "app/render_cmd.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
+#include "app/view/demo.h"
+#include "app/view/viewer.h"
 #include "loop/trace.h"
 #include "pil/policy.h"
 
@@ -66,6 +68,24 @@ std::vector<std::string> split(const std::string& s) {
   while (std::getline(ss, item, ','))
     if (!item.empty()) out.push_back(item);
   return out;
+}
+
+// "WxH" -> width, height; throws InputError
+void parse_size(const std::string& s, int& w, int& h) {
+  const auto x = s.find('x');
+  try {
+    if (x != std::string::npos) {
+      std::size_t a = 0, b = 0;
+      const int W = std::stoi(s.substr(0, x), &a), H = std::stoi(s.substr(x + 1), &b);
+      if (a == x && b == s.size() - x - 1 && W > 0 && H > 0) {
+        w = W;
+        h = H;
+        return;
+      }
+    }
+  } catch (const std::exception&) {
+  }
+  throw InputError("--size: expected WIDTHxHEIGHT, got '" + s + "'");
 }
 
 int cmd_run(const RunArgs& a) {
@@ -291,6 +311,54 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   eval_sc->add_flag("--quiet,-q", eva.quiet, "print nothing");
 
+  view::ViewArgs va;
+  std::uint64_t view_seed = 0;
+  std::string view_size;
+  auto* view_sc = cli.add_subcommand(
+      "view", "a desktop window over the physical world: panels, gaze cues, you as the user");
+  view_sc->add_option("scenario", va.scenario,
+                      "scenario file (default assets/scenes/table_assembly.json)");
+  view_sc->add_option("--method", va.method, "the method (default: the scenario's)");
+  view_sc->add_option("--seed", view_seed, "episode seed (default: the scenario's)")
+      ->each([&](const std::string&) { va.seed = view_seed; });
+  view_sc->add_option("--size", view_size, "window size WxH (default 1280x800)");
+  view_sc->add_option("--frames", va.frames, "run N frames, then close (scripted; 0: until closed)")
+      ->check(CLI::Range(0, 10000000));
+  view_sc->add_option("--screenshot", va.screenshot, "save the last frame's window image (PNG)");
+  view_sc->add_option("--keys", va.keys, "scripted keys FRAME:KEY,... (e.g. 0:3,5:d,9:space)");
+  view_sc->add_option("--report", va.report, "write a JSON summary of the panels at the end");
+  view_sc->add_option("--steps", va.max_steps, "stop the episode after N trace rows (0: all)")
+      ->check(CLI::Range(0, 100000));
+  view_sc->add_option("--speed", va.speed, "pauses per 0.8 s (default 1)")
+      ->check(CLI::Range(0.125, 16.0));
+  view_sc->add_flag("--paused", va.paused, "start paused");
+  view_sc->add_flag("--person", va.person, "you play the user: the robot waits for your keys");
+  view_sc->add_flag("--alternate-face", va.alternate_face,
+                    "follow each action gaze with a face gaze (the paper's section 5)");
+  view_sc->add_flag("--quiet,-q", va.quiet, "print nothing");
+
+  view::DemoArgs da;
+  std::uint64_t demo_seed = 0;
+  std::string demo_size;
+  auto* demo_sc = cli.add_subcommand(
+      "demo", "teaching demos: 'gaze' renders an episode with its gaze cues as video and PNGs");
+  demo_sc->add_option("what", da.what, "the demo: gaze")->required()->check(CLI::IsMember({"gaze"}));
+  demo_sc->add_option("scenario", da.scenario,
+                      "scenario file (default assets/scenes/table_assembly.json)");
+  demo_sc->add_option("--out", da.out, "output folder (demo.avi, frames/NNNN.png)")
+      ->capture_default_str();
+  demo_sc->add_option("--method", da.method, "the method (default: the scenario's)");
+  demo_sc->add_option("--seed", demo_seed, "episode seed (default: the scenario's)")
+      ->each([&](const std::string&) { da.seed = demo_seed; });
+  demo_sc->add_option("--steps", da.steps, "trace rows to show (0: the whole episode)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  demo_sc->add_option("--size", demo_size, "image size WxH (default 960x720)");
+  demo_sc->add_option("--fps", da.fps, "video frames per second")->capture_default_str();
+  demo_sc->add_flag("--alternate-face", da.alternate_face,
+                    "follow each action gaze with a face gaze (the paper's section 5)");
+  demo_sc->add_flag("--quiet,-q", da.quiet, "print nothing");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -306,6 +374,14 @@ int main(int argc, char** argv) {
     if (*dataset_sc) return cmd_dataset(dsa, default_scenario());
     if (*train_sc) return cmd_train_detector(tra);
     if (*eval_sc) return cmd_eval_detector(eva);
+    if (*view_sc) {
+      if (!view_size.empty()) parse_size(view_size, va.width, va.height);
+      return view::cmd_view(va, default_scenario());
+    }
+    if (*demo_sc) {
+      if (!demo_size.empty()) parse_size(demo_size, da.width, da.height);
+      return view::cmd_demo(da, default_scenario());
+    }
   } catch (const InputError& e) {
     std::cerr << "pilsim: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,609 @@
+#include "app/view/viewer.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "app/factory.h"
+#include "render/context.h"
+#include "render/gl.h"
+#include "render/renderer.h"
+
+namespace app::view {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::map<int, std::string>& key_names() {
+  static const std::map<int, std::string> m = {
+      {GLFW_KEY_SPACE, "space"},     {GLFW_KEY_N, "n"},          {GLFW_KEY_U, "u"},
+      {GLFW_KEY_D, "d"},             {GLFW_KEY_S, "s"},          {GLFW_KEY_A, "a"},
+      {GLFW_KEY_1, "1"},             {GLFW_KEY_2, "2"},          {GLFW_KEY_3, "3"},
+      {GLFW_KEY_4, "4"},             {GLFW_KEY_5, "5"},          {GLFW_KEY_6, "6"},
+      {GLFW_KEY_7, "7"},             {GLFW_KEY_8, "8"},          {GLFW_KEY_9, "9"},
+      {GLFW_KEY_TAB, "tab"},         {GLFW_KEY_EQUAL, "plus"},   {GLFW_KEY_KP_ADD, "plus"},
+      {GLFW_KEY_MINUS, "minus"},     {GLFW_KEY_KP_SUBTRACT, "minus"},
+      {GLFW_KEY_LEFT, "left"},       {GLFW_KEY_RIGHT, "right"},  {GLFW_KEY_UP, "up"},
+      {GLFW_KEY_DOWN, "down"},       {GLFW_KEY_PAGE_UP, "pageup"},
+      {GLFW_KEY_PAGE_DOWN, "pagedown"}, {GLFW_KEY_Q, "q"},       {GLFW_KEY_ESCAPE, "q"}};
+  return m;
+}
+
+// what the window's callbacks collect between frames
+struct Input {
+  std::vector<std::string> keys;
+  bool dragging_orbit = false, dragging_pan = false;
+  double last_x = 0, last_y = 0;
+  double scroll = 0;
+  Orbit* orbit = nullptr;
+};
+
+Input* input_of(GLFWwindow* w) { return static_cast<Input*>(glfwGetWindowUserPointer(w)); }
+
+void on_key(GLFWwindow* w, int key, int, int action, int) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+  const auto it = key_names().find(key);
+  if (it != key_names().end()) input_of(w)->keys.push_back(it->second);
+}
+
+void on_button(GLFWwindow* w, int button, int action, int) {
+  Input& in = *input_of(w);
+  const bool down = action == GLFW_PRESS;
+  if (down && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+  glfwGetCursorPos(w, &in.last_x, &in.last_y);
+  if (button == GLFW_MOUSE_BUTTON_LEFT) in.dragging_orbit = down;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE)
+    in.dragging_pan = down;
+}
+
+void on_cursor(GLFWwindow* w, double x, double y) {
+  Input& in = *input_of(w);
+  const double dx = x - in.last_x, dy = y - in.last_y;
+  in.last_x = x;
+  in.last_y = y;
+  if (in.dragging_orbit) in.orbit->rotate(-dx * 0.005, dy * 0.005);
+  if (in.dragging_pan) in.orbit->pan(-dx * 0.002 * in.orbit->distance, dy * 0.002 * in.orbit->distance);
+}
+
+void on_scroll(GLFWwindow* w, double, double dy) {
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+  input_of(w)->orbit->zoom(std::pow(0.9, dy));
+}
+
+// "FRAME:KEY,..." -> frame -> keys
+std::multimap<int, std::string> parse_keys(const std::string& s) {
+  std::multimap<int, std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const auto colon = item.find(':');
+    int frame = -1;
+    try {
+      if (colon != std::string::npos) frame = std::stoi(item.substr(0, colon));
+    } catch (const std::exception&) {
+      frame = -1;
+    }
+    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
+    if (frame < 0 || !known_key(key))
+      throw InputError("--keys: expected FRAME:KEY items (KEY one of space, n, u, d, s, a, 1-9, "
+                       "tab, plus, minus, left, right, up, down, pageup, pagedown, q), got '" +
+                       item + "'");
+    out.emplace(frame, key);
+  }
+  return out;
+}
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+const char* feedback_name(int f) { return f < 0 ? "none" : f == 0 ? "thumb_up" : "thumb_down"; }
+
+}  // namespace
+
+bool known_key(const std::string& name) {
+  for (const auto& [k, n] : key_names())
+    if (n == name) return true;
+  return false;
+}
+
+Orbit Orbit::overview() {
+  Orbit o;
+  const Eigen::Vector3d eye(0.55, -2.6, 2.3);
+  o.target = Eigen::Vector3d(0.8, 0.0, 0.75);
+  const Eigen::Vector3d d = o.target - eye;
+  o.distance = d.norm();
+  o.yaw = std::atan2(d.y(), d.x());
+  o.pitch = std::asin(-d.z() / o.distance);
+  return o;
+}
+
+Eigen::Vector3d Orbit::eye() const {
+  const Eigen::Vector3d d(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                          -std::sin(pitch));
+  return target - distance * d;
+}
+
+render::Camera Orbit::camera(int width, int height) const {
+  return render::Camera::look_at(eye(), target,
+                                 render::Intrinsics::from_hfov(width, height, hfov_deg));
+}
+
+void Orbit::rotate(double dyaw, double dpitch) {
+  yaw += dyaw;
+  pitch = std::clamp(pitch + dpitch, -1.45, 1.45);
+}
+
+void Orbit::pan(double right, double up) {
+  const Eigen::Vector3d z = (target - eye()).normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  const Eigen::Vector3d y = x.cross(z);
+  target += right * x + up * y;
+}
+
+void Orbit::zoom(double f) { distance = std::clamp(distance * f, 0.3, 20.0); }
+
+namespace {
+
+// the viewer's state between frames
+struct Ui {
+  bool playing = true;
+  bool step = false;
+  double speed = 1.0;
+  bool quit = false;
+  bool show_cue = true;
+};
+
+void apply_key(const std::string& k, Ui& ui, Orbit& orbit, Session& s) {
+  const pil::Vocabulary& v = s.vocab();
+  if (k == "space") ui.playing = !ui.playing;
+  else if (k == "n") ui.step = true;
+  else if (k == "u") s.key_feedback(0);
+  else if (k == "d") s.key_feedback(1);
+  else if (k == "s") s.key_silence();
+  else if (k == "a") s.key_pass();
+  else if (k.size() == 1 && k[0] >= '1' && k[0] <= '9') {
+    const int g = k[0] - '1';
+    if (g < v.num_gestures()) s.key_instruction(g);
+  } else if (k == "tab") s.set_person_plays(!s.person_plays());
+  else if (k == "plus") ui.speed = std::min(16.0, ui.speed * 2);
+  else if (k == "minus") ui.speed = std::max(0.125, ui.speed / 2);
+  else if (k == "left") orbit.rotate(0.15, 0);
+  else if (k == "right") orbit.rotate(-0.15, 0);
+  else if (k == "up") orbit.rotate(0, 0.1);
+  else if (k == "down") orbit.rotate(0, -0.1);
+  else if (k == "pageup") orbit.zoom(0.85);
+  else if (k == "pagedown") orbit.zoom(1.0 / 0.85);
+  else if (k == "q") ui.quit = true;
+}
+
+void draw_panels(const Panel& p, Session& s, Ui& ui, const ViewReport& rep, int fbw, int fbh,
+                 int inset_w, int inset_h) {
+  const pil::Vocabulary& v = s.vocab();
+  const float left_w = 390;
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(left_w, 205), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Episode");
+  if (ImGui::Button(ui.playing ? "Pause" : "Play")) ui.playing = !ui.playing;
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) ui.step = true;
+  ImGui::SameLine();
+  float sp = static_cast<float>(ui.speed);
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::SliderFloat("speed", &sp, 0.125f, 16.0f, "%.2fx", ImGuiSliderFlags_Logarithmic))
+    ui.speed = sp;
+  ImGui::Text("phase %s, step %d%s", p.phase.c_str(), p.step,
+              p.finished ? (p.completed ? ", completed" : ", stopped") : "");
+  if (p.finished && !p.stop_reason.empty()) ImGui::TextWrapped("%s", p.stop_reason.c_str());
+  if (!p.error.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", p.error.c_str());
+  ImGui::Text("%.1f fps", rep.fps);
+  ImGui::Separator();
+  bool plays = s.person_plays();
+  if (ImGui::Checkbox("You play the user (Tab)", &plays)) s.set_person_plays(plays);
+  ImGui::Checkbox("gaze cue", &ui.show_cue);
+  for (int g = 0; g < v.num_gestures(); ++g) {
+    if (g) ImGui::SameLine();
+    const std::string label = std::to_string(g + 1) + " " + v.gesture(g);
+    if (ImGui::Button(label.c_str())) s.key_instruction(g);
+  }
+  if (ImGui::Button("U thumb_up")) s.key_feedback(0);
+  ImGui::SameLine();
+  if (ImGui::Button("D thumb_down")) s.key_feedback(1);
+  ImGui::SameLine();
+  if (ImGui::Button("S silent")) s.key_silence();
+  ImGui::SameLine();
+  if (ImGui::Button("A virtual user")) s.key_pass();
+  if (!p.waiting.empty())
+    ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "your %s? (the virtual user: %s)",
+                       p.waiting.c_str(), p.suggestion.c_str());
+  const std::string pend = s.pending();
+  if (!pend.empty()) ImGui::Text("keyed: %s", pend.c_str());
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(8, 220), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(left_w, 110), ImGuiCond_FirstUseEver);
+  ImGui::Begin("State");
+  if (p.state)
+    ImGui::Text("s_t = (%s, %s, %s)", v.gesture(p.state->g).c_str(), v.action(p.state->a).c_str(),
+                v.hand_state(p.state->h).c_str());
+  else
+    ImGui::Text("s_t: none yet");
+  ImGui::Text("last prediction g_t+1: %s",
+              p.prediction ? v.gesture(*p.prediction).c_str() : "none");
+  ImGui::Text("the hand shows: %s", p.hand.empty() ? "nothing" : p.hand.c_str());
+  ImGui::TextWrapped("%s", p.task.c_str());
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(8, 336), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(left_w, 170), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Candidates");
+  ImGui::Text("ranked by %s", p.have_proposal ? pil::module_name(p.module) : "-");
+  if (ImGui::BeginTable("cands", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("a");
+    ImGui::TableSetupColumn("P(a|s)");
+    ImGui::TableSetupColumn("q_a");
+    ImGui::TableSetupColumn("score");
+    ImGui::TableSetupColumn("");
+    ImGui::TableHeadersRow();
+    for (const Candidate& c : p.candidates) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", v.action(c.action).c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", c.p);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", c.q);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", c.score);
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", c.chosen ? "announced" : c.rejected ? "rejected" : c.candidate ? "" : "redundant");
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(8, 512), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(left_w, static_cast<float>(std::max(120, fbh - 520))),
+                           ImGuiCond_FirstUseEver);
+  ImGui::Begin("Table T");
+  const int na = v.num_actions();
+  if (ImGui::BeginTable("T", na + 1, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
+                                         ImGuiTableFlags_ScrollY)) {
+    ImGui::TableSetupColumn("s = (g, a, h)");
+    for (int a = 0; a < na; ++a) ImGui::TableSetupColumn(v.action(a).c_str());
+    ImGui::TableHeadersRow();
+    std::map<std::tuple<int, int, int>, std::vector<std::pair<long long, long long>>> rows;
+    for (const auto& c : p.table) {
+      auto& r = rows[{c.g, c.a, c.h}];
+      r.resize(na, {0, 0});
+      r[c.a_next] = {c.count, c.ok};
+    }
+    for (const auto& [k, r] : rows) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%s, %s, %s", v.gesture(std::get<0>(k)).c_str(), v.action(std::get<1>(k)).c_str(),
+                  v.hand_state(std::get<2>(k)).c_str());
+      for (int a = 0; a < na; ++a) {
+        ImGui::TableNextColumn();
+        if (r[a].first) {
+          if (r[a].second)
+            ImGui::Text("%lld (%lld ok)", r[a].first, r[a].second);
+          else
+            ImGui::Text("%lld", r[a].first);
+        }
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+
+  const float right_w = 420;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw) - right_w - 8,
+                                 static_cast<float>(inset_h) + 40),
+                          ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(right_w, 150), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Counters");
+  const loop::Counters& c = p.counters;
+  ImGui::Text("user gestures %d (instruction %d, feedback %d)", c.gestures(),
+              c.instruction_gestures, c.feedback_gestures);
+  ImGui::Text("robot actions %d (manipulations %d, action gazes %d)", c.robot_actions(),
+              c.manipulations, c.action_gazes);
+  ImGui::Text("face gazes %d; predictions used %d, rejected %d", c.face_gazes,
+              c.predictions_used, c.predictions_rejected);
+  ImGui::Text("corrections %d, misdetections %d, discarded %d", c.corrections, c.misdetections,
+              c.discarded);
+  ImGui::Text("legs %d/%d delivered, %d lost", c.legs_delivered, c.legs_total, c.legs_lost);
+  ImGui::Text("IE %.1f s, NT %.1f s, RAD %.3f", c.ie_s, c.nt_s, c.rad());
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw) - right_w - 8,
+                                 static_cast<float>(inset_h) + 196),
+                          ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(right_w, 230), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Trace");
+  if (ImGui::BeginTable("trace", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
+                                        ImGuiTableFlags_ScrollY)) {
+    for (const char* h : {"t", "g_t", "e", "f", "a_next", "note"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (auto it = p.recent.rbegin(); it != p.recent.rend(); ++it) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", it->t);
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", v.gesture(it->s.g).c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", v.gaze(it->gaze).c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", it->ok ? "ok" : "not_ok");
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", v.action(it->action).c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%s (%s)", it->note.c_str(), feedback_name(it->shown_feedback));
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+
+  // the head camera's label under the inset, and the caption at the bottom
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw - inset_w - 8), static_cast<float>(inset_h + 10)));
+  ImGui::SetNextWindowBgAlpha(0.5f);
+  ImGui::Begin("##inset", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::Text("head camera (left eye)");
+  ImGui::End();
+  if (p.cue.valid) {
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw) * 0.5f + 0.5f * left_w,
+                                   static_cast<float>(fbh) - 16),
+                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowBgAlpha(0.65f);
+    ImGui::Begin("##caption", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                     ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing);
+    ImGui::SetWindowFontScale(1.5f);
+    const Eigen::Vector3d col = cue_colour(p.cue.gaze_name);
+    ImGui::TextColored(ImVec4(static_cast<float>(col.x()), static_cast<float>(col.y()),
+                              static_cast<float>(col.z()), 1),
+                       "%s", p.cue.caption.c_str());
+    ImGui::End();
+  }
+}
+
+nlohmann::json report_json(const ViewReport& r, const pil::Vocabulary& v) {
+  nlohmann::json j;
+  j["frames"] = r.frames;
+  j["seconds"] = r.seconds;
+  j["fps"] = r.fps;
+  j["width"] = r.width;
+  j["height"] = r.height;
+  j["gl"] = r.gl;
+  const Eigen::Vector3d e = r.orbit.eye();
+  j["camera"] = {{"eye", {e.x(), e.y(), e.z()}},
+                 {"target", {r.orbit.target.x(), r.orbit.target.y(), r.orbit.target.z()}},
+                 {"hfov_deg", r.orbit.hfov_deg}};
+  const Panel& p = r.panel;
+  nlohmann::json pj;
+  pj["phase"] = p.phase;
+  pj["step"] = p.step;
+  pj["finished"] = p.finished;
+  if (p.state)
+    pj["state"] = {v.gesture(p.state->g), v.action(p.state->a), v.hand_state(p.state->h)};
+  pj["prediction"] = p.prediction ? v.gesture(*p.prediction) : "";
+  pj["hand"] = p.hand;
+  pj["caption"] = p.cue.caption;
+  pj["gaze"] = p.cue.gaze_name;
+  nlohmann::json cands = nlohmann::json::array();
+  for (const Candidate& c : p.candidates)
+    cands.push_back({{"action", v.action(c.action)}, {"p", c.p}, {"q", c.q}, {"score", c.score},
+                     {"chosen", c.chosen}, {"rejected", c.rejected}, {"candidate", c.candidate}});
+  pj["candidates"] = cands;
+  pj["table_cells"] = p.table.size();
+  const loop::Counters& c = p.counters;
+  pj["counters"] = {{"instruction_gestures", c.instruction_gestures},
+                    {"feedback_gestures", c.feedback_gestures},
+                    {"manipulations", c.manipulations},
+                    {"action_gazes", c.action_gazes},
+                    {"face_gazes", c.face_gazes},
+                    {"legs_delivered", c.legs_delivered}};
+  j["panel"] = pj;
+  return j;
+}
+
+}  // namespace
+
+ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
+  const auto keys = parse_keys(a.keys);
+  if (a.width < 320 || a.height < 240 || a.width > 8192 || a.height > 8192)
+    throw InputError("--size: expected a window of 320x240 to 8192x8192");
+  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
+  SessionOptions so;
+  so.method = a.method;
+  so.seed = a.seed;
+  so.max_steps = a.max_steps;
+  so.alternate_face = a.alternate_face;
+  so.person_plays = a.person;
+  Session session(sc, so);  // the world first: bad input fails before a window opens
+
+  if (!glfwInit()) throw render::RenderError("pilsim view: GLFW could not start (is DISPLAY set?)");
+  struct Terminate {
+    ~Terminate() { glfwTerminate(); }
+  } terminate;
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  GLFWwindow* win = glfwCreateWindow(a.width, a.height, "pilsim view", nullptr, nullptr);
+  if (!win)
+    throw render::RenderError(
+        "pilsim view: no window with an OpenGL 4.3 core context (under Xvfb, Mesa's llvmpipe "
+        "gives one: install libgl1-mesa-dri; or run with xvfb-run -a -s \"-screen 0 1280x800x24\")");
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(a.frames > 0 ? 0 : 1);
+
+  ViewReport rep;
+  rep.orbit = Orbit::overview();
+  Input input;
+  input.orbit = &rep.orbit;
+  glfwSetWindowUserPointer(win, &input);
+  glfwSetKeyCallback(win, on_key);
+  glfwSetMouseButtonCallback(win, on_button);
+  glfwSetCursorPosCallback(win, on_cursor);
+  glfwSetScrollCallback(win, on_scroll);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the same layout every start (and for scripts)
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(win, true);  // chains to the callbacks above
+  ImGui_ImplOpenGL3_Init("#version 430");
+  struct ImGuiDown {
+    ~ImGuiDown() {
+      ImGui_ImplOpenGL3_Shutdown();
+      ImGui_ImplGlfw_Shutdown();
+      ImGui::DestroyContext();
+    }
+  };
+  {
+    ImGuiDown imgui_down;
+    rep.gl = render::describe_current_gl();
+    if (!a.quiet) std::cerr << "pilsim view: " << rep.gl << "\n";
+    render::Renderer main_view(asset_root()), inset_view(asset_root());
+    const int inset_w = 320, inset_h = 240;
+    const render::Intrinsics Kin =
+        render::Intrinsics::from_hfov(inset_w, inset_h, sc.camera.hfov_deg);
+
+    Ui ui;
+    ui.playing = !a.paused;
+    ui.speed = a.speed;
+    session.start();
+    const auto t0 = std::chrono::steady_clock::now();
+    auto last_release = t0;
+    int frame = 0;
+    for (; !glfwWindowShouldClose(win) && !ui.quit && (a.frames == 0 || frame < a.frames);
+         ++frame) {
+      glfwPollEvents();
+      for (auto [it, end] = keys.equal_range(frame); it != end; ++it)
+        apply_key(it->second, ui, rep.orbit, session);
+      for (const std::string& k : input.keys) apply_key(k, ui, rep.orbit, session);
+      input.keys.clear();
+
+      if (a.frames > 0) {
+        // scripted: one pause per frame while playing, waited for, so runs repeat exactly
+        session.wait_idle();
+        if (ui.playing || ui.step) {
+          session.release();
+          session.wait_idle();
+        }
+        ui.step = false;
+      } else {
+        const auto now = std::chrono::steady_clock::now();
+        const double since = std::chrono::duration<double>(now - last_release).count();
+        if ((ui.step || (ui.playing && since >= 0.8 / ui.speed)) && session.idle() &&
+            session.at_pause()) {
+          session.release();
+          last_release = now;
+          ui.step = false;
+        }
+      }
+
+      const Panel p = session.panel();
+      Picture pic = session.picture();
+      int fbw = 0, fbh = 0;
+      glfwGetFramebufferSize(win, &fbw, &fbh);
+      if (fbw <= 0 || fbh <= 0) continue;  // minimised
+      rep.width = fbw;
+      rep.height = fbh;
+      rep.camera = rep.orbit.camera(fbw, fbh);
+
+      std::vector<render::Body> scene = pic.bodies;
+      if (ui.show_cue && p.cue.valid) {
+        highlight_target(p.cue, scene);
+        for (render::Body& b : cue_bodies(p.cue)) scene.push_back(std::move(b));
+      }
+      main_view.draw(scene, rep.camera);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      glViewport(0, 0, fbw, fbh);
+      glClearColor(0, 0, 0, 1);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      main_view.blit(0, 0, fbw, fbh);
+      render::Camera head = pic.head;
+      head.K = Kin;
+      inset_view.draw(pic.bodies, head);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      inset_view.blit(fbw - inset_w - 8, fbh - inset_h - 8, inset_w, inset_h);
+      glViewport(0, 0, fbw, fbh);
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      draw_panels(p, session, ui, rep, fbw, fbh, inset_w, inset_h);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+      const bool last = a.frames > 0 && frame + 1 == a.frames;
+      if (last && !a.screenshot.empty()) {
+        cv::Mat rgb(fbh, fbw, CV_8UC3);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadBuffer(GL_BACK);
+        glReadPixels(0, 0, fbw, fbh, GL_RGB, GL_UNSIGNED_BYTE, rgb.data);
+        cv::Mat bgr;
+        cv::flip(rgb, rgb, 0);
+        cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+        const fs::path out(a.screenshot);
+        if (out.has_parent_path()) fs::create_directories(out.parent_path());
+        if (!cv::imwrite(a.screenshot, bgr))
+          throw std::runtime_error(a.screenshot + ": cannot write the screenshot");
+      }
+      glfwSwapBuffers(win);
+      rep.panel = p;
+      rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rep.frames = frame + 1;
+      rep.fps = rep.seconds > 0 ? rep.frames / rep.seconds : 0;
+    }
+    // the panels as they are now (the last frame's copy is what the window showed)
+  }
+  glfwDestroyWindow(win);
+  if (!a.report.empty()) {
+    const fs::path out(a.report);
+    if (out.has_parent_path()) fs::create_directories(out.parent_path());
+    std::ofstream f(a.report);
+    f << report_json(rep, session.vocab()).dump(2) << "\n";
+    if (!f) throw std::runtime_error(a.report + ": cannot write the report");
+  }
+  return rep;
+}
+
+int cmd_view(const ViewArgs& a, const std::string& default_scenario) {
+  const ViewReport r = run_viewer(a, default_scenario);
+  if (!a.quiet) {
+    std::cout << "pilsim view: " << r.frames << " frames in " << fmt("%.2f", r.seconds) << " s ("
+              << fmt("%.1f", r.fps) << " fps) at " << r.width << "x" << r.height
+              << "; step " << r.panel.step << ", phase " << r.panel.phase << "\n";
+    if (!a.screenshot.empty()) std::cout << "  wrote " << a.screenshot << "\n";
+  }
+  return 0;
+}
+
+}  // namespace app::view
