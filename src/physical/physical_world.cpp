@@ -1,8 +1,12 @@
 #include "physical/physical_world.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
+#include "physical/user_clearance.h"
 #include "robot/inverse_kinematics.h"
 
 namespace physical {
@@ -20,6 +24,31 @@ constexpr double kOpenProximal = -0.3, kOpenDistal = 0.3;
 // the palm's x from it (finger 2 is on the palm's -x side, 1 and 3 on its +x side)
 constexpr double kGraspShiftX = 0.0147;
 constexpr double kClosedProximal = 0.9, kClosedDistal = 0.8;
+// a stretch whose rest is blocked by a change of the scene is planned again at most so often
+constexpr int kMaxReplans = 3;
+// a leg or the user's hand that moved this far since a route was checked: check it again
+constexpr double kMovedM = 0.002, kMovedRad = 0.02;
+
+// adds the wall-clock time of its scope to a sum: the robot's planning time
+class WallTimer {
+ public:
+  explicit WallTimer(double& sum) : sum_(sum), t0_(std::chrono::steady_clock::now()) {}
+  ~WallTimer() {
+    sum_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  WallTimer(const WallTimer&) = delete;
+  WallTimer& operator=(const WallTimer&) = delete;
+
+ private:
+  double& sum_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+std::string rad(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", x);
+  return b;
+}
 
 Eigen::Isometry3d at(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -67,6 +96,23 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
                                 " legs, the task needs " + std::to_string(task_.legs_total()));
   if (task_.layout().locations > static_cast<int>(sim.scene().locations.size()))
     throw std::invalid_argument("the physical scene has fewer locations than the task");
+  if (!(options_.accel_time_s > 0.0)) throw std::invalid_argument("accel_time_s must be > 0");
+  if (!(options_.user_margin_m >= 0.0)) throw std::invalid_argument("user_margin_m must be >= 0");
+  // the arm's limits: the usable range, 10 deg inside the hard one; speeds from the model
+  vmax_.resize(arm_.size());
+  amax_.resize(arm_.size());
+  for (int i = 0; i < arm_.size(); ++i) {
+    const auto& l = arm_.limits(i);
+    usable_.emplace_back(l.lower + 10.0 * kPi / 180.0, l.upper - 10.0 * kPi / 180.0, l.velocity);
+    vmax_[i] = l.velocity * options_.speed_scale;
+    amax_[i] = l.velocity / options_.accel_time_s * options_.speed_scale;
+  }
+  if (options_.user_margin_m > 0.0) {
+    std::string root = options_.asset_root;
+    if (root.empty())
+      root = std::filesystem::exists("assets/robots/robin.urdf") ? "." : PILSIM_SOURCE_DIR;
+    clearance_ = std::make_unique<UserClearance>(m, sim.scene(), root, options_.user_margin_m);
+  }
 
   // the start: both arms at rest (hands above the table's near edge), hands open, head level
   Eigen::VectorXd q = m.zero();
@@ -91,9 +137,26 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
   right.scatter(r.q, q);
   if (auto hit = sim_.collision_at(q))
     throw std::invalid_argument("the rest pose collides: " + *hit);
+  if (clearance_)
+    if (auto v = clearance_->violation(m.link_poses(q), sim_.user_hand(), std::nullopt))
+      throw std::invalid_argument("the rest pose is too close to the user: " + *v);
   sim_.reset_joints(q);
   hold(0.5);
   dump("start");
+}
+
+PhysicalWorld::~PhysicalWorld() = default;
+
+std::optional<std::string> PhysicalWorld::blocked_at(const Eigen::VectorXd& q,
+                                                     const std::vector<int>& ignore) const {
+  Eigen::VectorXd full = sim_.targets();
+  arm_.scatter(q, full);
+  if (auto hit = sim_.collision_at(full, ignore)) return hit;
+  if (!clearance_) return std::nullopt;
+  const std::vector<Eigen::Isometry3d> X_WL = sim_.model().link_poses(full);
+  std::optional<Eigen::Isometry3d> leg;
+  if (sim_.held_leg() >= 0) leg = X_WL[palm_link_] * sim_.held_offset();
+  return clearance_->violation(X_WL, sim_.user_hand(), leg);
 }
 
 void PhysicalWorld::dump(const std::string& event) {
@@ -113,11 +176,7 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& s
   turned.rotate(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
   // several seeds in turn, until a solution leaves the arm free of collisions
   robot::IkOptions o;
-  Eigen::VectorXd full = sim_.targets();
-  o.accept = [&](const Eigen::VectorXd& qa) {
-    arm_.scatter(qa, full);
-    return !sim_.collision_at(full, ignore);
-  };
+  o.accept = [&](const Eigen::VectorXd& qa) { return !blocked_at(qa, ignore); };
   robot::IkResult r = robot::solve_ik(arm_, X_W, seed, o);
   if (!r.reached) r = robot::solve_ik(arm_, turned, seed, o);
   if (!r.reached) {
@@ -131,21 +190,14 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& s
 bool PhysicalWorld::plan_path(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                               const std::vector<int>& ignore, std::vector<Eigen::VectorXd>& path,
                               std::string& why) {
-  // the arm is valid where the Bullet world finds nothing in the way
-  Eigen::VectorXd full = sim_.targets();
+  // the arm is valid where the Bullet world finds nothing in the way and the user is clear
   plan::PlannerOptions o = options_.planner;
   o.resolution_rad = options_.check_step_rad;
-  std::vector<robot::JointLimits> usable;
-  for (int i = 0; i < arm_.size(); ++i) {
-    const auto& l = arm_.limits(i);
-    usable.emplace_back(l.lower + 10.0 * kPi / 180.0, l.upper - 10.0 * kPi / 180.0, l.velocity);
-  }
   std::string hit;
   const plan::ArmPlanner planner(
-      usable,
+      usable_,
       [&](const Eigen::VectorXd& q) {
-        arm_.scatter(q, full);
-        auto h = sim_.collision_at(full, ignore);
+        auto h = blocked_at(q, ignore);
         if (h) hit = *h;
         return !h;
       },
@@ -164,24 +216,97 @@ bool PhysicalWorld::plan_path(const Eigen::VectorXd& q0, const Eigen::VectorXd& 
   return true;
 }
 
-void PhysicalWorld::run_arm(const Eigen::VectorXd& q1) {
+PhysicalWorld::SceneState PhysicalWorld::scene_state() const {
+  SceneState s;
+  for (int i = 0; i < sim_.num_legs(); ++i) s.legs.push_back(sim_.leg_pose(i));
+  s.hand = sim_.user_hand();
+  return s;
+}
+
+bool PhysicalWorld::moved(const SceneState& a, const SceneState& b,
+                          const std::vector<int>& ignore) const {
+  // a leg is a cylinder: turning about its own axis changes nothing (legs lying on the rack
+  // do so slowly), so only its centre and its axis count
+  auto differ = [](const Eigen::Isometry3d& x, const Eigen::Isometry3d& y, bool about_z) {
+    if ((x.translation() - y.translation()).norm() > kMovedM) return true;
+    if (about_z) return x.linear().col(2).dot(y.linear().col(2)) < std::cos(kMovedRad);
+    return Eigen::AngleAxisd(x.linear().transpose() * y.linear()).angle() > kMovedRad;
+  };
+  if (differ(a.hand, b.hand, false)) return true;
+  for (size_t i = 0; i < a.legs.size() && i < b.legs.size(); ++i)
+    if (static_cast<int>(i) != sim_.held_leg() &&
+        std::find(ignore.begin(), ignore.end(), static_cast<int>(i)) == ignore.end() &&
+        differ(a.legs[i], b.legs[i], true))
+      return true;
+  return false;
+}
+
+void PhysicalWorld::brake(const plan::TimedPath& p, double t) {
   Eigen::VectorXd full = sim_.targets();
-  const Eigen::VectorXd q0 = arm_.gather(full);
-  const Eigen::VectorXd dq = q1 - q0;
-  // duration from the joint speed limits; smooth (cubic) timing, peak speed 1.5x the mean
-  double T = 0.2;
-  for (int i = 0; i < arm_.size(); ++i)
-    T = std::max(T, 1.5 * std::abs(dq[i]) / (arm_.limits(i).velocity * options_.speed_scale));
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(full.size());
+  const double T = p.braking_time(t);
   const long n = std::lround(std::ceil(T / sim_.dt()));
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(full.size());
   for (long s = 1; s <= n; ++s) {
-    const double tau = static_cast<double>(s) / static_cast<double>(n);
-    const double pos = tau * tau * (3 - 2 * tau), vel = 6 * tau * (1 - tau) / T;
-    Eigen::VectorXd qd = zero;
-    arm_.scatter(q0 + dq * pos, full);
-    arm_.scatter(Eigen::VectorXd(dq * vel), qd);
+    const plan::TrajectorySample r = p.braking(t, std::min(T, static_cast<double>(s) * sim_.dt()));
+    arm_.scatter(r.q, full);
+    arm_.scatter(r.qd, qd);
     sim_.set_targets(full, qd);
+    if (options_.on_arm_step) options_.on_arm_step(r.q, r.qd);
     sim_.step();
+  }
+  sim_.set_targets(full, Eigen::VectorXd::Zero(full.size()));
+  hold(0.1);
+}
+
+PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
+  Eigen::VectorXd full = sim_.targets();
+  const plan::TimedPath p(st.path, vmax_, amax_);
+  const long n = std::lround(std::ceil(p.duration() / sim_.dt() - 1e-9));
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(full.size());
+  double t = 0.0;
+  for (long s = 1; s <= n; ++s) {
+    // the scene moved since this stretch was checked: is the rest of it still free?
+    if (const SceneState now = options_.watch_scene ? scene_state() : st.seen;
+        moved(st.seen, now, st.ignore)) {
+      st.seen = now;
+      ++plan_stats_.rechecks;
+      bool free = true;
+      {
+        WallTimer timer(plan_wall_);
+        const plan::ArmPlanner checker(
+            usable_, [&](const Eigen::VectorXd& q) { return !blocked_at(q, st.ignore); },
+            options_.planner);
+        free = checker.path_valid(p.remaining(t), options_.check_step_rad);
+      }
+      if (!free) {
+        brake(p, t);
+        return Tracked::changed;
+      }
+    }
+    t = std::min(p.duration(), static_cast<double>(s) * sim_.dt());
+    const plan::TrajectorySample r = p.sample(t);
+    arm_.scatter(r.q, full);
+    arm_.scatter(r.qd, qd);
+    sim_.set_targets(full, qd);
+    if (options_.on_arm_step) options_.on_arm_step(r.q, r.qd);
+    sim_.step();
+    // the motors track the reference: a joint far behind it means something holds the arm
+    const Eigen::VectorXd err = arm_.gather(sim_.joint_positions()) - r.q;
+    int worst = 0;
+    const double e = err.cwiseAbs().maxCoeff(&worst);
+    max_tracking_error_ = std::max(max_tracking_error_, e);
+    if (e > options_.tracking_limit_rad) {
+      // stop where the arm is and hold it there
+      const Eigen::VectorXd here = sim_.joint_positions();
+      arm_.scatter(arm_.gather(here), full);
+      sim_.set_targets(full, Eigen::VectorXd::Zero(full.size()));
+      hold(0.2);
+      ++plan_stats_.blocked;
+      const auto hit = sim_.collision_at(sim_.targets());
+      why = "blocked while moving: " + arm_.joint_name(worst) + " was " + rad(e) +
+            " rad off its path" + (hit ? " (" + *hit + ")" : "") + "; the arm stopped there";
+      return Tracked::blocked;
+    }
     if (sim_.held_leg() >= 0) {
       const Eigen::Isometry3d want = sim_.link_pose(palm_link_) * sim_.held_offset();
       max_hold_error_ =
@@ -189,8 +314,41 @@ void PhysicalWorld::run_arm(const Eigen::VectorXd& q1) {
                    (want.translation() - sim_.leg_pose(sim_.held_leg()).translation()).norm());
     }
   }
-  sim_.set_targets(full, zero);
-  hold(0.1);
+  sim_.set_targets(full, Eigen::VectorXd::Zero(full.size()));
+  return Tracked::done;
+}
+
+bool PhysicalWorld::follow(std::vector<Stretch>& route, std::string& why) {
+  for (Stretch& st : route) {
+    for (int replans = 0;; ++replans) {
+      const Tracked r = track(st, why);
+      if (r == Tracked::done) break;
+      if (r == Tracked::blocked) return false;
+      // the scene changed under the plan: the arm stopped on its path; plan again from there
+      if (replans == kMaxReplans) {
+        why = "the scene kept changing: " + std::to_string(kMaxReplans) +
+              " plans in a row were blocked; the arm stopped";
+        return false;
+      }
+      const Eigen::VectorXd here = arm_.gather(sim_.targets());
+      std::vector<Eigen::VectorXd> path;
+      std::string no;
+      ++plan_stats_.replans;
+      bool planned = false;
+      {
+        WallTimer timer(plan_wall_);
+        planned = plan_path(here, st.path.back(), st.ignore, path, no);
+      }
+      if (!planned) {
+        why = "the scene changed after planning and the arm stopped: " + no;
+        return false;
+      }
+      st.path = path;
+      st.seen = scene_state();
+    }
+    hold(0.1);
+  }
+  return true;
 }
 
 Eigen::Isometry3d PhysicalWorld::hand_pose_at(const Eigen::Vector3d& p) const {
@@ -224,22 +382,25 @@ bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
     waypoints.push_back(X_W);
   // every waypoint solved and every segment checked before the arm moves: a refused move
   // leaves the arm where it is
-  std::vector<Eigen::VectorXd> route;
-  Eigen::VectorXd from = arm_.gather(sim_.targets());
-  for (size_t k = 0; k < waypoints.size(); ++k) {
-    Eigen::VectorXd q;
-    // the lift and the final descent may touch the leg the hand leaves or goes for
-    const std::vector<int> none;
-    if (!solve(waypoints[k], from, (k == 0 || k + 1 == waypoints.size()) ? ignore : none, q, why))
-      return false;
-    std::vector<Eigen::VectorXd> path;
-    if (!plan_path(from, q, (k == 0 || k + 1 == waypoints.size()) ? ignore : none, path, why))
-      return false;
-    route.insert(route.end(), path.begin() + 1, path.end());
-    from = q;
+  std::vector<Stretch> route;
+  {
+    WallTimer timer(plan_wall_);
+    const SceneState seen = scene_state();
+    Eigen::VectorXd from = arm_.gather(sim_.targets());
+    for (size_t k = 0; k < waypoints.size(); ++k) {
+      Eigen::VectorXd q;
+      // the lift and the final descent may touch the leg the hand leaves or goes for
+      const std::vector<int> skip =
+          (k == 0 || k + 1 == waypoints.size()) ? ignore : std::vector<int>{};
+      if (!solve(waypoints[k], from, skip, q, why)) return false;
+      std::vector<Eigen::VectorXd> path;
+      if (!plan_path(from, q, skip, path, why)) return false;
+      route.push_back({path, skip, seen});
+      from = q;
+    }
   }
-  for (const auto& q : route) run_arm(q);
-  return true;
+  if (options_.after_planning) options_.after_planning();
+  return follow(route, why);
 }
 
 void PhysicalWorld::run_fingers(double proximal, double distal, bool stop_at_contact, int leg) {
@@ -300,7 +461,15 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     dump("fault: " + faults);
     return out;
   }
-  const double t0 = sim_.time(), user0 = user_time_;  // NT leaves the user's moves out
+  // NT: the simulated time of the robot's motions (the user's moves left out) and the wall
+  // time it spent planning them
+  const double t0 = sim_.time(), user0 = user_time_, wall0 = plan_wall_;
+  auto nt = [&] {
+    const double exec = sim_.time() - t0 - (user_time_ - user0), plan = plan_wall_ - wall0;
+    nt_exec_s_ += exec;
+    nt_plan_s_ += plan;
+    return exec + plan;
+  };
   const task::ActionEffect& e = task_.vocabulary().effect(action);
   std::string why;
   bool ok = true;
@@ -331,14 +500,14 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   } else if (e.move == Move::location) {
     const Eigen::Vector3d p =
         sim_.scene().location(task_.location_target()) +
-        Eigen::Vector3d(
-            0, 0, sim_.scene().leg_radius + options_.place_height + options_.grasp_depth);
+        Eigen::Vector3d(0, 0,
+                        sim_.scene().leg_radius + options_.place_height + options_.grasp_depth);
     ok = move_hand(hand_pose_at(p), true, {}, why);
   }
   if (!ok) {
     out.failed = true;
     out.message = why;
-    out.duration_s = sim_.time() - t0 - (user_time_ - user0);
+    out.duration_s = nt();
     dump(std::string("failed: ") + task_.vocabulary().vocab().action(action));
     return out;
   }
@@ -373,7 +542,7 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
         out.failed = true;
         out.message = "the fingers missed leg " + std::to_string(leg) + " (" +
                       std::to_string(touching) + " touching, " + std::to_string(dist) + " m away)";
-        out.duration_s = sim_.time() - t0 - (user_time_ - user0);
+        out.duration_s = nt();
         dump("grasp missed");
         return out;
       }
@@ -394,15 +563,22 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     std::string ignored;
     const Eigen::VectorXd now = arm_.gather(sim_.targets());
     std::vector<Eigen::VectorXd> path;
-    if (solve(up, now, {}, q, ignored) && plan_path(now, q, {}, path, ignored))
-      for (size_t k = 1; k < path.size(); ++k) run_arm(path[k]);
+    bool planned = false;
+    {
+      WallTimer timer(plan_wall_);
+      planned = solve(up, now, {}, q, ignored) && plan_path(now, q, {}, path, ignored);
+    }
+    if (planned) {
+      std::vector<Stretch> away{{path, {}, scene_state()}};
+      follow(away, ignored);
+    }
     user_assembles(held_before);
   } else if (out.effect.returned) {
     hold(0.5);  // the leg lands where the hand let it go
   }
   const std::string faults = check_legs();
   if (!faults.empty()) out.effect.note += (out.effect.note.empty() ? "" : "; ") + faults;
-  out.duration_s = sim_.time() - t0 - (user_time_ - user0);
+  out.duration_s = nt();
   dump(task_.vocabulary().vocab().action(action) + ": " + out.effect.note);
   return out;
 }
@@ -543,6 +719,7 @@ double PhysicalWorld::gaze(int e) {
     sim_.step();
   }
   dump("gaze " + name);
+  nt_exec_s_ += sim_.time() - t0;
   return sim_.time() - t0;
 }
 

@@ -1,17 +1,24 @@
 // PhysicalWorld (a task::World): every PIL action becomes motion in the Bullet world, every
-// gaze a head motion, and durations come from simulated time, so NT is measured. Until the
-// OMPL issue lands, arm motions are straight joint-space moves through an approach pose
-// above the goal, each checked for collisions before it starts (a blocked move is refused
-// and reported, the arm stays). The user's hand takes legs from the palm or from a location
-// and stands them in the sockets of the current table top.
+// gaze a head motion, and durations come from simulated time, so NT is measured. Arm motions
+// go through waypoints (up, across above the goal, down), every move between them planned
+// (OMPL when the straight path is blocked) before the arm starts, and the whole route timed
+// within the joints' speed and acceleration limits. The joint motors track that timed path;
+// a joint that falls too far behind means the arm is blocked: it stops where it is and the
+// action fails. When the scene moved after planning, the rest of the route is checked again
+// and planned anew from where the arm stopped. The user's hand takes legs from the palm or
+// from a location and stands them in the sockets of the current table top.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "plan/arm_planner.h"
+#include "plan/trajectory.h"
 #include "robot/chain.h"
 #include "robot/gaze.h"
 #include "sim/sim_world.h"
@@ -20,29 +27,54 @@
 namespace physical {
 
 struct PhysicalOptions {
-  double speed_scale = 0.5;       // share of the joints' speed limits used
-  double grasp_depth = 0.04;      // leg centre below the grasp frame (m)
-  double approach_height = 0.08;  // approach poses above the goal (m)
-  double handover_height = 0.07;  // leg centre above the user's palm (m)
-  double place_height = 0.03;     // a leg put down is let go this high above the table (m)
-  double slip_tolerance = 0.01;   // a held leg that moved this far in the hand slipped (m)
-  double check_step_rad = 0.03;   // straight moves are checked at this joint spacing
-  std::ostream* dump = nullptr;   // --dump-state: one JSON line per action and gaze
-  plan::PlannerOptions planner;   // OMPL, for moves whose straight path is blocked
+  double speed_scale = 0.5;        // share of the joints' speed limits used
+  double grasp_depth = 0.04;       // leg centre below the grasp frame (m)
+  double approach_height = 0.08;   // approach poses above the goal (m)
+  double handover_height = 0.085;  // leg centre above the user's palm (m)
+  double place_height = 0.03;      // a leg put down is let go this high above the table (m)
+  double slip_tolerance = 0.01;    // a held leg that moved this far in the hand slipped (m)
+  double check_step_rad = 0.03;    // straight moves are checked at this joint spacing
+  // the LWR 4+ data give speed limits only: each joint may reach its speed limit in this time
+  // (acceleration limit = speed limit / accel_time_s, both scaled by speed_scale)
+  double accel_time_s = 0.25;
+  // a joint this far from its reference while the arm moves means it is blocked (rad)
+  double tracking_limit_rad = 0.05;
+  // while the arm moves, the rest of its route is checked again whenever a leg or the user's
+  // hand moved, and planned anew when it is no longer free (off: for tests, an obstacle the
+  // checks do not see)
+  bool watch_scene = true;
+  // the arm, the hand and a held leg keep this far from the user's body and hand (m)
+  double user_margin_m = 0.03;
+  // the folder assets/ is read from (the meshes for the user margin); "" = the working folder
+  // when it has assets/, else the source tree
+  std::string asset_root;
+  std::ostream* dump = nullptr;  // --dump-state: one JSON line per action and gaze
+  plan::PlannerOptions planner;  // OMPL, for moves whose straight path is blocked
+  // for tests: called once a motion is planned, before the arm starts (the scene may change)
+  std::function<void()> after_planning;
+  // for tests: called at every physics step of an arm motion with the arm's reference (chain
+  // positions and velocities, braking included)
+  std::function<void(const Eigen::VectorXd& q, const Eigen::VectorXd& qd)> on_arm_step;
 };
 
 // what planning cost (metrics.json)
 struct PlanStats {
-  int queries = 0;               // arm moves planned
-  int searches = 0;              // of those, the ones whose straight path was blocked
-  int failures = 0;              // no path found
-  double planning_s = 0.0;       // wall-clock time of all queries
-  std::vector<double> query_s;   // each query's wall-clock time
+  int queries = 0;              // arm moves planned (re-plans included)
+  int searches = 0;             // of those, the ones whose straight path was blocked
+  int failures = 0;             // no path found
+  int rechecks = 0;             // the rest of a route checked again because the scene moved
+  int replans = 0;              // moves planned again from where the arm stopped
+  int blocked = 0;              // motions stopped because a joint fell behind its reference
+  double planning_s = 0.0;      // wall-clock time of all queries
+  std::vector<double> query_s;  // each query's wall-clock time
 };
+
+class UserClearance;
 
 class PhysicalWorld final : public task::World {
  public:
   PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, PhysicalOptions options = {});
+  ~PhysicalWorld() override;
 
   const task::TableAssembly& task() const override { return task_; }
   void point_at(const task::Target& target) override { task_.point_at(target); }
@@ -53,6 +85,20 @@ class PhysicalWorld final : public task::World {
   // the largest distance a held leg moved in the hand during any arm motion (m)
   double max_hold_error() const { return max_hold_error_; }
   const PlanStats& plan_stats() const { return plan_stats_; }
+  // NT split: the wall-clock time the robot spent planning its actions (IK, paths, checks and
+  // re-plans) and the simulated time its actions and gazes took; the durations given to the
+  // loop are their sum
+  double nt_plan_s() const { return nt_plan_s_; }
+  double nt_exec_s() const { return nt_exec_s_; }
+  // the largest joint tracking error seen during arm motions (rad)
+  double max_tracking_error() const { return max_tracking_error_; }
+  // the arm's speed and acceleration limits in use (rad/s, rad/s^2)
+  const Eigen::VectorXd& speed_limits() const { return vmax_; }
+  const Eigen::VectorXd& acceleration_limits() const { return amax_; }
+  // what the left arm at q (chain positions) would hit or come too close to, or nothing;
+  // the present targets of the other joints, legs in `ignore` left out
+  std::optional<std::string> blocked_at(const Eigen::VectorXd& q,
+                                        const std::vector<int>& ignore) const;
   const sim::SimWorld& sim() const { return sim_; }
   // where each delivered leg stands: its table and socket
   const std::vector<std::pair<int, int>>& placements() const { return placement_; }
@@ -65,8 +111,29 @@ class PhysicalWorld final : public task::World {
   bool plan_path(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                  const std::vector<int>& ignore, std::vector<Eigen::VectorXd>& path,
                  std::string& why);
-  // moves the left arm straight to q1, in time with the joints' speed limits
-  void run_arm(const Eigen::VectorXd& q1);
+  // the legs and the user's hand, where they are: a route is checked again when they moved
+  struct SceneState {
+    std::vector<Eigen::Isometry3d> legs;
+    Eigen::Isometry3d hand;
+  };
+  SceneState scene_state() const;
+  // a leg (not held, not in `ignore`) or the user's hand moved between the two
+  bool moved(const SceneState& before, const SceneState& now, const std::vector<int>& ignore) const;
+  // one planned move of a route: its path, the legs its check leaves out, the scene it was
+  // last checked against
+  struct Stretch {
+    std::vector<Eigen::VectorXd> path;
+    std::vector<int> ignore;
+    SceneState seen;
+  };
+  enum class Tracked { done, blocked, changed };
+  // the arm follows the route, timed as a whole; re-plans a stretch when the scene changed
+  bool follow(std::vector<Stretch>& route, std::string& why);
+  // the motors track one stretch's timed path; stops the arm when blocked or when the rest of
+  // the path is no longer free
+  Tracked track(Stretch& s, std::string& why);
+  // brakes along the timed path from time t, at the acceleration limits, and holds there
+  void brake(const plan::TimedPath& p, double t);
   // moves the grasp frame to X_W (via the approach pose above it when `approach`)
   bool move_hand(const Eigen::Isometry3d& X_W, bool approach, const std::vector<int>& ignore,
                  std::string& why);
@@ -102,6 +169,12 @@ class PhysicalWorld final : public task::World {
   int inserted_ = 0;
   double max_hold_error_ = 0.0;
   double user_time_ = 0.0;  // simulated time the user's hand moved (not the robot's NT)
+  double plan_wall_ = 0.0;  // wall-clock time spent planning, all actions so far
+  double nt_plan_s_ = 0.0, nt_exec_s_ = 0.0;
+  double max_tracking_error_ = 0.0;
+  Eigen::VectorXd vmax_, amax_;             // the arm's limits in use
+  std::vector<robot::JointLimits> usable_;  // the arm's usable range
+  std::unique_ptr<UserClearance> clearance_;
   PlanStats plan_stats_;
 };
 

@@ -76,6 +76,13 @@ double TimedPath::arrival(int k) const {
   return s.t0 + s.T;
 }
 
+std::vector<Eigen::VectorXd> TimedPath::remaining(double t) const {
+  std::vector<Eigen::VectorXd> rest{sample(t).q};
+  for (size_t k = 1; k < points_.size(); ++k)
+    if (arrival(static_cast<int>(k)) > t) rest.push_back(points_[k]);
+  return rest;
+}
+
 int TimedPath::segment_at(double t) const {
   // the last segment that has begun by t
   int k = 0;

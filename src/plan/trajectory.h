@@ -30,6 +30,8 @@ class TimedPath {
   const std::vector<Eigen::VectorXd>& waypoints() const { return points_; }
   // the time the arm reaches waypoint k
   double arrival(int k) const;
+  // what is left of the path at time t: the reference there, then the waypoints still ahead
+  std::vector<Eigen::VectorXd> remaining(double t) const;
 
   // braking: stopping at the deceleration limit from time t_brake, along the segment the arm
   // is on (it always stops before the segment's end). The time it takes, and the reference

@@ -53,6 +53,19 @@ TEST(Scenario, BadValuesSayWhatWasExpected) {
             std::string::npos);
 }
 
+TEST(Scenario, TheUserMarginOfThePhysicalWorld) {
+  EXPECT_DOUBLE_EQ(app::parse_scenario(json::object(), "x.json").physics.user_margin_m, 0.03);
+  EXPECT_DOUBLE_EQ(
+      app::parse_scenario({{"physics", {{"user_margin_m", 0.0}}}}, "x.json").physics.user_margin_m,
+      0.0);
+  EXPECT_NE(error_of({{"physics", {{"user_margin_m", -0.01}}}})
+                .find("s.json: /physics/user_margin_m: expected a distance in [0, 0.1] m"),
+            std::string::npos)
+      << error_of({{"physics", {{"user_margin_m", -0.01}}}});
+  EXPECT_NE(error_of({{"physics", {{"user_margin_m", "3 cm"}}}}).find("/physics/user_margin_m"),
+            std::string::npos);
+}
+
 TEST(Scenario, MergedVocabularyAndCustomMeanings) {
   const app::Scenario sc = app::parse_scenario(
       {{"vocabulary", "merged"},
