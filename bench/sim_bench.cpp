@@ -4,20 +4,14 @@
 
 #include <algorithm>
 
-#include <algorithm>
-
 #include "app/factory.h"
-#include "loop/episode.h"
-#include "pil/policy.h"
-#include "user/noisy_oracle.h"
-#include "user/virtual_user.h"
-#include "loop/episode.h"
-#include "pil/policy.h"
-#include "user/noisy_oracle.h"
-#include "user/virtual_user.h"
 #include "app/scenario.h"
+#include "loop/episode.h"
 #include "physical/physical_world.h"
+#include "pil/policy.h"
 #include "robot/robot_model.h"
+#include "user/noisy_oracle.h"
+#include "user/virtual_user.h"
 
 namespace {
 
@@ -57,7 +51,8 @@ void BM_PhysicalEpisode3Tables(benchmark::State& st) {
 BENCHMARK(BM_PhysicalEpisode3Tables)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 // issue 4: planning time per query over the default scenario's moves (median, 95th
-// percentile, wall clock) and the share of NT it would take
+// percentile, wall clock), the counts, and the share of NT that planning takes: `query_share`
+// the OMPL queries alone, `plan_share` all of nt_plan_s (IK, queries, re-checks, re-plans)
 void BM_PlanningQueriesOfTheDefaultEpisode(benchmark::State& st) {
   const task::TaskVocabulary tv = task::TaskVocabulary::paper();
   for (auto _ : st) {
@@ -73,11 +68,22 @@ void BM_PlanningQueriesOfTheDefaultEpisode(benchmark::State& st) {
     std::vector<double> q = pw.plan_stats().query_s;
     std::sort(q.begin(), q.end());
     if (q.empty()) continue;
+    const physical::PlanStats& ps = pw.plan_stats();
     st.counters["queries"] = static_cast<double>(q.size());
-    st.counters["searches"] = pw.plan_stats().searches;
+    st.counters["searches"] = ps.searches;
+    st.counters["failures"] = ps.failures;
+    st.counters["replans"] = ps.replans;
+    st.counters["blocked"] = ps.blocked;
     st.counters["median_ms"] = 1e3 * q[q.size() / 2];
     st.counters["p95_ms"] = 1e3 * q[std::min(q.size() - 1, q.size() * 95 / 100)];
-    st.counters["share_of_nt"] = pw.plan_stats().planning_s / r.counters.nt_s;
+    st.counters["query_share"] = ps.planning_s / r.counters.nt_s;
+    st.counters["nt_s"] = r.counters.nt_s;
+    st.counters["nt_plan_s"] = pw.nt_plan_s();
+    st.counters["nt_exec_s"] = pw.nt_exec_s();
+    st.counters["plan_share"] = pw.nt_plan_s() / r.counters.nt_s;
+    st.counters["contacts_user"] = w.contacts_robot_user();
+    st.counters["contacts_table"] = w.contacts_robot_table();
+    st.counters["legs"] = r.counters.legs_delivered;
   }
 }
 BENCHMARK(BM_PlanningQueriesOfTheDefaultEpisode)->Unit(benchmark::kSecond)->Iterations(1);
