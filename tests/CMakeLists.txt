@@ -76,3 +76,21 @@ target_compile_definitions(test_render PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOUR
   PILSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_render PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_TIMEOUT 60
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+# pilsim view and pilsim demo (issue 7): a GLFW window under Xvfb (xvfb-run, installed by
+# tools/setup.sh); the demo renders headless
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_executable(test_view view/view_test.cpp)
+  target_link_libraries(test_view PRIVATE pilsim_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_view PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME view.viewer_and_demo
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_view>)
+  set_tests_properties(view.viewer_and_demo PROPERTIES LABELS view TIMEOUT 300)
+  add_test(NAME view.cli COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/view/view_cli_test.sh $<TARGET_FILE:pilsim>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(view.cli PROPERTIES LABELS view TIMEOUT 300)
+endif()
+add_executable(dbg_scratch vision/dbg_scratch.cpp)
+target_link_libraries(dbg_scratch PRIVATE pilsim_app GTest::gtest GTest::gtest_main)

@@ -1,0 +1,180 @@
+// pilsim view and pilsim demo gaze (issue 7), run under Xvfb (tests/CMakeLists.txt wraps
+// this program in xvfb-run): the window starts, runs scripted frames, its screenshot shows
+// the scene with the robot where an ids render of the same camera puts it, a keyed gesture
+// changes the state the panel shows, and the demo video has the frames written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <set>
+
+#include "app/factory.h"
+#include "app/scenario.h"
+#include "app/view/cue.h"
+#include "app/view/demo.h"
+#include "app/view/viewer.h"
+#include "perception/scene_view.h"
+#include "render/context.h"
+#include "render/renderer.h"
+
+namespace fs = std::filesystem;
+using namespace app::view;
+
+namespace {
+
+fs::path tmp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pilsim_view_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// one table: a short episode
+std::string one_table(const fs::path& dir) {
+  const fs::path f = dir / "one.json";
+  std::ofstream(f) << R"({"name": "one", "task": {"tables": 1}})";
+  return f.string();
+}
+
+const std::string kDefault = std::string(PILSIM_SOURCE_DIR) + "/assets/scenes/table_assembly.json";
+
+}  // namespace
+
+// the screenshot shows the scene, and the robot's pixels where an ids render of the same
+// camera, the same scene (start pose) and the same cue puts the robot's links
+TEST(Viewer, ScreenshotShowsTheRobotWhereItIs) {
+  const fs::path d = tmp_dir("shot");
+  ViewArgs a;
+  a.scenario = one_table(d);
+  a.frames = 3;
+  a.paused = true;  // Robin stays at its start pose
+  a.screenshot = (d / "shot.png").string();
+  a.quiet = true;
+  const ViewReport rep = run_viewer(a, kDefault);
+  EXPECT_EQ(rep.frames, 3);
+  const cv::Mat shot = cv::imread(a.screenshot, cv::IMREAD_COLOR);
+  ASSERT_FALSE(shot.empty());
+  ASSERT_EQ(shot.cols, rep.width);
+  ASSERT_EQ(shot.rows, rep.height);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(shot, mean, sd);
+  EXPECT_GT(sd[0] + sd[1] + sd[2], 30.0) << "the screenshot is blank";
+
+  // the same scene rendered headless with the viewer's camera
+  const app::Scenario sc = app::load_scenario(a.scenario);
+  auto phys = app::make_physical(sc, nullptr);
+  std::vector<render::Body> bodies = perception::to_bodies(phys->sim->snapshot());
+  const Cue cue = make_cue(*phys->sim, phys->world->task(), sc.vocab.vocab().ready_gaze(), -1,
+                           false);
+  highlight_target(cue, bodies);
+  for (auto& b : cue_bodies(cue)) bodies.push_back(b);
+  auto ctx = render::HeadlessContext::create();
+  render::Renderer r(app::asset_root());
+  const render::Frame f = r.render(bodies, rep.camera);
+  std::set<std::string> links;
+  for (int l = 0; l < phys->model.num_links(); ++l) links.insert(phys->model.link_name(l));
+
+  // the middle of the window, between the panels on the left and those on the right
+  const int x0 = 410, x1 = rep.width - 440;
+  const cv::Vec3b bg(static_cast<uchar>(0.86 * 255 + 0.5), static_cast<uchar>(0.83 * 255 + 0.5),
+                     static_cast<uchar>(0.80 * 255 + 0.5));
+  int robot = 0, differs_from_bg = 0, matches_render = 0;
+  for (int v = 0; v < f.ids.rows; ++v)
+    for (int u = x0; u < x1; ++u) {
+      const int id = f.ids.at<int>(v, u);
+      if (id <= 0 || !links.count(f.names[id - 1])) continue;
+      ++robot;
+      const cv::Vec3b s = shot.at<cv::Vec3b>(v, u), g = f.rgb.at<cv::Vec3b>(v, u);
+      if (cv::norm(cv::Vec3i(s) - cv::Vec3i(bg)) > 30) ++differs_from_bg;
+      if (cv::norm(cv::Vec3i(s) - cv::Vec3i(g)) < 24) ++matches_render;
+    }
+  ASSERT_GT(robot, 2000) << "the robot is not in the middle of the view";
+  EXPECT_GT(differs_from_bg, 0.95 * robot);
+  EXPECT_GT(matches_render, 0.95 * robot) << matches_render << " of " << robot;
+}
+
+// a keyed gesture is what the robot sees: the state s_t the panel shows takes it, the
+// virtual hand shows it; without the key the virtual user's own gesture stands
+TEST(Viewer, KeyedGestureChangesTheState) {
+  const fs::path d = tmp_dir("keys");
+  ViewArgs a;
+  a.scenario = one_table(d);
+  a.frames = 2;  // frame 0: the start's face gaze; frame 1: the first action gaze is held
+  a.quiet = true;
+  const ViewReport plain = run_viewer(a, kDefault);
+  const pil::Vocabulary v = app::load_scenario(a.scenario).vocab.vocab();
+  ASSERT_TRUE(plain.panel.state);
+  EXPECT_EQ(v.gesture(plain.panel.state->g), "pointing");
+  EXPECT_EQ(plain.panel.phase, "gaze");
+  EXPECT_EQ(plain.panel.hand, "pointing");
+
+  a.keys = "0:4";  // key 4: the fourth gesture of G, release
+  const ViewReport keyed = run_viewer(a, kDefault);
+  ASSERT_TRUE(keyed.panel.state);
+  EXPECT_EQ(v.gesture(keyed.panel.state->g), "release");
+  EXPECT_EQ(keyed.panel.hand, "release");
+  EXPECT_EQ(keyed.panel.counters.instruction_gestures, 1);
+}
+
+// the person plays the user: the robot waits for the keys, learns from a thumb_down, and the
+// same script gives the same panels
+TEST(Viewer, PersonPlaysAndTheRobotLearnsFromIt) {
+  const fs::path d = tmp_dir("person");
+  ViewArgs a;
+  a.scenario = one_table(d);
+  a.frames = 10;
+  a.person = true;
+  a.quiet = true;
+  a.keys = "3:1,5:d,7:u";  // pointing; thumb_down on the first candidate; thumb_up on the next
+  const ViewReport r1 = run_viewer(a, kDefault);
+  const pil::Vocabulary v = app::load_scenario(a.scenario).vocab.vocab();
+  ASSERT_GE(r1.panel.recent.size(), 2u);
+  const loop::TraceRow& first = r1.panel.recent[0];
+  EXPECT_EQ(v.gesture(first.s.g), "pointing");
+  EXPECT_EQ(first.shown_feedback, 1);
+  EXPECT_FALSE(first.ok);
+  const loop::TraceRow& second = r1.panel.recent[1];
+  EXPECT_EQ(second.shown_feedback, 0);
+  EXPECT_TRUE(second.ok);
+  EXPECT_EQ(r1.panel.counters.feedback_gestures, 2);
+  EXPECT_EQ(r1.panel.counters.manipulations, 1);
+  // complement feedback (equation 4) from the thumb_down, then the ok: T has cells
+  EXPECT_FALSE(r1.panel.table.empty());
+
+  const ViewReport r2 = run_viewer(a, kDefault);
+  ASSERT_EQ(r2.panel.recent.size(), r1.panel.recent.size());
+  for (std::size_t i = 0; i < r1.panel.recent.size(); ++i) {
+    EXPECT_EQ(r2.panel.recent[i].action, r1.panel.recent[i].action);
+    EXPECT_EQ(r2.panel.recent[i].ok, r1.panel.recent[i].ok);
+  }
+  EXPECT_EQ(r2.panel.phase, r1.panel.phase);
+  EXPECT_EQ(r2.panel.counters.nt_s, r1.panel.counters.nt_s);
+}
+
+// the demo writes one PNG and one video frame per pause; the video opens with the frames
+TEST(Demo, VideoHasTheFramesWritten) {
+  const fs::path d = tmp_dir("demo");
+  DemoArgs a;
+  a.scenario = one_table(d);
+  a.out = (d / "out").string();
+  a.steps = 4;
+  a.width = 320;
+  a.height = 240;
+  a.quiet = true;
+  const DemoResult r = run_demo(a, kDefault);
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(r.frames_dir))
+    if (e.path().extension() == ".png") ++pngs;
+  EXPECT_EQ(pngs, r.frames);
+  EXPECT_GE(r.frames, 2 * a.steps);
+  cv::VideoCapture cap(r.video);
+  ASSERT_TRUE(cap.isOpened());
+  EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT)), r.frames);
+  EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)), 320);
+  cv::Mat first;
+  ASSERT_TRUE(cap.read(first));
+  EXPECT_EQ(first.rows, 240);
+}
