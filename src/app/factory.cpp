@@ -6,6 +6,10 @@
 #include <memory>
 
 #include "app/render_cmd.h"
+#include "perception/camera_perception.h"
+#include "render/context.h"
+#include "render/renderer.h"
+#include "vision/gesture_detector.h"
 #include "physical/physical_world.h"
 #include "pil/chooser.h"
 #include "pil/policy.h"
@@ -39,7 +43,7 @@ std::string asset_root() {
   return PILSIM_SOURCE_DIR;
 }
 
-std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) {
+std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, bool camera) {
   auto p = std::make_unique<Physical>();
   const std::string root = asset_root();
   try {
@@ -60,6 +64,9 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
     p->sim = std::make_unique<sim::SimWorld>(p->model, scene, root);
     physical::PhysicalOptions o;
     o.dump = dump;
+    // the camera perception: while it waits for a gesture the head looks where both the
+    // user's face and the hand showing the gesture are in view
+    if (camera) o.ready_gaze_target = perception::gesture_gaze_point(scene);
     o.speed_scale = sc.physics.speed_scale;
     o.planner.planner = sc.physics.planner;
     o.planner.time_budget_s = sc.physics.plan_time_s;
@@ -77,13 +84,19 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump) 
   return p;
 }
 
+std::string detector_model(const Scenario& sc) {
+  if (!sc.camera.model.empty()) return sc.camera.model;
+  return asset_root() + "/assets/models/gesture_detector.yml";
+}
+
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   if (spec.world != "symbolic" && spec.world != "physical")
     throw InputError("world '" + spec.world + "': expected symbolic or physical");
-  if (spec.perception != "oracle")
-    throw InputError("perception '" + spec.perception +
-                     "' is not available yet (the camera perception is a later issue); "
-                     "use --perception oracle");
+  if (spec.perception != "oracle" && spec.perception != "camera")
+    throw InputError("perception '" + spec.perception + "': expected oracle or camera");
+  if (spec.perception == "camera" && spec.world != "physical")
+    throw InputError(
+        "perception camera: the head camera sees the physical world (--world physical)");
 
   // every random choice of the episode comes from its seed, one stream per part
   std::unique_ptr<task::SymbolicWorld> symbolic;
@@ -94,13 +107,50 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
         std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
     world = symbolic.get();
   } else {
-    phys = make_physical(sc, spec.dump_state);
+    phys = make_physical(sc, spec.dump_state, spec.perception == "camera");
     world = phys->world.get();
   }
   user::DetectorModel det = sc.detector;
   det.rate = spec.detection_rate;
-  user::NoisyOracle perception(det, sc.vocab.vocab().num_gestures(),
-                               pil::Rng::derive(spec.seed, "detector"));
+  user::NoisyOracle oracle(det, sc.vocab.vocab().num_gestures(),
+                           pil::Rng::derive(spec.seed, "detector"));
+  task::Perception* perception = &oracle;
+  // the renderer, for the camera perception and the image dumps: one context for both, made
+  // before the episode starts so that a machine without EGL fails at once
+  std::unique_ptr<render::HeadlessContext> context;
+  std::unique_ptr<render::Renderer> renderer;
+  if (spec.perception == "camera" || !spec.dump_images.empty()) {
+    if (!phys)
+      throw InputError("--dump-images: images come from the physical world (--world physical)");
+    context = render::HeadlessContext::create();
+    renderer = std::make_unique<render::Renderer>(asset_root());
+  }
+  std::unique_ptr<vision::GestureDetector> detector;
+  std::unique_ptr<perception::CameraPerception> camera;
+  if (spec.perception == "camera") {
+    try {
+      vision::DetectorOptions o;
+      o.confidence_threshold = sc.camera.threshold;
+      o.table_height = phys->sim->scene().table_height;
+      detector = std::make_unique<vision::GestureDetector>(
+          vision::GestureDetector::load(detector_model(sc), o));
+    } catch (const vision::ModelError& e) {
+      throw InputError(e.what());
+    }
+    perception::CameraPerceptionOptions co;
+    co.K = intrinsics(sc);
+    co.time_min_s = sc.detector.time_min_s;
+    co.time_max_s = sc.detector.time_max_s;
+    try {
+      camera = std::make_unique<perception::CameraPerception>(
+          sc.vocab, *phys->world, *phys->sim, *renderer, *detector,
+          pil::Rng::derive(spec.seed, "camera"), co);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(sc.file + ": /vocabulary: " + e.what());
+    }
+    camera->on_palm([&](const Eigen::Vector3d& p) { phys->world->set_user_palm(p); });
+    perception = camera.get();
+  }
   user::VirtualUser person(sc.vocab, sc.user, pil::Rng::derive(spec.seed, "user"));
   pil::RngChooser chooser(pil::Rng::derive(spec.seed, "policy"));
   auto policy = pil::make_policy(spec.method, sc.vocab.vocab(), chooser, sc.user.meanings);
@@ -112,11 +162,18 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     }
   }
 
-  loop::Episode episode(sc.vocab, *world, perception, person, *policy, sc.protocol);
+  loop::Episode episode(sc.vocab, *world, *perception, person, *policy, sc.protocol);
   std::unique_ptr<ImageDumper> images;
   if (!spec.dump_images.empty()) {
-    if (!phys) throw InputError("--dump-images: images come from the physical world (--world physical)");
-    images = std::make_unique<ImageDumper>(sc, spec.dump_images);  // fails here without EGL
+    images = std::make_unique<ImageDumper>(sc, *renderer, spec.dump_images);
+    if (camera)  // what the detector saw, with what it made of it
+      camera->on_view([&, n = 0](const perception::GestureView& view,
+                                 const vision::HandDetection& d) mutable {
+        char stem[96];
+        std::snprintf(stem, sizeof stem, "seen_%04d_%s_as_%s", ++n,
+                      sim::gesture_name(view.truth.gesture), vision::gesture_name(d.gesture));
+        images->dump_frame(view.frame, stem);
+      });
     episode.set_observer([&](int step, const std::string& phase) {
       char stem[64];
       std::snprintf(stem, sizeof stem, "step_%04d_%s", step, phase.c_str());

@@ -50,8 +50,13 @@ struct Physical {
   std::unique_ptr<physical::PhysicalWorld> world;
 };
 
-// the physical world of a scenario, Robin at its start pose; throws InputError
-std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump);
+// the physical world of a scenario, Robin at its start pose; throws InputError. With
+// `camera`, the ready gaze looks where the user shows gestures (the camera perception)
+std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump,
+                                        bool camera = false);
+
+// the gesture detector's model file: the scenario's detector.model, else the shipped one
+std::string detector_model(const Scenario& sc);
 
 // runs one episode; throws InputError for a world or perception that cannot be built
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec);

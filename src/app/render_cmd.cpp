@@ -17,33 +17,23 @@ render::Intrinsics intrinsics(const Scenario& sc) {
   return render::Intrinsics::from_hfov(sc.camera.width, sc.camera.height, sc.camera.hfov_deg);
 }
 
-struct ImageDumper::Impl {
-  render::Intrinsics K;
-  std::string dir;
-  std::unique_ptr<render::HeadlessContext> context;
-  std::unique_ptr<render::Renderer> renderer;
-};
-
-ImageDumper::ImageDumper(const Scenario& sc, std::string dir) : impl_(std::make_unique<Impl>()) {
-  impl_->K = intrinsics(sc);
-  impl_->dir = std::move(dir);
-  impl_->context = render::HeadlessContext::create();
-  impl_->renderer = std::make_unique<render::Renderer>(asset_root());
-}
-
-ImageDumper::~ImageDumper() = default;
-
-const std::string& ImageDumper::driver() const { return impl_->context->description(); }
+ImageDumper::ImageDumper(const Scenario& sc, render::Renderer& renderer, std::string dir)
+    : K_(intrinsics(sc)), renderer_(renderer), dir_(std::move(dir)) {}
 
 void ImageDumper::dump(const sim::SimWorld& world, const std::string& stem) {
-  if (frames_ == 0) fs::create_directories(impl_->dir);
+  if (frames_ == 0) fs::create_directories(dir_);
   const auto bodies = perception::to_bodies(world.snapshot());
-  const std::string base = (fs::path(impl_->dir) / stem).string();
-  render::write_frame(impl_->renderer->render(bodies, perception::head_camera(world, impl_->K)),
+  const std::string base = (fs::path(dir_) / stem).string();
+  render::write_frame(renderer_.render(bodies, perception::head_camera(world, K_)),
                       base + "_head");
-  render::write_frame(impl_->renderer->render(bodies, perception::overview_camera(impl_->K)),
+  render::write_frame(renderer_.render(bodies, perception::overview_camera(K_)),
                       base + "_overview");
   ++frames_;
+}
+
+void ImageDumper::dump_frame(const render::Frame& frame, const std::string& stem) {
+  fs::create_directories(dir_);
+  render::write_frame(frame, (fs::path(dir_) / stem).string());
 }
 
 int cmd_render(const RenderArgs& a, const std::string& default_scenario) {

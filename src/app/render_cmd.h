@@ -8,6 +8,7 @@
 
 #include "app/scenario.h"
 #include "render/camera.h"
+#include "render/renderer.h"
 #include "sim/sim_world.h"
 
 namespace app {
@@ -22,19 +23,20 @@ int cmd_render(const RenderArgs& a, const std::string& default_scenario);
 
 render::Intrinsics intrinsics(const Scenario& sc);
 
-// renders the head and overview views of a sim world into <dir>/<stem>_{head,overview}_*.png;
-// the context and renderer are made at once (so a missing EGL fails before the episode)
+// renders the head and overview views of a sim world into <dir>/<stem>_{head,overview}_*.png
+// with a renderer whose context is current
 class ImageDumper {
  public:
-  ImageDumper(const Scenario& sc, std::string dir);
-  ~ImageDumper();
+  ImageDumper(const Scenario& sc, render::Renderer& renderer, std::string dir);
   void dump(const sim::SimWorld& world, const std::string& stem);
+  // writes an already rendered frame as <dir>/<stem>_{rgb,depth,ids}.png
+  void dump_frame(const render::Frame& frame, const std::string& stem);
   int frames() const { return frames_; }
-  const std::string& driver() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  render::Intrinsics K_;
+  render::Renderer& renderer_;
+  std::string dir_;
   int frames_ = 0;
 };
 

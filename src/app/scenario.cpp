@@ -321,6 +321,13 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.camera.hfov_deg = cam.number("hfov_deg", sc.camera.hfov_deg);
   if (!(sc.camera.hfov_deg >= 20.0 && sc.camera.hfov_deg <= 150.0))
     cam.fail("hfov_deg", "a horizontal field of view in [20, 150] degrees");
+  sc.camera.threshold = cam.number("threshold", sc.camera.threshold);
+  if (!(sc.camera.threshold > 0.0 && sc.camera.threshold < 1.0))
+    cam.fail("threshold", "a confidence in (0, 1)");
+  sc.camera.model = cam.string("model", "");
+  if (!sc.camera.model.empty() && std::filesystem::path(sc.camera.model).is_relative())
+    sc.camera.model =
+        (std::filesystem::path(file).parent_path() / sc.camera.model).lexically_normal().string();
   cam.finish();
 
   JsonReader sw = r.object("sweep");

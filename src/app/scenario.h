@@ -73,6 +73,10 @@ struct Scenario {
     int width = 640;
     int height = 480;
     double hfov_deg = 65.0;
+    // the camera perception's gesture detector: its model file ("" = the shipped
+    // assets/models/gesture_detector.yml) and the confidence below which it discards
+    std::string model;
+    double threshold = 0.6;
   } camera;
   struct Sweep {
     std::vector<std::string> methods;

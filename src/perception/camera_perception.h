@@ -1,0 +1,79 @@
+// CameraPerception, the Perception seam's camera implementation (architecture.md): for each
+// sign the virtual user shows, it poses the user's hand in the Bullet world (the 20-joint
+// hand of sim/human_hand.h, this user's skin, size and wrist habits, pose noise from the
+// episode's seed), renders Robin's head camera, and runs the OpenCV detector on the image.
+// The loop gets what was detected, not what was shown: the gesture from the classifier, the
+// pointed leg or location from the detected pointing ray's table point, the palm from the
+// depth image. No ground truth leaks: the target and the palm come from the detector alone.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/gesture_view.h"
+#include "pil/rng.h"
+#include "render/renderer.h"
+#include "sim/sim_world.h"
+#include "task/perception.h"
+#include "task/task_vocabulary.h"
+#include "task/world.h"
+#include "vision/gesture_detector.h"
+
+namespace perception {
+
+struct CameraPerceptionOptions {
+  render::Intrinsics K = render::Intrinsics::from_hfov(640, 480, 65.0);
+  // how far (m, on the table) a pointing ray's table point may be from a leg or a location
+  double target_radius_m = 0.12;
+  // interaction effort per detection, drawn uniformly (section 4.2), as for the oracle
+  double time_min_s = 1.5;
+  double time_max_s = 2.5;
+};
+
+class CameraPerception final : public task::Perception {
+ public:
+  // world: the task state (which legs are still on the rack); sim: where the hand is posed
+  // and the camera is; the renderer needs a current context. Throws std::invalid_argument
+  // naming a gesture of the vocabulary that has no hand pose (only the six of docs/hand.md
+  // can be shown to the camera).
+  CameraPerception(const task::TaskVocabulary& vocab, const task::World& world,
+                   sim::SimWorld& sim, render::Renderer& renderer,
+                   const vision::GestureDetector& detector, pil::Rng rng,
+                   CameraPerceptionOptions options = {});
+
+  task::Detection perceive(const task::Sign& shown) override;
+
+  // called with the detected palm's world position for each detection that has one (the
+  // handover pose comes from it, not from the simulator)
+  void on_palm(std::function<void(const Eigen::Vector3d&)> f) { on_palm_ = std::move(f); }
+  // called with every rendered view and its detection (image dumps, the viewer)
+  void on_view(std::function<void(const GestureView&, const vision::HandDetection&)> f) {
+    on_view_ = std::move(f);
+  }
+
+  const GestureUser& user() const { return user_; }
+  // the last detection, for tests and the trace
+  const std::optional<vision::HandDetection>& last() const { return last_; }
+
+ private:
+  std::optional<task::Target> target_of(const Eigen::Vector3d& table_point) const;
+  Eigen::Vector3d aim_of(const task::Target& t) const;
+
+  const task::TaskVocabulary& vocab_;
+  const task::World& world_;
+  sim::SimWorld& sim_;
+  render::Renderer& renderer_;
+  const vision::GestureDetector& detector_;
+  pil::Rng rng_;
+  CameraPerceptionOptions options_;
+  GestureUser user_;
+  std::vector<int> vocab_to_hand_;    // instruction gesture -> vision gesture index
+  std::vector<int> hand_to_vocab_;    // vision gesture index -> instruction gesture, or -1
+  std::function<void(const Eigen::Vector3d&)> on_palm_;
+  std::function<void(const GestureView&, const vision::HandDetection&)> on_view_;
+  std::optional<vision::HandDetection> last_;
+};
+
+}  // namespace perception
