@@ -491,11 +491,11 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   } else if (e.move == Move::human) {
     // the user holds out the open hand, palm up, where the robot brings the leg
     const double tu = sim_.time();
-    move_user_hand(sim_.scene().user_palm_handover, 0.5);
+    const Eigen::Vector3d palm = handover_point();
+    move_user_hand(palm, 0.5);
     user_time_ += sim_.time() - tu;
     const Eigen::Vector3d p =
-        sim_.scene().user_palm_handover +
-        Eigen::Vector3d(0, 0, options_.handover_height + options_.grasp_depth);
+        palm + Eigen::Vector3d(0, 0, options_.handover_height + options_.grasp_depth);
     ok = move_hand(hand_pose_at(p), false, {}, why);
   } else if (e.move == Move::location) {
     const Eigen::Vector3d p =
@@ -689,11 +689,19 @@ std::string PhysicalWorld::check_legs() {
   return notes;
 }
 
+Eigen::Vector3d PhysicalWorld::handover_point() const {
+  const Eigen::Vector3d nominal = sim_.scene().user_palm_handover;
+  // a palm seen near the handover point is where the user wants the leg; one seen elsewhere
+  // (a give_me shown in front of the chest) says nothing about where to hand over
+  if (!seen_palm_ || (*seen_palm_ - nominal).norm() > options_.palm_follow_m) return nominal;
+  return *seen_palm_;
+}
+
 double PhysicalWorld::gaze(int e) {
   const double t0 = sim_.time();
   const std::string& name = task_.vocabulary().vocab().gaze(e);
   const auto& sc = sim_.scene();
-  Eigen::Vector3d target = sc.user_face;
+  Eigen::Vector3d target = options_.ready_gaze_target.value_or(sc.user_face);
   const Eigen::VectorXd qnow = sim_.targets();
   if (name == "hand") {
     target = sim_.model().link_poses(qnow)[grasp_link_].translation();
@@ -701,7 +709,7 @@ double PhysicalWorld::gaze(int e) {
     const int leg = task_.object_target();
     if (leg >= 0) target = sim_.leg_pose(leg).translation();
   } else if (name == "palm") {
-    target = sc.user_palm_handover;
+    target = handover_point();
   } else if (name == "position") {
     target = sc.location(task_.location_target());
   }

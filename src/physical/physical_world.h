@@ -49,6 +49,12 @@ struct PhysicalOptions {
   // when it has assets/, else the source tree
   std::string asset_root;
   std::ostream* dump = nullptr;  // --dump-state: one JSON line per action and gaze
+  // where the ready ("face") gaze looks; nullopt = the user's face. The camera perception
+  // sets a point between the face and the hand, so that the gestures are in view
+  std::optional<Eigen::Vector3d> ready_gaze_target;
+  // a palm the camera saw this near the scene's nominal handover point becomes the handover
+  // point (m); one seen farther away is ignored
+  double palm_follow_m = 0.1;
   plan::PlannerOptions planner;  // OMPL, for moves whose straight path is blocked
   // for tests: called once a motion is planned, before the arm starts (the scene may change)
   std::function<void()> after_planning;
@@ -78,6 +84,11 @@ class PhysicalWorld final : public task::World {
 
   const task::TableAssembly& task() const override { return task_; }
   void point_at(const task::Target& target) override { task_.point_at(target); }
+  // the palm the perception saw (the camera's detector): the next handover goes there when
+  // it is within palm_follow_m of the scene's nominal handover point
+  void set_user_palm(const Eigen::Vector3d& p_W) { seen_palm_ = p_W; }
+  // where the next handover happens: the user's palm, as seen, or the nominal point
+  Eigen::Vector3d handover_point() const;
   task::ActionOutcome execute(int action) override;
   double gaze(int e) override;
 
@@ -169,6 +180,7 @@ class PhysicalWorld final : public task::World {
   int inserted_ = 0;
   double max_hold_error_ = 0.0;
   double user_time_ = 0.0;  // simulated time the user's hand moved (not the robot's NT)
+  std::optional<Eigen::Vector3d> seen_palm_;  // set_user_palm()
   double plan_wall_ = 0.0;  // wall-clock time spent planning, all actions so far
   double nt_plan_s_ = 0.0, nt_exec_s_ = 0.0;
   double max_tracking_error_ = 0.0;
