@@ -139,7 +139,9 @@ int cmd_run(const RunArgs& a) {
 }
 
 int cmd_sweep(const SweepArgs& a) {
-  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
+  Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
+  sc.world = "symbolic";
+  sc.perception = "oracle";
   SweepOptions opt;
   opt.methods = a.methods.empty() ? sc.sweep.methods : split(a.methods);
   for (const auto& m : opt.methods)
@@ -162,8 +164,8 @@ int cmd_sweep(const SweepArgs& a) {
       a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.seed = a.seed_set ? a.seed : sc.seed;
   opt.progress = !a.quiet && isatty(STDERR_FILENO);
-  if (sc.world != "symbolic" || sc.perception != "oracle")
-    throw InputError(sc.file + ": a sweep runs the symbolic world with the oracle perception");
+  // section 4.1's experiment: thousands of episodes, the symbolic world and the oracle at
+  // rate d, whatever world and perception the scenario's own runs use
 
   pil::Knowledge start;
   opt.start = start_from(sc, "", start);
@@ -305,7 +307,7 @@ int main(int argc, char** argv) {
       "eval-detector", "accuracy, confusion matrix and pointing error of the detector on a dataset");
   eval_sc->add_option("dir", eva.dir, "dataset folder (pilsim dataset)")->required();
   eval_sc->add_option("--model", eva.model,
-                      "model file (default assets/models/gesture_detector.yml.gz)");
+                      "model file (default assets/models/gesture_detector.yml)");
   eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
   eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.6)")
       ->check(CLI::Range(0.0, 1.0));

@@ -4,13 +4,16 @@ set -u
 case_name=$1
 pilsim=$2
 scene=assets/scenes/table_assembly.json
+# the default scenario runs the physical world with the camera perception (the main job);
+# most cases here test the protocol and the files, in the symbolic world with the oracle
+sym=(--world symbolic --perception oracle)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 case "$case_name" in
 run_writes_outputs)
-  "$pilsim" run "$scene" --out "$tmp/o" > "$tmp/stdout" || fail "run exited $?"
+  "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/o" > "$tmp/stdout" || fail "run exited $?"
   for f in trace.tsv metrics.json learnt.json; do [ -s "$tmp/o/$f" ] || fail "no $f"; done
   head -1 "$tmp/o/trace.tsv" | grep -q $'^t\tg_t\ta_t\th_t\te_next\tf_next\ta_next\tg_next\tmodule' \
     || fail "trace header: $(head -1 "$tmp/o/trace.tsv")"
@@ -22,9 +25,9 @@ run_writes_outputs)
   grep -q "legs delivered 12/12" "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
   ;;
 run_same_seed_same_trace)
-  "$pilsim" run "$scene" --out "$tmp/a" --seed 9 --detection-rate 0.6 -q || fail "run a"
-  "$pilsim" run "$scene" --out "$tmp/b" --seed 9 --detection-rate 0.6 -q || fail "run b"
-  "$pilsim" run "$scene" --out "$tmp/c" --seed 10 --detection-rate 0.6 -q || fail "run c"
+  "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/a" --seed 9 --detection-rate 0.6 -q || fail "run a"
+  "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/b" --seed 9 --detection-rate 0.6 -q || fail "run b"
+  "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/c" --seed 10 --detection-rate 0.6 -q || fail "run c"
   cmp "$tmp/a/trace.tsv" "$tmp/b/trace.tsv" || fail "same seed, different traces"
   cmp "$tmp/a/metrics.json" "$tmp/b/metrics.json" || fail "same seed, different metrics"
   cmp -s "$tmp/a/trace.tsv" "$tmp/c/trace.tsv" && fail "another seed, same trace"
@@ -52,25 +55,31 @@ run_unknown_field_exit2)
   grep -q "/detector/speed: unknown field" "$tmp/err" || fail "$(cat "$tmp/err")"
   ;;
 run_camera_perception_fails_clearly)
-  "$pilsim" run "$scene" --perception camera --out "$tmp/o" 2> "$tmp/err"; rc=$?
-  [ $rc -eq 2 ] || fail "camera: exit $rc"
-  grep -q "perception 'camera' is not available yet" "$tmp/err" || fail "$(cat "$tmp/err")"
+  # the camera sees the physical world only; a model that is not there is named
+  "$pilsim" run "$scene" --world symbolic --perception camera --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "camera in the symbolic world: exit $rc"
+  grep -q "perception camera: the head camera sees the physical world" "$tmp/err" || fail "$(cat "$tmp/err")"
   [ ! -e "$tmp/o" ] || fail "output written"
-  "$pilsim" run "$scene" --dump-state --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  printf '{"world": "physical", "perception": "camera", "camera": {"model": "nope.yml"}}' > "$tmp/m.json"
+  "$pilsim" run "$tmp/m.json" --out "$tmp/o" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "missing model: exit $rc"
+  grep -q "nope.yml" "$tmp/err" || fail "$(cat "$tmp/err")"
+  [ ! -e "$tmp/o" ] || fail "output written"
+  "$pilsim" run "$scene" "${sym[@]}" --dump-state --out "$tmp/o" 2> "$tmp/err"; rc=$?
   [ $rc -eq 2 ] || fail "--dump-state in the symbolic world: exit $rc"
   ;;
 physical_matches_symbolic)
   # issue 3: with the oracle perception, the same scenario and seed give the same PIL trace
   # in the symbolic and the physical world (only times differ); 12 legs, none lost
-  "$pilsim" run "$scene" --out "$tmp/s" -q || fail "symbolic"
-  "$pilsim" run "$scene" --world physical --dump-state --out "$tmp/p" -q || fail "physical"
+  "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/s" -q || fail "symbolic"
+  "$pilsim" run "$scene" --world physical --perception oracle --dump-state --out "$tmp/p" -q || fail "physical"
   diff <(cut -f1-12 "$tmp/s/trace.tsv") <(cut -f1-12 "$tmp/p/trace.tsv") || fail "traces differ"
   grep -q '"legs_delivered": 12' "$tmp/p/metrics.json" || fail "not 12 delivered"
   grep -q '"legs_lost": 0' "$tmp/p/metrics.json" || fail "legs lost"
   grep -q '"sim_time_s"' "$tmp/p/metrics.json" || fail "no sim_time_s"
   [ "$(wc -l < "$tmp/p/state.jsonl")" -gt 100 ] || fail "state.jsonl too short"
   # a second run with the seed: the same state dump, byte for byte
-  "$pilsim" run "$scene" --world physical --dump-state --out "$tmp/p2" -q || fail "physical 2"
+  "$pilsim" run "$scene" --world physical --perception oracle --dump-state --out "$tmp/p2" -q || fail "physical 2"
   cmp "$tmp/p/state.jsonl" "$tmp/p2/state.jsonl" || fail "state dumps differ"
   ;;
 render_writes_pngs)
@@ -118,7 +127,7 @@ dump_images_one_table)
   # two images of the head camera differ when the robot has gazed elsewhere
   cmp -s "$tmp/img/step_0000_start_head_rgb.png" "$tmp/img/step_0001_gaze_head_rgb.png" \
     && fail "the gaze did not move the head camera's view"
-  "$pilsim" run "$scene" --dump-images "$tmp/x" --out "$tmp/o2" 2> "$tmp/err"; rc=$?
+  "$pilsim" run "$scene" "${sym[@]}" --dump-images "$tmp/x" --out "$tmp/o2" 2> "$tmp/err"; rc=$?
   [ $rc -eq 2 ] || fail "symbolic --dump-images: exit $rc"
   [ ! -e "$tmp/x" ] || fail "images written for the symbolic world"
   ;;
@@ -140,15 +149,15 @@ sweep_paper_findings)
 learnt_reuse)
   # a second task starts from the first one's associations: nothing left to explore, so
   # fewer announced actions
-  "$pilsim" run "$scene" --seed 3 --out "$tmp/first" -q || fail "first"
-  "$pilsim" run "$scene" --seed 3 --out "$tmp/second" --learnt "$tmp/first/learnt.json" -q \
+  "$pilsim" run "$scene" "${sym[@]}" --seed 3 --out "$tmp/first" -q || fail "first"
+  "$pilsim" run "$scene" "${sym[@]}" --seed 3 --out "$tmp/second" --learnt "$tmp/first/learnt.json" -q \
     || fail "second"
   a1=$(grep '"action_gazes":' "$tmp/first/metrics.json" | tr -dc 0-9)
   a2=$(grep '"action_gazes":' "$tmp/second/metrics.json" | tr -dc 0-9)
   [ "$a2" -lt "$a1" ] || fail "second task announced $a2 actions, first $a1"
   grep -q $'\tanticipation\t' "$tmp/first/trace.tsv" || fail "first task never anticipated"
   printf '{"format": "pilsim-learnt-1", "gestures": ["wave"], "actions": [], "hand_states": []}' > "$tmp/other.json"
-  "$pilsim" run "$scene" --out "$tmp/o" --learnt "$tmp/other.json" 2> "$tmp/err"; rc=$?
+  "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/o" --learnt "$tmp/other.json" 2> "$tmp/err"; rc=$?
   [ $rc -eq 2 ] || fail "foreign learnt.json: exit $rc"
   grep -q "another vocabulary" "$tmp/err" || fail "$(cat "$tmp/err")"
   ;;
