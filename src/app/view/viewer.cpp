@@ -18,6 +18,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "app/factory.h"
 #include "render/context.h"
@@ -290,7 +291,7 @@ void draw_panels(const Panel& p, Session& s, Ui& ui, const ViewReport& rep, int 
   const int na = v.num_actions();
   if (ImGui::BeginTable("T", na + 1, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
                                          ImGuiTableFlags_ScrollY)) {
-    ImGui::TableSetupColumn("s = (g, a, h)");
+    ImGui::TableSetupColumn("s = (g, a, h)", ImGuiTableColumnFlags_WidthFixed, 150.0f);
     for (int a = 0; a < na; ++a) ImGui::TableSetupColumn(v.action(a).c_str());
     ImGui::TableHeadersRow();
     std::map<std::tuple<int, int, int>, std::vector<std::pair<long long, long long>>> rows;
@@ -398,6 +399,7 @@ nlohmann::json report_json(const ViewReport& r, const pil::Vocabulary& v) {
   j["width"] = r.width;
   j["height"] = r.height;
   j["gl"] = r.gl;
+  j["scene_draws"] = r.scene_draws;
   const Eigen::Vector3d e = r.orbit.eye();
   j["camera"] = {{"eye", {e.x(), e.y(), e.z()}},
                  {"target", {r.orbit.target.x(), r.orbit.target.y(), r.orbit.target.z()}},
@@ -489,7 +491,14 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
     ImGuiDown imgui_down;
     rep.gl = render::describe_current_gl();
     if (!a.quiet) std::cerr << "pilsim view: " << rep.gl << "\n";
-    render::Renderer main_view(asset_root()), inset_view(asset_root());
+    render::RenderOptions small;
+    small.shadow_map_size = 1024;
+    render::Renderer main_view(asset_root()), inset_view(asset_root(), "", small);
+    // the scene is drawn again only when it changed (a new pause, the camera moved, the
+    // window resized); otherwise the last offscreen image is blitted again
+    std::tuple<int, double, double, double, Eigen::Vector3d, bool, int, int> drawn{
+        -1, 0, 0, 0, Eigen::Vector3d::Zero(), false, 0, 0};
+    int inset_drawn = -1;
     const int inset_w = 320, inset_h = 240;
     const render::Intrinsics Kin =
         render::Intrinsics::from_hfov(inset_w, inset_h, sc.camera.hfov_deg);
@@ -542,7 +551,13 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
         highlight_target(p.cue, scene);
         for (render::Body& b : cue_bodies(p.cue)) scene.push_back(std::move(b));
       }
-      main_view.draw(scene, rep.camera);
+      const auto key = std::make_tuple(p.pauses, rep.orbit.yaw, rep.orbit.pitch,
+                                       rep.orbit.distance, rep.orbit.target, ui.show_cue, fbw, fbh);
+      if (key != drawn) {
+        main_view.draw(scene, rep.camera);
+        drawn = key;
+        ++rep.scene_draws;
+      }
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
       glClearColor(0, 0, 0, 1);
@@ -550,7 +565,10 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       main_view.blit(0, 0, fbw, fbh);
       render::Camera head = pic.head;
       head.K = Kin;
-      inset_view.draw(pic.bodies, head);
+      if (inset_drawn != p.pauses) {
+        inset_view.draw(pic.bodies, head);
+        inset_drawn = p.pauses;
+      }
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
       inset_view.blit(fbw - inset_w - 8, fbh - inset_h - 8, inset_w, inset_h);
       glViewport(0, 0, fbw, fbh);

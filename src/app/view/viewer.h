@@ -54,6 +54,7 @@ struct ViewReport {
   int frames = 0;
   double seconds = 0;  // wall-clock time of the frame loop
   double fps = 0;
+  int scene_draws = 0;  // frames whose 3D scene was drawn anew (not only blitted again)
   int width = 0, height = 0;  // the framebuffer
   std::string gl;             // GL_VERSION | GL_RENDERER
   render::Camera camera;      // the main view's camera at the last frame
