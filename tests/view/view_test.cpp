@@ -3,6 +3,7 @@
 // the scene with the robot where an ids render of the same camera puts it, a keyed gesture
 // changes the state the panel shows, and the demo video has the frames written.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -26,7 +27,8 @@ using namespace app::view;
 namespace {
 
 fs::path tmp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pilsim_view_test_" + name);
+  const fs::path d = fs::temp_directory_path() /
+                     ("pilsim_view_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -77,7 +77,7 @@ std::vector<render::Body> cue_bodies(const Cue& cue) {
                           .toRotationMatrix();
   const double ray_len = std::max(0.0, len - 0.05);
   ray.X_WB.translation() = cue.eyes + z * (ray_len / 2);
-  ray.scale = Eigen::Vector3d(0.008, 0.008, ray_len);
+  ray.scale = Eigen::Vector3d(0.012, 0.012, ray_len);
   ray.colour = col;
   ray.unlit = true;
   out.push_back(ray);
@@ -94,7 +94,7 @@ std::vector<render::Body> cue_bodies(const Cue& cue) {
     b.name = "cue/ring" + std::to_string(i);
     b.mesh = "primitive:sphere";
     b.X_WB.translation() = cue.target + r * (std::cos(a) * u + std::sin(a) * w);
-    b.scale = Eigen::Vector3d::Constant(0.018);
+    b.scale = Eigen::Vector3d::Constant(0.024);
     b.colour = col;
     b.unlit = true;
     out.push_back(b);

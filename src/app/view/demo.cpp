@@ -37,7 +37,9 @@ void band(cv::Mat& img, const std::string& text, bool bottom, const cv::Scalar& 
 }
 
 std::string headline(const Panel& p, const pil::Vocabulary& v) {
-  std::string s = "step " + std::to_string(p.step);
+  // t of the row being shown: a held action gaze announces the next row
+  const bool announcing = p.phase == "gaze" && p.cue.action >= 0;
+  std::string s = "t = " + std::to_string(p.step + (announcing ? 1 : 0));
   if (p.state)
     s += "   s_t = (" + v.gesture(p.state->g) + ", " + v.action(p.state->a) + ", " +
          v.hand_state(p.state->h) + ")";
