@@ -77,6 +77,14 @@ target_compile_definitions(test_render PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOUR
 gtest_discover_tests(test_render PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_TIMEOUT 60
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
+# the gesture detector and the gesture views, headless (DISPLAY unset); the held-out tests
+# render a few hundred frames
+add_executable(test_vision vision/vision_test.cpp)
+target_link_libraries(test_vision PRIVATE pilsim_app perception vision GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_vision PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_vision PROPERTIES LABELS vision TIMEOUT 300 DISCOVERY_TIMEOUT 60
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
 # pilsim view and pilsim demo (issue 7): a GLFW window under Xvfb (xvfb-run, installed by
 # tools/setup.sh); the demo renders headless
 find_program(XVFB_RUN xvfb-run)
@@ -92,5 +100,3 @@ if(XVFB_RUN)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(view.cli PROPERTIES LABELS view TIMEOUT 300)
 endif()
-add_executable(dbg_scratch vision/dbg_scratch.cpp)
-target_link_libraries(dbg_scratch PRIVATE pilsim_app GTest::gtest GTest::gtest_main)

@@ -126,7 +126,7 @@ std::pair<cv::Mat, cv::Mat> read_images(const Dataset& d, const Labelled& it) {
 }  // namespace
 
 std::string default_detector_model() {
-  return (fs::path(asset_root()) / "assets/models/gesture_detector.yml.gz").string();
+  return (fs::path(asset_root()) / "assets/models/gesture_detector.yml").string();
 }
 
 struct GestureScene::Impl {

@@ -25,7 +25,7 @@ struct DatasetArgs {
   bool quiet = false;
 };
 struct TrainArgs {
-  std::string dir, out = "assets/models/gesture_detector.yml.gz";
+  std::string dir, out = "assets/models/gesture_detector.yml";
   bool quiet = false;
 };
 struct EvalArgs {
@@ -38,7 +38,7 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario);
 int cmd_train_detector(const TrainArgs& a);
 int cmd_eval_detector(const EvalArgs& a);
 
-// the shipped model: assets/models/gesture_detector.yml.gz under the asset root
+// the shipped model: assets/models/gesture_detector.yml under the asset root
 std::string default_detector_model();
 
 // The scene the samples are drawn in: the scenario's physical world with Robin at its start,

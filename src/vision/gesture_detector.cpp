@@ -51,8 +51,8 @@ cv::Mat skin_mask(const cv::Mat& bgr) {
   cv::Mat hsv;
   cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
   cv::Mat a, b;
-  cv::inRange(hsv, cv::Scalar(0, 45, 25), cv::Scalar(24, 215, 255), a);
-  cv::inRange(hsv, cv::Scalar(172, 45, 25), cv::Scalar(180, 215, 255), b);
+  cv::inRange(hsv, cv::Scalar(0, 45, 25), cv::Scalar(24, 175, 255), a);
+  cv::inRange(hsv, cv::Scalar(172, 45, 25), cv::Scalar(180, 175, 255), b);
   return a | b;
 }
 
@@ -342,7 +342,7 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
   Vector3d core = cam.unproject(in.x, in.y, z.at<float>(in.y, in.x));
   Vector3d sum = Vector3d::Zero();
   for (const Vector3d& p : obs.points_W)
-    if ((p - core).norm() < kFingerRadius) {
+    if ((p - core).norm() < 0.045) {
       palm_pts.push_back(p);
       sum += p;
     }
@@ -353,24 +353,42 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
     // the index finger: the hand's points beyond kFingerRadius of the palm core; its axis by
     // PCA, pointing away from the palm; the surface seen lies about a finger's radius in front
     // of the axis
-    std::vector<Vector3d> fp;
-    Vector3d fs = Vector3d::Zero();
+    // the tip: the hand's point farthest from the palm core; then the line is refitted three
+    // times to the points near it beyond the knuckles
+    Vector3d tip = core;
     for (const Vector3d& p : obs.points_W)
-      if ((p - core).norm() >= kFingerRadius) {
-        fp.push_back(p);
-        fs += p;
+      if ((p - core).norm() > (tip - core).norm()) tip = p;
+    Vector3d o = core, d = (tip - core).normalized();
+    std::size_t used = 0;
+    for (int it = 0; it < 4 && (tip - core).norm() > kFingerRadius; ++it) {
+      const double tol = it == 0 ? 0.02 : 0.012;
+      std::vector<Vector3d> fp;
+      Vector3d fs = Vector3d::Zero();
+      for (const Vector3d& p : obs.points_W) {
+        const double along = (p - core).dot(d);
+        const Vector3d off = (p - o) - (p - o).dot(d) * d;
+        if (along >= 0.045 && off.norm() < tol) {
+          fp.push_back(p);
+          fs += p;
+        }
       }
-    if (fp.size() >= 8) {
+      if (fp.size() < 8) break;
       const Vector3d fc = fs / static_cast<double>(fp.size());
       Eigen::Matrix3d axes;
       Vector3d sd;
       pca(fp, fc, axes, sd);
-      Vector3d d = axes.col(0);
-      if (d.dot(fc - core) < 0) d = -d;
+      Vector3d nd = axes.col(0);
+      if (nd.dot(d) < 0) nd = -nd;
+      d = nd;
+      o = fc;
+      used = fp.size();
+    }
+    if (used >= 8) {
       det.has_ray = true;
       det.ray_dir_W = d.normalized();
-      const Vector3d toward = (fc - cam.X_WC.translation()).normalized();
-      det.ray_origin_W = fc + 0.008 * (toward - toward.dot(d) * d);
+      // the surface seen lies about a finger's radius in front of the finger's axis
+      const Vector3d toward = (o - cam.X_WC.translation()).normalized();
+      det.ray_origin_W = o + 0.008 * (toward - toward.dot(d) * d);
       det.table_point_W = intersect_plane_z(det.ray_origin_W, det.ray_dir_W, options_.table_height);
     }
   }
@@ -401,6 +419,9 @@ void GestureDetector::train(const std::vector<std::vector<float>>& features,
   trees->setCalculateVarImportance(false);
   trees->setActiveVarCount(0);
   trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, 60, 0));
+  // RTrees draws its bootstrap samples and variable subsets from OpenCV's thread-local RNG:
+  // seeded here, the same samples give the same forest
+  cv::setRNGSeed(20240606);
   trees->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
   model_ = std::make_unique<Model>();
   model_->trees = trees;
