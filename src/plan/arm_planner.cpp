@@ -121,7 +121,9 @@ PlanResult ArmPlanner::plan(const Eigen::VectorXd& start, const Eigen::VectorXd&
     r.planning_s = elapsed();
     return r;
   }
-  if (options_.simplify) ss.simplifySolution(options_.time_budget_s / 4);
+  // simplified until nothing more comes off, not for a time: a time-bounded simplification
+  // would give a different path on a busier machine, and the run would not replay
+  if (options_.simplify) ss.getPathSimplifier()->simplifyMax(ss.getSolutionPath());
   og::PathGeometric& p = ss.getSolutionPath();
   for (std::size_t k = 0; k < p.getStateCount(); ++k) {
     const auto* v =
