@@ -22,7 +22,7 @@ Eigen::Vector3d cue_colour(const std::string& g) {
 }
 
 Cue make_cue(const sim::SimWorld& sim, const task::TableAssembly& task, int e, int announced,
-             bool after_action) {
+             bool after_action, const CueTargets& targets) {
   Cue c;
   const pil::Vocabulary& v = task.vocabulary().vocab();
   if (e < 0 || e >= v.num_gazes()) return c;
@@ -35,14 +35,14 @@ Cue make_cue(const sim::SimWorld& sim, const task::TableAssembly& task, int e, i
   c.eyes = 0.5 * (sim.link_pose(m.link("left_eye_camera")).translation() +
                   sim.link_pose(m.link("right_eye_camera")).translation());
   // the targets PhysicalWorld::gaze aims at (the hand: the grasp frame where it now is)
-  c.target = sc.user_face;
+  c.target = targets.face.value_or(sc.user_face);
   if (c.gaze_name == "hand") {
     c.target = sim.link_pose(m.link("left_grasp")).translation();
   } else if (c.gaze_name == "object") {
     c.leg = task.object_target();
     if (c.leg >= 0) c.target = sim.leg_pose(c.leg).translation();
   } else if (c.gaze_name == "palm") {
-    c.target = sc.user_palm_handover;
+    c.target = targets.palm.value_or(sc.user_palm_handover);
   } else if (c.gaze_name == "position") {
     c.target = sc.location(task.location_target());
   }

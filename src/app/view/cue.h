@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,17 @@ struct Cue {
   std::string caption;               // "object gaze: announces 'object' (...)"
 };
 
+// targets the world knows better than the scene's nominal points: where the next handover
+// happens (PhysicalWorld::handover_point, the palm the camera saw) and where the ready gaze
+// looks (PhysicalOptions::ready_gaze_target)
+struct CueTargets {
+  std::optional<Eigen::Vector3d> palm, face;
+};
+
 // the cue for gaze e with the world as it is now; `announced` is the action whose gaze e is
 // (-1 for the face gaze); `after_action`: a face gaze right after an action gaze
 Cue make_cue(const sim::SimWorld& sim, const task::TableAssembly& task, int e, int announced,
-             bool after_action);
+             bool after_action, const CueTargets& targets = {});
 
 // what an action does, in a few words, for captions ("reach the pointed leg")
 std::string action_words(const std::string& action);

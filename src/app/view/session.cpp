@@ -143,7 +143,7 @@ class ObservedPolicy final : public pil::Policy {
 // alternate_face each action gaze is followed by a face gaze (its time counts into NT)
 class ObservedWorld final : public task::World {
  public:
-  ObservedWorld(task::World& inner, const sim::SimWorld& sim, ShowingPerception& hand,
+  ObservedWorld(physical::PhysicalWorld& inner, const sim::SimWorld& sim, ShowingPerception& hand,
                 bool alternate, std::function<void(const Cue&)> held)
       : w_(inner), sim_(sim), hand_(hand), alternate_(alternate), held_(std::move(held)) {}
   const task::TableAssembly& task() const override { return w_.task(); }
@@ -156,21 +156,26 @@ class ObservedWorld final : public task::World {
     const pil::Vocabulary& v = w_.task().vocabulary().vocab();
     double d = w_.gaze(e);
     const int announced = e == v.ready_gaze() ? -1 : announced_of(e);
-    cue = make_cue(sim_, w_.task(), e, announced, false);
+    cue = make_cue(sim_, w_.task(), e, announced, false, targets());
     held_(cue);
     if (alternate_ && e != v.ready_gaze()) {
       d += w_.gaze(v.ready_gaze());
-      cue = make_cue(sim_, w_.task(), v.ready_gaze(), announced, true);
+      cue = make_cue(sim_, w_.task(), v.ready_gaze(), announced, true, targets());
       held_(cue);
     }
     return d;
+  }
+  CueTargets targets() const {
+    CueTargets t;
+    t.palm = w_.handover_point();
+    return t;
   }
   // the action the loop is about to announce (set from the proposal)
   std::function<int(int)> announced_of = [](int) { return -1; };
   Cue cue;
 
  private:
-  task::World& w_;
+  physical::PhysicalWorld& w_;
   const sim::SimWorld& sim_;
   ShowingPerception& hand_;
   bool alternate_;
