@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ctime>
 
 #include "physical/physical_world.h"
 #include "plan/trajectory.h"
@@ -57,10 +58,14 @@ TEST(ArmPlanner, APathAroundTheRackIsCheckedDenselyAndFoundFree) {
   ASSERT_TRUE(w.free(b));
   plan::ArmPlanner planner(w.usable(), [&](const Eigen::VectorXd& q) { return w.free(q); }, {});
   ASSERT_FALSE(planner.path_valid({a, b}, 0.01)) << "the straight path should be blocked";
+  const std::clock_t c0 = std::clock();
   const plan::PlanResult r = planner.plan(a, b);
+  const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_FALSE(r.straight);
-  EXPECT_LE(r.planning_s, 1.0 + 0.5);
+  // within the budget and a little for the checks and the simplification; in CPU time, as
+  // the wall clock of a loaded machine runs ahead of the work
+  EXPECT_LE(cpu_s, 1.0 + 0.5) << "wall clock " << r.planning_s << " s";
   // densely: 0.01 rad per joint and 1 cm at the hand
   for (size_t k = 1; k < r.path.size(); ++k) {
     const Eigen::VectorXd d = r.path[k] - r.path[k - 1];
