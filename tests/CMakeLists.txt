@@ -52,6 +52,9 @@ gtest_discover_tests(test_plan PROPERTIES LABELS physical TIMEOUT 300 DISCOVERY_
 add_test(NAME cli.render_writes_pngs COMMAND bash ${CLI_TEST} render_writes_pngs
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.render_writes_pngs PROPERTIES LABELS render)
+add_test(NAME physical.camera_closed_loop_one_table COMMAND bash ${CLI_TEST}
+         camera_closed_loop_one_table $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(physical.camera_closed_loop_one_table PROPERTIES LABELS physical TIMEOUT 600)
 add_test(NAME physical.dump_images_one_table COMMAND bash ${CLI_TEST} dump_images_one_table
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(physical.dump_images_one_table PROPERTIES LABELS physical TIMEOUT 600)

@@ -162,7 +162,9 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     }
   }
 
-  loop::Episode episode(sc.vocab, *world, *perception, person, *policy, sc.protocol);
+  loop::EpisodeConfig protocol = sc.protocol;
+  protocol.face_for_feedback = sc.face_for_feedback.value_or(spec.perception == "camera");
+  loop::Episode episode(sc.vocab, *world, *perception, person, *policy, protocol);
   std::unique_ptr<ImageDumper> images;
   if (!spec.dump_images.empty()) {
     images = std::make_unique<ImageDumper>(sc, *renderer, spec.dump_images);

@@ -291,6 +291,10 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.protocol.ready_window_s = pr.non_negative("ready_window_s", sc.protocol.ready_window_s);
   sc.protocol.feedback_window_s =
       pr.non_negative("feedback_window_s", sc.protocol.feedback_window_s);
+  // default: on with the camera perception (it has to see the thumb), off otherwise
+  sc.face_for_feedback = pr.has("face_for_feedback")
+                          ? std::optional<bool>(pr.boolean("face_for_feedback", false))
+                          : std::nullopt;
   sc.protocol.max_rows = pr.integer("max_rows", sc.protocol.max_rows, 1, 10000000);
   sc.protocol.max_repeats = pr.integer("max_repeats", sc.protocol.max_repeats, 1, 1000);
   pr.finish();

@@ -58,6 +58,8 @@ struct Scenario {
   user::DetectorModel detector;
   task::TimingModel timing;
   loop::EpisodeConfig protocol;
+  // protocol.face_for_feedback as the file says; unset: on with the camera perception
+  std::optional<bool> face_for_feedback;
   // the physical world (--world physical): simulation settings and arm speed
   struct Physics {
     double rate_hz = 240.0;

@@ -195,6 +195,12 @@ EpisodeResult Episode::run() {
       ++c.action_gazes;
       if (observer_) observer_(static_cast<int>(result_.trace.size()) + 1, "gaze");
       bool ok = true;
+      if (config_.face_for_feedback) {
+        // the robot looks back at the user for the feedback window (the paper's section 5
+        // suggestion; a camera has to see the thumb): a face gaze, counted as one
+        face_gaze();
+        if (observer_) observer_(static_cast<int>(result_.trace.size()) + 1, "feedback");
+      }
       std::optional<task::Sign> fb = user_.feedback_for(prop.action, want);
       if (person_) {
         const PersonChoice pc = person_->feedback(prop.action, fb);

@@ -21,6 +21,9 @@ struct EpisodeConfig {
   int max_world_failures = 3;      // actions in a row the world cannot carry out, then it ends
   double ready_window_s = 2.0;     // how long the robot waits for a gesture after its face gaze
   double feedback_window_s = 2.0;  // silence this long after a gaze counts as ok
+  // after each action gaze the robot looks back at the user's face for the feedback window
+  // (section 5's suggestion); the camera perception needs it to see the thumb
+  bool face_for_feedback = false;
 };
 
 // where the gesture g_t of a state came from

@@ -1,6 +1,9 @@
 #include "perception/camera_perception.h"
 
+#include "perception/scene_view.h"
+
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace perception {
@@ -27,6 +30,7 @@ CameraPerception::CameraPerception(const task::TaskVocabulary& vocab, const task
     vocab_to_hand_.push_back(*h);
     hand_to_vocab_[*h] = g;
   }
+  for (int l = 0; l < sim_.model().num_links(); ++l) robot_links_.insert(sim_.model().link_name(l));
   // this episode's user as the camera sees them, drawn once from the episode's stream
   user_ = draw_gesture_user(rng_, Split::any);
 }
@@ -58,6 +62,19 @@ std::optional<task::Target> CameraPerception::target_of(const Eigen::Vector3d& q
   return best;
 }
 
+cv::Mat CameraPerception::self_mask(const render::Camera& camera) {
+  std::vector<render::Body> self;
+  const int held = world_.task().held_leg();
+  const std::string held_name = held >= 0 ? "leg" + std::to_string(held) : "";
+  for (render::Body& b : to_bodies(sim_.snapshot()))
+    if (robot_links_.count(b.name) || b.name == held_name) self.push_back(std::move(b));
+  const render::Frame f = renderer_.render(self, camera);
+  cv::Mat mask = f.ids > 0;
+  // a pixel's worth of margin round the robot's outline
+  cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), 1);
+  return mask;
+}
+
 task::Detection CameraPerception::perceive(const task::Sign& shown) {
   task::Detection out;
   out.duration_s = rng_.uniform(options_.time_min_s, options_.time_max_s);
@@ -76,15 +93,27 @@ task::Detection CameraPerception::perceive(const task::Sign& shown) {
                          : aim_of({task::Target::Kind::location, 0});
   }
 
-  GestureView view = render_gesture(sim_, renderer_, options_.K, g, user_, rng_);
+  // a user whose sign was not understood shows it again a little higher and to one side,
+  // clear of whatever hid it (Robin's own arm, most often)
+  GestureUser user = user_;
+  if (repeats_ > 0) {
+    const double k = std::min(repeats_, 4);
+    user.scene.offset += Eigen::Vector3d(0, (repeats_ % 2 ? -0.05 : 0.05) * k, 0.05 * k);
+  }
+  GestureView view = render_gesture(sim_, renderer_, options_.K, g, user, rng_);
   sim_.set_user_hand_shape(std::nullopt);  // the hand drops once the gesture was seen
-  const vision::HandDetection d =
-      detector_.detect(view.frame.rgb, view.frame.depth, pinhole(view.camera));
+  // self-filtering: the robot knows its own body and what it holds, so it blanks them from
+  // the depth image before it looks for a hand (a held leg is skin-coloured and near)
+  cv::Mat depth = view.frame.depth.clone();
+  const cv::Mat self = self_mask(view.camera);
+  depth.setTo(0.0f, self);
+  const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, pinhole(view.camera));
   last_ = d;
   if (on_view_) on_view_(view, d);
   out.confidence = d.confidence;
   if (d.gesture < 0) {
     out.discarded = true;
+    ++repeats_;
     return out;
   }
   if (on_palm_) on_palm_(d.palm_W);
@@ -94,8 +123,10 @@ task::Detection CameraPerception::perceive(const task::Sign& shown) {
   if (thumb != (shown.kind == task::Sign::Kind::feedback) ||
       (!thumb && hand_to_vocab_[d.gesture] < 0)) {
     out.discarded = true;
+    ++repeats_;
     return out;
   }
+  repeats_ = 0;
   if (thumb) {
     out.sign.kind = task::Sign::Kind::feedback;
     out.sign.id = d.gesture == vision::kThumbUp ? 0 : 1;
@@ -107,6 +138,7 @@ task::Detection CameraPerception::perceive(const task::Sign& shown) {
     const auto t = d.table_point_W ? target_of(*d.table_point_W) : std::nullopt;
     if (!t) {  // pointing at nothing the robot knows: the user has to point again
       out.discarded = true;
+      ++repeats_;
       return out;
     }
     out.sign.target = *t;

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ class CameraPerception final : public task::Perception {
  private:
   std::optional<task::Target> target_of(const Eigen::Vector3d& table_point) const;
   Eigen::Vector3d aim_of(const task::Target& t) const;
+  // the pixels of the robot's own body and the leg it holds, seen from `camera`
+  cv::Mat self_mask(const render::Camera& camera);
+  std::set<std::string> robot_links_;
 
   const task::TaskVocabulary& vocab_;
   const task::World& world_;
@@ -74,6 +78,7 @@ class CameraPerception final : public task::Perception {
   std::function<void(const Eigen::Vector3d&)> on_palm_;
   std::function<void(const GestureView&, const vision::HandDetection&)> on_view_;
   std::optional<vision::HandDetection> last_;
+  int repeats_ = 0;  // discards in a row: the user moves the hand a little for each
 };
 
 }  // namespace perception

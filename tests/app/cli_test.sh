@@ -131,6 +131,32 @@ dump_images_one_table)
   [ $rc -eq 2 ] || fail "symbolic --dump-images: exit $rc"
   [ ! -e "$tmp/x" ] || fail "images written for the symbolic world"
   ;;
+camera_closed_loop_one_table)
+  # issue 6: the closed loop from rendered images: the hand shown to the head camera, the
+  # detector's reading drives PIL; one table, every leg delivered; the same seed, the same trace
+  printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera"}' > "$tmp/cam.json"
+  env -u DISPLAY "$pilsim" run "$tmp/cam.json" --out "$tmp/a" -q || fail "run exited $?"
+  grep -q '"legs_delivered": 4' "$tmp/a/metrics.json" || fail "not 4 delivered: $(cat "$tmp/a/metrics.json")"
+  grep -q '"perception": "camera"' "$tmp/a/metrics.json" || fail "not the camera perception"
+  python3 - "$tmp/a" <<'PY' || fail "detection record"
+import csv, json, sys
+d = sys.argv[1]
+m = json.load(open(f'{d}/metrics.json'))
+assert m['detection_rate_measured'] >= 0.8, m['detection_rate_measured']
+assert m['contacts_robot_user'] == 0 and m['contacts_robot_table'] == 0, m
+rows = list(csv.DictReader(open(f'{d}/trace.tsv'), delimiter='\t'))
+seen = [r['detected'] for r in rows if r['detected']]
+assert seen, 'no detections recorded'
+# every sign shown (repeats included) is recorded with what was detected and its confidence
+import re
+entries = [e for r in rows if r['detected'] for e in r['detected'].split(';')]
+for e in entries:
+    assert re.fullmatch(r'(pointing|give_me|grasp|release|thumb_up|thumb_down|discard)@[01]\.\d\d', e), e
+assert len(entries) == m['gestures'], (len(entries), m['gestures'])
+PY
+  env -u DISPLAY "$pilsim" run "$tmp/cam.json" --out "$tmp/b" -q || fail "second run exited $?"
+  cmp "$tmp/a/trace.tsv" "$tmp/b/trace.tsv" || fail "same seed, different traces"
+  ;;
 sweep_jobs_independent)
   "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"
   "$pilsim" sweep "$scene" --reps 3 --jobs 2 --out "$tmp/j2" -q || fail "jobs 2"
