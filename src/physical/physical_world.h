@@ -111,6 +111,7 @@ class PhysicalWorld final : public task::World {
   std::optional<std::string> blocked_at(const Eigen::VectorXd& q,
                                         const std::vector<int>& ignore) const;
   const sim::SimWorld& sim() const { return sim_; }
+  const PhysicalOptions& options() const { return options_; }
   // where each delivered leg stands: its table and socket
   const std::vector<std::pair<int, int>>& placements() const { return placement_; }
   // the pose a delivered leg must have (in its socket, or set aside with its finished table)

@@ -1,7 +1,9 @@
 // pilsim view and pilsim demo gaze (issue 7), run under Xvfb (tests/CMakeLists.txt wraps
 // this program in xvfb-run): the window starts, runs scripted frames, its screenshot shows
 // the scene with the robot where an ids render of the same camera puts it, a keyed gesture
-// changes the state the panel shows, and the demo video has the frames written.
+// goes through the camera perception (posed, rendered from the head camera on the worker's
+// own GL context, detected) and becomes the state the panel shows, the face-gaze cue points
+// where the ready gaze looks, and the demo video has the frames written.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 #include "app/view/cue.h"
 #include "app/view/demo.h"
 #include "app/view/viewer.h"
+#include "perception/gesture_view.h"
 #include "perception/scene_view.h"
 #include "render/context.h"
 #include "render/renderer.h"
@@ -34,11 +37,25 @@ fs::path tmp_dir(const std::string& name) {
   return d;
 }
 
-// one table: a short episode
+// one table: a short episode, the oracle perception
 std::string one_table(const fs::path& dir) {
   const fs::path f = dir / "one.json";
-  std::ofstream(f) << R"({"name": "one", "task": {"tables": 1}})";
+  std::ofstream(f) << R"({"name": "one", "task": {"tables": 1}, "perception": "oracle"})";
   return f.string();
+}
+
+// one table with the camera perception (the default scenario's perception)
+std::string one_table_camera(const fs::path& dir) {
+  const fs::path f = dir / "camera.json";
+  std::ofstream(f) << R"({"name": "camera", "task": {"tables": 1}, "world": "physical",
+                          "perception": "camera"})";
+  return f.string();
+}
+
+bool has_prefix(const std::vector<std::string>& v, const std::string& p) {
+  for (const std::string& s : v)
+    if (s.rfind(p, 0) == 0) return true;
+  return false;
 }
 
 const std::string kDefault = std::string(PILSIM_SOURCE_DIR) + "/assets/scenes/table_assembly.json";
@@ -98,27 +115,79 @@ TEST(Viewer, ScreenshotShowsTheRobotWhereItIs) {
   EXPECT_GT(matches_render, 0.95 * robot) << matches_render << " of " << robot;
 }
 
-// a keyed gesture is what the robot sees: the state s_t the panel shows takes it, the
-// virtual hand shows it; without the key the virtual user's own gesture stands
-TEST(Viewer, KeyedGestureChangesTheState) {
+// a keyed gesture goes through the camera perception: the hand is posed with it, the head
+// camera renders it, the detector reads it, and what was detected becomes s_t; without the
+// key the virtual user's own gesture is detected and stands
+TEST(Viewer, KeyedGestureIsDetectedByTheCamera) {
   const fs::path d = tmp_dir("keys");
   ViewArgs a;
-  a.scenario = one_table(d);
+  a.scenario = one_table_camera(d);
   a.frames = 2;  // frame 0: the start's face gaze; frame 1: the first action gaze is held
   a.quiet = true;
   const ViewReport plain = run_viewer(a, kDefault);
   const pil::Vocabulary v = app::load_scenario(a.scenario).vocab.vocab();
+  EXPECT_EQ(plain.panel.perception, "camera");
   ASSERT_TRUE(plain.panel.state);
   EXPECT_EQ(v.gesture(plain.panel.state->g), "pointing");
   EXPECT_EQ(plain.panel.phase, "gaze");
   EXPECT_EQ(plain.panel.hand, "pointing");
+  EXPECT_GE(plain.panel.seen.views, 1);
+  EXPECT_EQ(plain.panel.seen.detected, "pointing");
 
   a.keys = "0:4";  // key 4: the fourth gesture of G, release
+  a.frames = 4;    // frame 2: the feedback face gaze; frame 3: the row is settled
   const ViewReport keyed = run_viewer(a, kDefault);
-  ASSERT_TRUE(keyed.panel.state);
-  EXPECT_EQ(v.gesture(keyed.panel.state->g), "release");
-  EXPECT_EQ(keyed.panel.hand, "release");
-  EXPECT_EQ(keyed.panel.counters.instruction_gestures, 1);
+  const Panel& p = keyed.panel;
+  EXPECT_EQ(p.phase, "end");
+  ASSERT_TRUE(p.state);
+  EXPECT_EQ(v.gesture(p.state->g), "release");
+  EXPECT_EQ(p.counters.instruction_gestures, 1);
+  // what the detector saw: the keyed sign, shown, rendered and read as release
+  EXPECT_EQ(p.seen.shown, "release");
+  EXPECT_EQ(p.seen.detected, "release");
+  EXPECT_GE(p.seen.confidence, 0.6);
+  EXPECT_EQ(p.seen.taken, "release");
+  ASSERT_FALSE(p.seen.rgb.empty());
+  EXPECT_EQ(p.seen.rgb.cols, 640);
+  // the trace's row: g_t is the detected release, its detected column says so
+  ASSERT_EQ(p.recent.size(), 1u);
+  EXPECT_EQ(v.gesture(p.recent[0].s.g), "release");
+  EXPECT_TRUE(has_prefix(p.recent[0].detected, "release@")) << p.recent[0].detected.size();
+
+  // --perception oracle on the same scenario: the hand is posed, no camera, the key stands
+  a.perception = "oracle";
+  a.frames = 2;
+  const ViewReport oracle = run_viewer(a, kDefault);
+  EXPECT_EQ(oracle.panel.perception, "oracle");
+  ASSERT_TRUE(oracle.panel.state);
+  EXPECT_EQ(v.gesture(oracle.panel.state->g), "release");
+  EXPECT_EQ(oracle.panel.hand, "release");
+  EXPECT_EQ(oracle.panel.seen.views, 0);
+}
+
+// with the camera the ready gaze looks between the face and the hand (PhysicalOptions::
+// ready_gaze_target), and the head looks back there for the feedback: the face-gaze cue
+// points there, and the feedback face gaze is its own pause with its caption
+TEST(Viewer, FaceCueLooksWhereTheReadyGazeLooks) {
+  const fs::path d = tmp_dir("face");
+  ViewArgs a;
+  a.scenario = one_table_camera(d);
+  a.frames = 3;  // frame 2: the face gaze after the first action gaze
+  a.quiet = true;
+  const ViewReport r = run_viewer(a, kDefault);
+  const app::Scenario sc = app::load_scenario(a.scenario);
+  auto phys = app::make_physical(sc, nullptr, true);
+  ASSERT_TRUE(phys->world->options().ready_gaze_target);
+  const Eigen::Vector3d want = *phys->world->options().ready_gaze_target;
+  EXPECT_LT((want - perception::gesture_gaze_point(phys->sim->scene())).norm(), 1e-12);
+  const Cue& cue = r.panel.cue;
+  EXPECT_EQ(r.panel.phase, "feedback");
+  ASSERT_TRUE(cue.valid);
+  EXPECT_EQ(cue.gaze_name, "face");
+  EXPECT_TRUE(cue.after_action_gaze);
+  EXPECT_NE(cue.caption.find("waiting for your feedback"), std::string::npos) << cue.caption;
+  EXPECT_LT((cue.target - want).norm(), 1e-9);
+  EXPECT_GT((cue.target - phys->sim->scene().user_face).norm(), 0.05);
 }
 
 // the person plays the user: the robot waits for the keys, learns from a thumb_down, and the
@@ -126,8 +195,8 @@ TEST(Viewer, KeyedGestureChangesTheState) {
 TEST(Viewer, PersonPlaysAndTheRobotLearnsFromIt) {
   const fs::path d = tmp_dir("person");
   ViewArgs a;
-  a.scenario = one_table(d);
-  a.frames = 10;
+  a.scenario = one_table_camera(d);  // the thumbs too are shown to the head camera
+  a.frames = 12;
   a.person = true;
   a.quiet = true;
   a.keys = "3:1,5:d,7:u";  // pointing; thumb_down on the first candidate; thumb_up on the next
@@ -138,9 +207,11 @@ TEST(Viewer, PersonPlaysAndTheRobotLearnsFromIt) {
   EXPECT_EQ(v.gesture(first.s.g), "pointing");
   EXPECT_EQ(first.shown_feedback, 1);
   EXPECT_FALSE(first.ok);
+  EXPECT_TRUE(has_prefix(first.detected, "thumb_down@"));
   const loop::TraceRow& second = r1.panel.recent[1];
   EXPECT_EQ(second.shown_feedback, 0);
   EXPECT_TRUE(second.ok);
+  EXPECT_TRUE(has_prefix(second.detected, "thumb_up@"));
   EXPECT_EQ(r1.panel.counters.feedback_gestures, 2);
   EXPECT_EQ(r1.panel.counters.manipulations, 1);
   // complement feedback (equation 4) from the thumb_down, then the ok: T has cells
@@ -151,7 +222,10 @@ TEST(Viewer, PersonPlaysAndTheRobotLearnsFromIt) {
   for (std::size_t i = 0; i < r1.panel.recent.size(); ++i) {
     EXPECT_EQ(r2.panel.recent[i].action, r1.panel.recent[i].action);
     EXPECT_EQ(r2.panel.recent[i].ok, r1.panel.recent[i].ok);
+    EXPECT_EQ(r2.panel.recent[i].detected, r1.panel.recent[i].detected);
   }
+  EXPECT_EQ(r2.panel.seen.views, r1.panel.seen.views);
+  EXPECT_EQ(r2.panel.seen.confidence, r1.panel.seen.confidence);
   EXPECT_EQ(r2.panel.phase, r1.panel.phase);
   EXPECT_EQ(r2.panel.counters.nt_s, r1.panel.counters.nt_s);
 }
@@ -160,7 +234,7 @@ TEST(Viewer, PersonPlaysAndTheRobotLearnsFromIt) {
 TEST(Demo, VideoHasTheFramesWritten) {
   const fs::path d = tmp_dir("demo");
   DemoArgs a;
-  a.scenario = one_table(d);
+  a.scenario = one_table_camera(d);  // the worker's context beside the demo's own
   a.out = (d / "out").string();
   a.steps = 4;
   a.width = 320;

@@ -44,6 +44,11 @@ std::string headline(const Panel& p, const pil::Vocabulary& v) {
     s += "   s_t = (" + v.gesture(p.state->g) + ", " + v.action(p.state->a) + ", " +
          v.hand_state(p.state->h) + ")";
   if (!p.hand.empty()) s += "   hand: " + p.hand;
+  if (!p.hand.empty() && p.seen.views > 0) {
+    char c[16];
+    std::snprintf(c, sizeof c, " %.2f", p.seen.confidence);
+    s += "   detected: " + p.seen.detected + c;
+  }
   if (p.phase == "end" && !p.recent.empty()) {
     const loop::TraceRow& r = p.recent.back();
     s += r.ok ? "   ok: " + (r.note.empty() ? v.action(r.action) : r.note)
@@ -67,6 +72,7 @@ DemoResult run_demo(const DemoArgs& a, const std::string& default_scenario) {
   so.seed = a.seed;
   so.max_steps = a.steps;
   so.alternate_face = a.alternate_face;
+  so.perception = a.perception;
   Session session(sc, so);
   auto context = render::HeadlessContext::create();  // fails here without EGL
   render::Renderer renderer(asset_root());

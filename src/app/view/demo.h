@@ -20,6 +20,7 @@ struct DemoArgs {
   int width = 960, height = 720;
   double fps = 2.0;          // video frames per second (one frame per pause)
   bool alternate_face = false;
+  std::string perception;    // "" = the scenario's; "oracle" or "camera"
   bool quiet = false;
 };
 

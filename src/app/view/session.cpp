@@ -1,16 +1,23 @@
 #include "app/view/session.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <numeric>
 
+#include <opencv2/imgproc.hpp>
+
 #include "app/factory.h"
+#include "app/render_cmd.h"
+#include "perception/camera_perception.h"
+#include "perception/gesture_view.h"
 #include "perception/scene_view.h"
 #include "pil/anticipation.h"
 #include "pil/association_table.h"
 #include "pil/chooser.h"
 #include "pil/policy.h"
 #include "pil/rng.h"
+#include "render/context.h"
 #include "sim/human_hand.h"
 #include "user/noisy_oracle.h"
 #include "user/virtual_user.h"
@@ -30,23 +37,60 @@ std::optional<sim::Gesture> hand_gesture(const pil::Vocabulary& v, const task::S
 
 }  // namespace
 
-// The perception seam as the viewer wires it: the virtual hand is posed in the scene for
-// every shown sign (so the window and the head camera see it), then the sign goes to the
-// inner perception. Today that is the scenario's oracle (NoisyOracle); once the camera
-// perception (src/perception/camera_perception) lands, making `inner` a CameraPerception
-// over the same sim world is the one line that makes a keyed gesture rendered and detected
-// like any other.
-class ShowingPerception final : public task::Perception {
+// The perception seam as the viewer wires it. With the oracle the virtual hand is posed in
+// the scene for every shown sign (so the window and the head camera see it), then the sign
+// goes to the oracle (NoisyOracle). With the camera the CameraPerception poses the hand itself,
+// renders the head camera and runs the detector; it drops the hand once seen, and this puts it
+// back in the scene (the hand keeps showing the sign until the robot acts, as with the oracle:
+// only the snapshot changes, never the physics) and keeps what the detector saw for the panel.
+// The camera perception is made on the worker thread (it renders on the worker's own GL
+// context), so it is set once the worker has it.
+class ViewPerception final : public task::Perception {
  public:
-  ShowingPerception(task::Perception& inner, sim::SimWorld& sim, const task::World& world,
-                    const pil::Vocabulary& v, std::uint64_t seed)
-      : inner_(inner), sim_(sim), world_(world), v_(v), noise_(pil::Rng::derive(seed, "view_hand")) {
+  ViewPerception(sim::SimWorld& sim, const task::World& world, const pil::Vocabulary& v,
+                 std::uint64_t seed)
+      : sim_(sim), world_(world), v_(v), noise_(pil::Rng::derive(seed, "view_hand")) {
     pil::Rng r = pil::Rng::derive(seed, "view_hand_params");
     params_ = sim::draw_hand_params(r);
   }
+  void set_oracle(task::Perception* p) { oracle_ = p; }
+  void set_camera(perception::CameraPerception* c) { camera_ = c; }
+
   task::Detection perceive(const task::Sign& shown) override {
+    if (camera_) {
+      posed_.reset();
+      task::Detection d = camera_->perceive(shown);
+      if (posed_) {
+        sim_.set_user_hand_shape(sim::hand_bodies(posed_->hand));
+        shown_ = sim::gesture_name(posed_->gesture);
+      }
+      seen.taken = taken_words(d);
+      return d;
+    }
+    if (!oracle_) throw std::logic_error("view: no perception set");
     pose(shown);
-    return inner_.perceive(shown);
+    return oracle_->perceive(shown);
+  }
+  // the camera perception's view (its on_view): the posed hand and what the detector read
+  void saw(const perception::GestureView& view, const vision::HandDetection& d) {
+    posed_ = view.truth;
+    ++seen.views;
+    seen.shown = sim::gesture_name(view.truth.gesture);
+    seen.detected = !d.hand_found ? "no hand" : d.gesture < 0 ? "discard" : vision::gesture_name(d.gesture);
+    seen.best = d.best >= 0 ? vision::gesture_name(d.best) : "";
+    seen.confidence = d.confidence;
+    seen.in_view = view.truth.in_view;
+    seen.taken.clear();
+    cv::Mat rgb;
+    cv::cvtColor(view.frame.rgb, rgb, cv::COLOR_BGR2RGB);
+    if (d.hand_found) {
+      const cv::Scalar c = d.gesture >= 0 ? cv::Scalar(40, 220, 60) : cv::Scalar(240, 60, 40);
+      cv::rectangle(rgb, d.box, c, 2);
+      cv::putText(rgb, seen.detected + (d.best >= 0 ? " " + fmt_conf(d.confidence) : ""),
+                  cv::Point(d.box.x, std::max(16, d.box.y - 6)), cv::FONT_HERSHEY_SIMPLEX, 0.6, c,
+                  2, cv::LINE_AA);
+    }
+    seen.rgb = rgb;
   }
   void pose(const task::Sign& shown) {
     shown_.clear();
@@ -77,17 +121,41 @@ class ShowingPerception final : public task::Perception {
   void clear() {
     sim_.set_user_hand_shape(std::nullopt);
     shown_.clear();
+    posed_.reset();
   }
   const std::string& shown() const { return shown_; }
+  // the camera perception's posed hand, while it shows the sign (nullopt: the oracle's, or none)
+  const std::optional<perception::GestureTruth>& posed() const { return posed_; }
+  const perception::CameraPerception* camera() const { return camera_; }
+
+  Seen seen;  // the camera perception's last view (worker side)
 
  private:
-  task::Perception& inner_;
+  static std::string fmt_conf(double c) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%.2f", c);
+    return b;
+  }
+  std::string taken_words(const task::Detection& d) const {
+    if (d.discarded) return "discard";
+    if (d.sign.kind == task::Sign::Kind::feedback) return d.sign.id == 0 ? "thumb_up" : "thumb_down";
+    std::string s = v_.gesture(d.sign.id);
+    if (d.sign.target.kind == task::Target::Kind::object)
+      s += " at leg " + std::to_string(d.sign.target.id);
+    else if (d.sign.target.kind == task::Target::Kind::location)
+      s += " at location " + std::to_string(d.sign.target.id);
+    return s;
+  }
+
   sim::SimWorld& sim_;
   const task::World& world_;
   const pil::Vocabulary& v_;
   pil::Rng noise_;
   sim::HandParams params_;
   std::string shown_;
+  task::Perception* oracle_ = nullptr;
+  perception::CameraPerception* camera_ = nullptr;
+  std::optional<perception::GestureTruth> posed_;
 };
 
 // the policy as the panels see it: every call forwarded, the last state, proposal,
@@ -139,28 +207,49 @@ class ObservedPolicy final : public pil::Policy {
   pil::Policy& p_;
 };
 
-// the world as the viewer sees it: every gaze held becomes a pause with its cue; with
-// alternate_face each action gaze is followed by a face gaze (its time counts into NT)
+// the world as the viewer sees it: every gaze held becomes a pause with its cue. The face
+// gaze's cue points where the ready gaze really looks (PhysicalOptions::ready_gaze_target when
+// set, else the face). With the protocol's face_for_feedback the face gaze that follows each
+// action gaze is the loop's "feedback" phase: its cue is set here and the loop's observer
+// pauses for it. Else, with alternate_face, each action gaze is followed by a face gaze here
+// (its time counts into NT).
 class ObservedWorld final : public task::World {
  public:
-  ObservedWorld(physical::PhysicalWorld& inner, const sim::SimWorld& sim, ShowingPerception& hand,
-                bool alternate, std::function<void(const Cue&)> held)
-      : w_(inner), sim_(sim), hand_(hand), alternate_(alternate), held_(std::move(held)) {}
+  ObservedWorld(physical::PhysicalWorld& inner, const sim::SimWorld& sim, ViewPerception& hand,
+                bool face_for_feedback, bool alternate, std::function<void(const Cue&)> held)
+      : w_(inner),
+        sim_(sim),
+        hand_(hand),
+        face_for_feedback_(face_for_feedback),
+        alternate_(alternate && !face_for_feedback),
+        held_(std::move(held)) {}
   const task::TableAssembly& task() const override { return w_.task(); }
   void point_at(const task::Target& t) override { w_.point_at(t); }
   task::ActionOutcome execute(int a) override {
+    feedback_next_ = false;
     hand_.clear();  // the user's hand moves on: it stops showing the gesture
     return w_.execute(a);
   }
   double gaze(int e) override {
     const pil::Vocabulary& v = w_.task().vocabulary().vocab();
     double d = w_.gaze(e);
-    const int announced = e == v.ready_gaze() ? -1 : announced_of(e);
-    cue = make_cue(sim_, w_.task(), e, announced, false, targets());
+    if (e == v.ready_gaze()) {
+      if (feedback_next_) {  // looking back for the feedback: the loop's "feedback" pause
+        feedback_next_ = false;
+        cue = make_cue(sim_, w_.task(), e, announced_, true, targets());
+        return d;
+      }
+      cue = make_cue(sim_, w_.task(), e, -1, false, targets());
+      held_(cue);
+      return d;
+    }
+    announced_ = announced_of(e);
+    cue = make_cue(sim_, w_.task(), e, announced_, false, targets());
     held_(cue);
-    if (alternate_ && e != v.ready_gaze()) {
+    feedback_next_ = face_for_feedback_;
+    if (alternate_) {
       d += w_.gaze(v.ready_gaze());
-      cue = make_cue(sim_, w_.task(), v.ready_gaze(), announced, true, targets());
+      cue = make_cue(sim_, w_.task(), v.ready_gaze(), announced_, true, targets());
       held_(cue);
     }
     return d;
@@ -168,6 +257,7 @@ class ObservedWorld final : public task::World {
   CueTargets targets() const {
     CueTargets t;
     t.palm = w_.handover_point();
+    t.face = w_.options().ready_gaze_target;
     return t;
   }
   // the action the loop is about to announce (set from the proposal)
@@ -177,8 +267,10 @@ class ObservedWorld final : public task::World {
  private:
   physical::PhysicalWorld& w_;
   const sim::SimWorld& sim_;
-  ShowingPerception& hand_;
-  bool alternate_;
+  ViewPerception& hand_;
+  bool face_for_feedback_, alternate_;
+  bool feedback_next_ = false;  // the next ready gaze looks back for the feedback
+  int announced_ = -1;
   std::function<void(const Cue&)> held_;
 };
 
@@ -197,7 +289,12 @@ class PersonHook final : public loop::Person {
 struct Session::Impl {
   std::unique_ptr<Physical> phys;
   std::unique_ptr<user::NoisyOracle> oracle;
-  std::unique_ptr<ShowingPerception> perception;
+  // the camera perception's detector (loaded by the constructor: a bad model fails at once)
+  // and its options; the CameraPerception itself and its renderer live on the worker thread
+  std::unique_ptr<vision::GestureDetector> detector;
+  perception::CameraPerceptionOptions camera_options;
+  std::uint64_t seed = 1;
+  std::unique_ptr<ViewPerception> perception;
   std::unique_ptr<user::VirtualUser> user;
   std::unique_ptr<pil::RngChooser> chooser;
   std::unique_ptr<pil::Policy> policy;
@@ -218,30 +315,61 @@ Session::Session(const Scenario& sc, SessionOptions o)
   }
   if (options_.seed) spec.seed = *options_.seed;
   if (options_.detection_rate) spec.detection_rate = *options_.detection_rate;
+  perception_ = options_.perception.empty() ? sc_.perception : options_.perception;
+  if (perception_ != "oracle" && perception_ != "camera")
+    throw InputError("--perception: expected oracle or camera, got '" + perception_ + "'");
+  const bool camera = perception_ == "camera";
   plays_ = options_.person_plays;
   Impl& I = *impl_;
-  I.phys = make_physical(sc_, nullptr);
+  I.seed = spec.seed;
+  I.phys = make_physical(sc_, nullptr, camera);
   user::DetectorModel det = sc_.detector;
   det.rate = spec.detection_rate;
   const pil::Vocabulary& v = sc_.vocab.vocab();
-  I.oracle = std::make_unique<user::NoisyOracle>(det, v.num_gestures(),
-                                                 pil::Rng::derive(spec.seed, "detector"));
-  I.perception = std::make_unique<ShowingPerception>(*I.oracle, *I.phys->sim, *I.phys->world, v,
-                                                     spec.seed);
+  I.perception = std::make_unique<ViewPerception>(*I.phys->sim, *I.phys->world, v, spec.seed);
+  if (camera) {
+    // what CameraPerception's constructor would refuse, refused here before a window opens
+    for (int g = 0; g < v.num_gestures(); ++g) {
+      const auto h = vision::gesture_from_name(v.gesture(g));
+      if (!h || *h < 0 || *h == vision::kThumbUp || *h == vision::kThumbDown)
+        throw InputError(sc_.file + ": /vocabulary: gesture '" + v.gesture(g) +
+                         "' has no hand pose the camera can see; the camera perception shows "
+                         "pointing, give_me, grasp and release");
+    }
+    try {
+      vision::DetectorOptions dopt;
+      dopt.confidence_threshold = sc_.camera.threshold;
+      dopt.table_height = I.phys->sim->scene().table_height;
+      I.detector = std::make_unique<vision::GestureDetector>(
+          vision::GestureDetector::load(detector_model(sc_), dopt));
+    } catch (const vision::ModelError& e) {
+      throw InputError(e.what());
+    }
+    I.camera_options.K = intrinsics(sc_);
+    I.camera_options.time_min_s = sc_.detector.time_min_s;
+    I.camera_options.time_max_s = sc_.detector.time_max_s;
+  } else {
+    I.oracle = std::make_unique<user::NoisyOracle>(det, v.num_gestures(),
+                                                   pil::Rng::derive(spec.seed, "detector"));
+    I.perception->set_oracle(I.oracle.get());
+  }
+  // as run_episode: with the camera the head looks back at the user for every feedback window
+  loop::EpisodeConfig protocol = sc_.protocol;
+  protocol.face_for_feedback = sc_.face_for_feedback.value_or(camera);
   I.user = std::make_unique<user::VirtualUser>(sc_.vocab, sc_.user,
                                                pil::Rng::derive(spec.seed, "user"));
   I.chooser = std::make_unique<pil::RngChooser>(pil::Rng::derive(spec.seed, "policy"));
   I.policy = pil::make_policy(spec.method, v, *I.chooser, sc_.user.meanings);
   I.observed = std::make_unique<ObservedPolicy>(*I.policy);
   I.world = std::make_unique<ObservedWorld>(*I.phys->world, *I.phys->sim, *I.perception,
-                                            options_.alternate_face,
+                                            protocol.face_for_feedback, options_.alternate_face,
                                             [this](const Cue&) { pause("gaze"); });
   ObservedPolicy* pol = I.observed.get();
   I.world->announced_of = [pol, &v](int e) {
     return pol->proposal && v.gaze_of(pol->proposal->action) == e ? pol->proposal->action : -1;
   };
   I.episode = std::make_unique<loop::Episode>(sc_.vocab, *I.world, *I.perception, *I.user,
-                                              *I.observed, sc_.protocol);
+                                              *I.observed, protocol);
   I.person.on_instruction = [this, &v](const user::Intent& w, bool silent, bool waits) {
     std::string sug = silent ? std::string("silence") : v.gesture(w.sign.id);
     if (waits) sug = v.gesture(w.sign.id) + " (the robot waits for a gesture)";
@@ -279,20 +407,59 @@ void Session::start() {
   }
   thread_ = std::thread([this] { worker(); });
   wait_idle();
+  std::exception_ptr e;
+  {
+    std::lock_guard lk(m_);
+    e = setup_error_;
+  }
+  if (e) std::rethrow_exception(e);
 }
 
 void Session::worker() {
+  Impl& I = *impl_;
   std::string error;
   loop::EpisodeResult r;
   bool stopped = false;
-  try {
-    r = impl_->episode->run();
-  } catch (const Stop&) {
-    stopped = true;
-  } catch (const std::exception& e) {
-    error = e.what();
+  // the camera perception renders on this thread: its own headless context (the window's GL
+  // context stays current on the UI thread; a context is current on one thread at a time)
+  // and its own renderer, made and destroyed here
+  std::unique_ptr<render::HeadlessContext> context;
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<perception::CameraPerception> camera;
+  if (I.detector) {
+    try {
+      context = render::HeadlessContext::create();
+      renderer = std::make_unique<render::Renderer>(asset_root());
+      camera = std::make_unique<perception::CameraPerception>(
+          sc_.vocab, *I.phys->world, *I.phys->sim, *renderer, *I.detector,
+          pil::Rng::derive(I.seed, "camera"), I.camera_options);
+      physical::PhysicalWorld* w = I.phys->world.get();
+      camera->on_palm([w](const Eigen::Vector3d& p) { w->set_user_palm(p); });
+      ViewPerception* vp = I.perception.get();
+      camera->on_view([vp](const perception::GestureView& view, const vision::HandDetection& d) {
+        vp->saw(view, d);
+      });
+      I.perception->set_camera(camera.get());
+    } catch (const std::exception& e) {
+      error = std::string("the camera perception: ") + e.what();
+      std::lock_guard lk(m_);
+      setup_error_ = std::current_exception();
+    }
   }
-  if (stopped || !error.empty()) r = impl_->episode->progress();
+  if (error.empty()) {
+    try {
+      r = I.episode->run();
+    } catch (const Stop&) {
+      stopped = true;
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  I.perception->set_camera(nullptr);
+  camera.reset();
+  renderer.reset();  // while its context is current
+  context.reset();
+  if (stopped || !error.empty()) r = I.episode->progress();
   bool quit;
   {
     std::lock_guard lk(m_);
@@ -321,7 +488,13 @@ void Session::publish(const std::string& phase) {
   Impl& I = *impl_;
   const pil::Vocabulary& v = sc_.vocab.vocab();
   Picture pic;
-  pic.bodies = perception::to_bodies(I.phys->sim->snapshot());
+  // the camera perception's hand is drawn as the camera saw it: with the sleeved arm and the
+  // shirt's colour
+  const ViewPerception& vp = *I.perception;
+  const perception::CameraPerception* cam = vp.camera();
+  pic.bodies = cam && vp.posed()
+                   ? perception::gesture_bodies(*I.phys->sim, vp.posed()->hand, cam->user().scene)
+                   : perception::to_bodies(I.phys->sim->snapshot());
   pic.head = perception::head_camera(*I.phys->sim, render::Intrinsics::from_hfov(
                                                        sc_.camera.width, sc_.camera.height,
                                                        sc_.camera.hfov_deg));
@@ -370,8 +543,11 @@ void Session::publish(const std::string& phase) {
   }
   p.cue = I.world->cue;
   if (!p.cue.valid && phase == "start")
-    p.cue = make_cue(*I.phys->sim, I.phys->world->task(), v.ready_gaze(), -1, false);
-  p.hand = I.perception->shown();
+    p.cue = make_cue(*I.phys->sim, I.phys->world->task(), v.ready_gaze(), -1, false,
+                     I.world->targets());
+  p.hand = vp.shown();
+  p.perception = perception_;
+  p.seen = vp.seen;
   p.task = I.phys->world->task().describe();
   std::lock_guard lk(m_);
   p.pauses = publishes_++;

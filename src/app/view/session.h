@@ -5,11 +5,15 @@
 // candidates, T, the prediction, the counters, the gaze cue) under a mutex. A person in the
 // loop (loop::Person) can show the gestures in place of the virtual user: keyed signs are
 // queued and taken at the next window of their kind, or, when the person plays, the worker
-// waits for them. Deterministic for a scenario and seed when driven pause by pause.
+// waits for them. The signs go through the scenario's perception: the oracle behind a posed
+// hand, or the camera perception (the hand posed, the head camera rendered on the worker's own
+// headless GL context, the shipped detector reading it). Deterministic for a scenario and
+// seed when driven pause by pause.
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -33,6 +37,19 @@ struct SessionOptions {
   int max_steps = 0;           // stop after this many trace rows (0: the whole episode)
   bool alternate_face = false;  // each action gaze followed by a face gaze (paper, section 5)
   bool person_plays = false;    // the worker waits for the person at every window
+  std::string perception;       // "" = the scenario's; "oracle" or "camera"
+};
+
+// what the detector saw for the last sign shown (the camera perception only)
+struct Seen {
+  int views = 0;            // frames the detector has read so far (0: none yet)
+  std::string shown;        // the gesture the hand showed
+  std::string detected;     // what the detector read: a gesture, "discard" or "no hand"
+  std::string best;         // the classifier's best class, even when discarded
+  double confidence = 0;    // the best class's share of the votes
+  bool in_view = false;     // the whole hand was inside the image
+  std::string taken;        // what the loop got from it: a sign ("pointing at leg 2") or "discard"
+  cv::Mat rgb;              // the frame the detector saw (RGB order), the hand's box drawn
 };
 
 // one action as the candidates panel shows it
@@ -64,6 +81,8 @@ struct Panel {
   std::string task;                    // the task in words
   std::string waiting;                 // "" or "instruction" / "feedback": waits for the person
   std::string suggestion;              // what the virtual user would show there
+  std::string perception;              // "oracle" or "camera"
+  Seen seen;                           // the camera perception's last view
   bool finished = false;
   bool completed = false;
   std::string stop_reason, error;
@@ -83,7 +102,8 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  // starts the worker and waits for its first pause ("start")
+  // starts the worker and waits for its first pause ("start"); rethrows what failed while the
+  // worker set up the camera perception (render::RenderError without a headless GL context)
   void start();
   // lets the worker go on to its next pause (no-op unless it is at a pause)
   void release();
@@ -107,6 +127,7 @@ class Session {
   Panel panel() const;
   Picture picture() const;
   const Scenario& scenario() const { return sc_; }
+  const std::string& perception() const { return perception_; }  // "oracle" or "camera"
   const pil::Vocabulary& vocab() const { return sc_.vocab.vocab(); }
   // for tests: the episode's final result, once finished
   loop::EpisodeResult result() const;
@@ -124,6 +145,8 @@ class Session {
 
   Scenario sc_;
   SessionOptions options_;
+  std::string perception_;
+  std::exception_ptr setup_error_;  // the worker's, read by start() once the worker is idle
   std::unique_ptr<Impl> impl_;
   std::thread thread_;
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -174,6 +175,35 @@ struct Ui {
   double speed = 1.0;
   bool quit = false;
   bool show_cue = true;
+  bool detector_inset = false;  // the inset shows the frame the detector last saw
+};
+
+// the frame the detector last saw, as a GL texture (UI thread)
+struct SeenTexture {
+  GLuint tex = 0;
+  int views = -1;  // Seen::views uploaded
+  int width = 0, height = 0;
+  ~SeenTexture() {
+    if (tex) glDeleteTextures(1, &tex);
+  }
+  void update(const Seen& s) {
+    if (s.views == views || s.rgb.empty()) return;
+    if (!tex) glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const cv::Mat rgb = s.rgb.isContinuous() ? s.rgb : s.rgb.clone();
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 rgb.data);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    views = s.views;
+    width = rgb.cols;
+    height = rgb.rows;
+  }
+  ImTextureID id() const { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(tex)); }
 };
 
 void apply_key(const std::string& k, Ui& ui, Orbit& orbit, Session& s) {
@@ -200,7 +230,7 @@ void apply_key(const std::string& k, Ui& ui, Orbit& orbit, Session& s) {
 }
 
 void draw_panels(const Panel& p, Session& s, Ui& ui, const ViewReport& rep, int fbw, int fbh,
-                 int inset_w, int inset_h) {
+                 int inset_w, int inset_h, const SeenTexture& seen) {
   const pil::Vocabulary& v = s.vocab();
   const float left_w = 390;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
@@ -341,7 +371,8 @@ void draw_panels(const Panel& p, Session& s, Ui& ui, const ViewReport& rep, int 
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw) - right_w - 8,
                                  static_cast<float>(inset_h) + 196),
                           ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(right_w, 230), ImGuiCond_FirstUseEver);
+  const bool camera = p.perception == "camera";
+  ImGui::SetNextWindowSize(ImVec2(right_w, camera ? 150.0f : 230.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("Trace");
   if (ImGui::BeginTable("trace", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
                                         ImGuiTableFlags_ScrollY)) {
@@ -366,13 +397,54 @@ void draw_panels(const Panel& p, Session& s, Ui& ui, const ViewReport& rep, int 
   }
   ImGui::End();
 
+  // the camera perception: what the detector saw for the last sign shown
+  if (camera) {
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw) - right_w - 8,
+                                   static_cast<float>(inset_h) + 352),
+                            ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(right_w, 148), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Detector");
+    const Seen& d = p.seen;
+    if (d.views == 0) {
+      ImGui::Text("no sign shown to the head camera yet");
+    } else {
+      ImGui::BeginGroup();
+      ImGui::Text("view %d, shown: %s%s", d.views, d.shown.c_str(),
+                  d.in_view ? "" : " (partly out of view)");
+      const ImVec4 col = d.detected == d.shown ? ImVec4(0.4f, 1, 0.4f, 1)
+                         : d.detected == "discard" || d.detected == "no hand"
+                             ? ImVec4(1, 0.85f, 0.2f, 1)
+                             : ImVec4(1, 0.4f, 0.4f, 1);
+      ImGui::TextColored(col, "detected: %s", d.detected.c_str());
+      ImGui::Text("confidence %.2f", d.confidence);
+      if (!d.best.empty() && d.best != d.detected) ImGui::Text("best class: %s", d.best.c_str());
+      ImGui::TextWrapped("the loop got: %s", d.taken.empty() ? "-" : d.taken.c_str());
+      ImGui::Checkbox("in the inset", &ui.detector_inset);
+      ImGui::EndGroup();
+      if (seen.tex) {
+        ImGui::SameLine();
+        const float w = 136, h = w * static_cast<float>(seen.height) / static_cast<float>(std::max(1, seen.width));
+        ImGui::Image(seen.id(), ImVec2(w, h));
+      }
+    }
+    ImGui::End();
+  }
+
+  // the detector's frame in the inset's place
+  const bool seen_inset = ui.detector_inset && seen.tex;
+  if (seen_inset)
+    ImGui::GetBackgroundDrawList()->AddImage(
+        seen.id(), ImVec2(static_cast<float>(fbw - inset_w - 8), 8.0f),
+        ImVec2(static_cast<float>(fbw - 8), static_cast<float>(inset_h + 8)));
+
   // the head camera's label under the inset, and the caption at the bottom
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw - inset_w - 8), static_cast<float>(inset_h + 10)));
   ImGui::SetNextWindowBgAlpha(0.5f);
   ImGui::Begin("##inset", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing);
-  ImGui::Text("head camera (left eye)");
+  ImGui::Text(seen_inset ? "what the detector saw (head camera, left eye)"
+                         : "head camera (left eye)");
   ImGui::End();
   if (p.cue.valid) {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbw) * 0.5f + 0.5f * left_w,
@@ -413,6 +485,12 @@ nlohmann::json report_json(const ViewReport& r, const pil::Vocabulary& v) {
     pj["state"] = {v.gesture(p.state->g), v.action(p.state->a), v.hand_state(p.state->h)};
   pj["prediction"] = p.prediction ? v.gesture(*p.prediction) : "";
   pj["hand"] = p.hand;
+  pj["perception"] = p.perception;
+  if (p.seen.views > 0)
+    pj["seen"] = {{"views", p.seen.views},         {"shown", p.seen.shown},
+                  {"detected", p.seen.detected},   {"best", p.seen.best},
+                  {"confidence", p.seen.confidence}, {"taken", p.seen.taken}};
+  if (!p.recent.empty()) pj["last_row_detected"] = p.recent.back().detected;
   pj["caption"] = p.cue.caption;
   pj["gaze"] = p.cue.gaze_name;
   nlohmann::json cands = nlohmann::json::array();
@@ -445,6 +523,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
   so.max_steps = a.max_steps;
   so.alternate_face = a.alternate_face;
   so.person_plays = a.person;
+  so.perception = a.perception;
   Session session(sc, so);  // the world first: bad input fails before a window opens
 
   if (!glfwInit()) throw render::RenderError("pilsim view: GLFW could not start (is DISPLAY set?)");
@@ -503,7 +582,9 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
     const render::Intrinsics Kin =
         render::Intrinsics::from_hfov(inset_w, inset_h, sc.camera.hfov_deg);
 
+    SeenTexture seen_tex;
     Ui ui;
+    ui.detector_inset = a.detector_inset;
     ui.playing = !a.paused;
     ui.speed = a.speed;
     session.start();
@@ -576,7 +657,8 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
-      draw_panels(p, session, ui, rep, fbw, fbh, inset_w, inset_h);
+      seen_tex.update(p.seen);
+      draw_panels(p, session, ui, rep, fbw, fbh, inset_w, inset_h, seen_tex);
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 

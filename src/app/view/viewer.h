@@ -3,7 +3,8 @@
 // with the mouse; the head camera's view as an inset; Dear ImGui panels (play, pause, step,
 // speed; s_t; the ranked candidates with P(a|s) and q_a; T; the prediction; the counters;
 // the trace); the gaze cue drawn in the scene and captioned; a person in the loop by keys
-// or buttons. Scripted use: --frames N runs N frames (one pause of the episode per frame
+// or buttons; with the camera perception, what the detector saw for the last sign (the
+// gesture, its confidence, the frame). Scripted use: --frames N runs N frames (one pause of the episode per frame
 // while playing), --keys feeds keys at given frames, --screenshot saves the last frame.
 #pragma once
 
@@ -45,6 +46,8 @@ struct ViewArgs {
   bool paused = false;       // start paused
   bool person = false;       // the person plays the user (waits at every window)
   bool alternate_face = false;
+  std::string perception;    // "" = the scenario's; "oracle" or "camera"
+  bool detector_inset = false;  // the inset shows the frame the detector last saw
   int max_steps = 0;         // stop the episode after this many trace rows (0: all)
   double speed = 1.0;
   bool quiet = false;
