@@ -16,7 +16,19 @@ file "$tmp/shot.png" 2>/dev/null | grep -q "1024 x 640" || [ ! -x "$(command -v 
 grep -q '"frames": 4' "$tmp/report.json" || fail "report: $(head -c 300 "$tmp/report.json")"
 grep -q "pilsim view: 4 frames" "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
 
+# the camera perception (the scenario's): the keyed gesture is what the detector saw
+printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera"}' > "$tmp/camera.json"
+"$pilsim" view "$tmp/camera.json" --frames 2 --keys 0:3 --report "$tmp/camera_report.json" -q \
+  2> "$tmp/err" || fail "view (camera) exited $?: $(cat "$tmp/err")"
+grep -q '"perception": "camera"' "$tmp/camera_report.json" || fail "camera report: $(head -c 400 "$tmp/camera_report.json")"
+grep -q '"detected": "grasp"' "$tmp/camera_report.json" || fail "camera report: $(cat "$tmp/camera_report.json")"
+
 # bad input: exit status 2, no window
+printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera", "camera": {"model": "%s/none.yml"}}' \
+  "$tmp" > "$tmp/no_model.json"
+"$pilsim" view "$tmp/no_model.json" --frames 2 2> "$tmp/err"; rc=$?
+[ $rc -eq 2 ] || fail "no detector model: exit $rc"
+grep -q "none.yml" "$tmp/err" || fail "$(cat "$tmp/err")"
 "$pilsim" view "$tmp/one.json" --frames 2 --keys "x:space" 2> "$tmp/err"; rc=$?
 [ $rc -eq 2 ] || fail "bad --keys: exit $rc"
 grep -q -- "--keys: expected FRAME:KEY" "$tmp/err" || fail "$(cat "$tmp/err")"
