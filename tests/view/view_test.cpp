@@ -174,6 +174,8 @@ TEST(Viewer, FaceCueLooksWhereTheReadyGazeLooks) {
   a.scenario = one_table_camera(d);
   a.frames = 3;  // frame 2: the face gaze after the first action gaze
   a.quiet = true;
+  a.detector_inset = true;  // the inset shows the frame the detector saw
+  a.screenshot = (d / "shot.png").string();
   const ViewReport r = run_viewer(a, kDefault);
   const app::Scenario sc = app::load_scenario(a.scenario);
   auto phys = app::make_physical(sc, nullptr, true);
@@ -188,6 +190,19 @@ TEST(Viewer, FaceCueLooksWhereTheReadyGazeLooks) {
   EXPECT_NE(cue.caption.find("waiting for your feedback"), std::string::npos) << cue.caption;
   EXPECT_LT((cue.target - want).norm(), 1e-9);
   EXPECT_GT((cue.target - phys->sim->scene().user_face).norm(), 0.05);
+
+  // the inset (320x240, 8 px from the top right) is the detector's frame, scaled
+  const cv::Mat shot = cv::imread(a.screenshot, cv::IMREAD_COLOR);
+  ASSERT_FALSE(shot.empty());
+  ASSERT_FALSE(r.panel.seen.rgb.empty());
+  cv::Mat seen, want_inset;
+  cv::cvtColor(r.panel.seen.rgb, seen, cv::COLOR_RGB2BGR);
+  cv::resize(seen, want_inset, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  const cv::Mat inset = shot(cv::Rect(shot.cols - 328, 8, 320, 240));
+  cv::Mat diff;
+  cv::absdiff(inset, want_inset, diff);
+  const cv::Scalar m = cv::mean(diff);
+  EXPECT_LT(m[0] + m[1] + m[2], 10.0) << "the inset is not the detector's frame";
 }
 
 // the person plays the user: the robot waits for the keys, learns from a thumb_down, and the
