@@ -54,7 +54,10 @@ class ViewPerception final : public task::Perception {
     params_ = sim::draw_hand_params(r);
   }
   void set_oracle(task::Perception* p) { oracle_ = p; }
-  void set_camera(perception::CameraPerception* c) { camera_ = c; }
+  void set_camera(perception::CameraPerception* c) {
+    camera_ = c;
+    if (c) scene_ = c->user().scene;  // kept once the worker's camera perception is gone
+  }
 
   task::Detection perceive(const task::Sign& shown) override {
     if (camera_) {
@@ -126,7 +129,8 @@ class ViewPerception final : public task::Perception {
   const std::string& shown() const { return shown_; }
   // the camera perception's posed hand, while it shows the sign (nullopt: the oracle's, or none)
   const std::optional<perception::GestureTruth>& posed() const { return posed_; }
-  const perception::CameraPerception* camera() const { return camera_; }
+  // the camera's user's scene (the shirt colour), once a camera perception was set
+  const std::optional<perception::SceneVariation>& scene() const { return scene_; }
 
   Seen seen;  // the camera perception's last view (worker side)
 
@@ -156,6 +160,7 @@ class ViewPerception final : public task::Perception {
   task::Perception* oracle_ = nullptr;
   perception::CameraPerception* camera_ = nullptr;
   std::optional<perception::GestureTruth> posed_;
+  std::optional<perception::SceneVariation> scene_;
 };
 
 // the policy as the panels see it: every call forwarded, the last state, proposal,
@@ -491,9 +496,8 @@ void Session::publish(const std::string& phase) {
   // the camera perception's hand is drawn as the camera saw it: with the sleeved arm and the
   // shirt's colour
   const ViewPerception& vp = *I.perception;
-  const perception::CameraPerception* cam = vp.camera();
-  pic.bodies = cam && vp.posed()
-                   ? perception::gesture_bodies(*I.phys->sim, vp.posed()->hand, cam->user().scene)
+  pic.bodies = vp.scene() && vp.posed()
+                   ? perception::gesture_bodies(*I.phys->sim, vp.posed()->hand, *vp.scene())
                    : perception::to_bodies(I.phys->sim->snapshot());
   pic.head = perception::head_camera(*I.phys->sim, render::Intrinsics::from_hfov(
                                                        sc_.camera.width, sc_.camera.height,
