@@ -337,6 +337,8 @@ int main(int argc, char** argv) {
   view_sc->add_flag("--person", va.person, "you play the user: the robot waits for your keys");
   view_sc->add_flag("--alternate-face", va.alternate_face,
                     "follow each action gaze with a face gaze (the paper's section 5)");
+  view_sc->add_option("--perception", va.perception, "oracle or camera (default: the scenario's)")
+      ->check(CLI::IsMember({"oracle", "camera"}));
   view_sc->add_flag("--quiet,-q", va.quiet, "print nothing");
 
   view::DemoArgs da;
@@ -359,6 +361,8 @@ int main(int argc, char** argv) {
   demo_sc->add_option("--fps", da.fps, "video frames per second")->capture_default_str();
   demo_sc->add_flag("--alternate-face", da.alternate_face,
                     "follow each action gaze with a face gaze (the paper's section 5)");
+  demo_sc->add_option("--perception", da.perception, "oracle or camera (default: the scenario's)")
+      ->check(CLI::IsMember({"oracle", "camera"}));
   demo_sc->add_flag("--quiet,-q", da.quiet, "print nothing");
 
   try {

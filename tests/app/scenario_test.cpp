@@ -101,3 +101,30 @@ TEST(Scenario, ExpectBlockIsParsed) {
 }
 
 }  // namespace
+
+// the camera block and protocol.face_for_feedback (issues 5 and 6)
+TEST(Scenario, TheCameraBlockAndFaceForFeedback) {
+  const app::Scenario d = app::parse_scenario(nlohmann::json::object(), "d.json");
+  EXPECT_EQ(d.camera.width, 640);
+  EXPECT_EQ(d.camera.height, 480);
+  EXPECT_DOUBLE_EQ(d.camera.hfov_deg, 65.0);
+  EXPECT_FALSE(d.face_for_feedback.has_value());
+  const app::Scenario c = app::parse_scenario(
+      nlohmann::json::parse(R"({"camera": {"width": 320, "height": 240, "hfov_deg": 60,
+        "model": "m.yml", "threshold": 0.7}, "protocol": {"face_for_feedback": false}})"),
+      "dir/c.json");
+  EXPECT_EQ(c.camera.width, 320);
+  EXPECT_EQ(c.camera.model, "dir/m.yml");  // relative to the scenario's folder
+  EXPECT_DOUBLE_EQ(c.camera.threshold, 0.7);
+  ASSERT_TRUE(c.face_for_feedback.has_value());
+  EXPECT_FALSE(*c.face_for_feedback);
+  for (const char* bad : {R"({"camera": {"width": 8}})", R"({"camera": {"hfov_deg": 10}})",
+                          R"({"camera": {"threshold": 1.5}})", R"({"camera": {"fov": 60}})"}) {
+    try {
+      app::parse_scenario(nlohmann::json::parse(bad), "b.json");
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const app::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("b.json: /camera/"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -147,7 +147,7 @@ Eigen::Isometry3d in_the_way() {
   return X;
 }
 
-Eigen::VectorXd left_arm(const sim::SimWorld& w, const Eigen::VectorXd& q) {
+Eigen::VectorXd left_arm(const sim::SimWorld& /*world*/, const Eigen::VectorXd& q) {
   const robot::Chain arm(robin(), "torso", "left_grasp");
   return arm.gather(q);
 }
