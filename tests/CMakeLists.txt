@@ -21,7 +21,7 @@ target_link_libraries(test_sim PRIVATE sim physical)
 target_compile_definitions(test_sim PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # the user's hand: sim only (not pilsim_app), so it builds without the layers above
 add_executable(test_hand sim/human_hand_test.cpp)
-target_link_libraries(test_hand PRIVATE sim GTest::gtest GTest::gtest_main)
+target_link_libraries(test_hand PRIVATE sim perception GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_hand PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_hand PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 pilsim_unit_test(test_user user/virtual_user_test.cpp user/noisy_oracle_test.cpp)

@@ -1,5 +1,7 @@
 #include "perception/gesture_view.h"
 
+#include "perception/hand_draws.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -15,7 +17,7 @@ using Eigen::Vector3d;
 
 constexpr double kDeg = M_PI / 180.0;
 
-// the skin ramp of sim::draw_hand_params (light to dark); a user's tone is at t in [0, 5)
+// the skin ramp of draw_hand_params (light to dark); a user's tone is at t in [0, 5)
 const Vector3d kTones[] = {{0.96, 0.80, 0.69}, {0.89, 0.69, 0.56}, {0.78, 0.57, 0.43},
                            {0.62, 0.43, 0.31}, {0.45, 0.30, 0.21}, {0.33, 0.22, 0.16}};
 constexpr int kToneSteps = static_cast<int>(std::size(kTones)) - 1;
@@ -78,9 +80,9 @@ const char* split_name(Split s) {
 
 GestureUser draw_gesture_user(pil::Rng& rng, Split split) {
   GestureUser u;
-  // the hand: wrist offsets and pose noise as sim::draw_hand_params draws them; the length and
+  // the hand: wrist offsets and pose noise as draw_hand_params draws them; the length and
   // the skin tone from bands that a split owns
-  u.hand = sim::draw_hand_params(rng, true);
+  u.hand = draw_hand_params(rng, true);
   u.hand.length = banded(rng, 0.18, 0.20, 4, split);
   // skin: 10 bands over the ramp's 5 steps; each tone +-0.02 per channel
   u.hand.skin = tone(banded(rng, 0.0, kToneSteps, 10, split));
@@ -209,7 +211,7 @@ GestureView render_gesture(sim::SimWorld& world, render::Renderer& renderer,
   req.palm_centre = palm;
   req.viewer = v.camera.X_WC.translation();
   if (shown.gesture == sim::Gesture::pointing) req.target = shown.target;
-  v.truth.hand = sim::pose_gesture(req, user.hand, noise);
+  v.truth.hand = pose_gesture(req, user.hand, noise);
   v.truth.gesture = shown.gesture;
   v.truth.target = req.target;
   v.truth.palm_W = v.truth.hand.world.palm_centre;

@@ -121,13 +121,6 @@ Matrix3d wrist_rotation(const Vector3d& off) {
          rot(Vector3d::UnitX(), off.z());
 }
 
-// approximately standard normal: the sum of 12 uniforms less 6 (portable: no libm)
-double gauss(pil::Rng& rng) {
-  double s = -6.0;
-  for (int i = 0; i < 12; ++i) s += rng.uniform();
-  return s;
-}
-
 }  // namespace
 
 const char* finger_name(Finger f) {
@@ -188,24 +181,6 @@ void check_hand_params(const HandParams& p) {
     throw std::invalid_argument("hand: pose_noise must be in [0, 1) rad");
 }
 
-HandParams draw_hand_params(pil::Rng& rng, bool right) {
-  // skin tones from light to dark; a user's lies between two neighbours
-  static const Vector3d kTones[] = {{0.96, 0.80, 0.69}, {0.89, 0.69, 0.56}, {0.78, 0.57, 0.43},
-                                    {0.62, 0.43, 0.31}, {0.45, 0.30, 0.21}, {0.33, 0.22, 0.16}};
-  constexpr int kSteps = static_cast<int>(std::size(kTones)) - 1;
-  HandParams p;
-  p.right = right;
-  p.length = rng.uniform(0.18, 0.20);
-  const double t = rng.uniform() * kSteps;
-  const int k = std::min(static_cast<int>(t), kSteps - 1);
-  p.skin = kTones[k] + (t - k) * (kTones[k + 1] - kTones[k]);
-  for (int c = 0; c < 3; ++c)
-    p.skin[c] = std::clamp(p.skin[c] + rng.uniform(-0.02, 0.02), 0.0, 1.0);
-  p.wrist_offset = Vector3d(rng.uniform(-6, 6), rng.uniform(-10, 10), rng.uniform(-6, 6)) * kDeg;
-  p.pose_noise = rng.uniform(0.01, 0.04);
-  return p;
-}
-
 HandJoints gesture_joints(Gesture g) {
   const Nominal& n = nominal(g);
   HandJoints q;
@@ -217,19 +192,6 @@ HandJoints gesture_joints(Gesture g) {
   }
   for (int j = 0; j < 4; ++j) q[16 + j] = n.thumb[j] * kDeg;
   return q;
-}
-
-HandJoints noisy_joints(Gesture g, double sigma, pil::Rng& rng) {
-  if (!(sigma >= 0)) throw std::invalid_argument("hand: pose noise must be >= 0");
-  HandJoints q = gesture_joints(g);
-  for (int j = 0; j < kHandJoints; ++j) {
-    const double n = gauss(rng);  // always drawn, so a stream's use does not depend on q
-    if (j < 16 && j % 4 == kDip)
-      q[j] = q[j - 1] * 2.0 / 3.0 + 0.5 * sigma * n;  // the PIP (j - 1) already has its noise
-    else
-      q[j] += sigma * n;
-  }
-  return clamp_joints(q);
 }
 
 HandShape hand_shape(const HandParams& p, const HandJoints& q_in) {
@@ -377,11 +339,6 @@ PosedHand pose_gesture(const GestureRequest& req, const HandParams& params, cons
   out.X_WH.translation() = req.palm_centre - R * h.palm_centre;
   out.world = transformed(h, out.X_WH);
   return out;
-}
-
-PosedHand pose_gesture(const GestureRequest& req, const HandParams& params, pil::Rng& noise) {
-  check_hand_params(params);
-  return pose_gesture(req, params, noisy_joints(req.gesture, params.pose_noise, noise));
 }
 
 std::vector<BodyPose> hand_bodies(const PosedHand& hand, const std::string& prefix) {

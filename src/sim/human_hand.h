@@ -7,8 +7,8 @@
 // hand (towards the little finger for a left one). A left hand is the right one mirrored in
 // H's y = 0 plane. Angles are radians, lengths metres.
 //
-// Deterministic: every random draw comes from a pil::Rng (uniforms only, no libm in the
-// draws), so the same seed gives the same hand, bit for bit, on one platform.
+// No randomness here: the per-user hand and the pose noise are drawn by perception/
+// (hand_draws.h) from the episode's seed, and handed in as HandParams and HandJoints.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -18,7 +18,6 @@
 #include <string_view>
 #include <vector>
 
-#include "pil/rng.h"
 #include "sim/sim_world.h"
 
 namespace sim {
@@ -75,18 +74,11 @@ struct HandParams {
   double pose_noise = 0.0;                      // std dev added to every joint (rad)
   bool right = true;                            // a right hand (thumb towards +y of H)
 };
-// a user's hand drawn from rng: length in [0.18, 0.20], a skin tone on a light-to-dark ramp,
-// wrist offsets (flexion and roll within +-6 deg, deviation within +-10 deg), pose noise in
-// [0.01, 0.04) rad; always the same number of draws
-HandParams draw_hand_params(pil::Rng& rng, bool right = true);
 // throws std::invalid_argument naming a NaN or out-of-range field
 void check_hand_params(const HandParams& p);
 
 // the gesture's nominal joint angles (no noise)
 HandJoints gesture_joints(Gesture g);
-// nominal angles + Gaussian noise of std dev `sigma` (Irwin-Hall, 12 uniforms per joint), the
-// DIPs kept at 2/3 of their PIPs (plus half the noise), clamped to the limits
-HandJoints noisy_joints(Gesture g, double sigma, pil::Rng& rng);
 
 // one drawn bone: its frame (origin on its proximal joint, x along the bone), length, radius
 struct BoneFrame {
@@ -140,11 +132,9 @@ struct PosedHand {
 // - thumb_up / thumb_down: the thumb (MCP to tip) along +z / -z world, the fingers' knuckles
 //   towards the viewer;
 // all but pointing then turned by the wrist offsets (in H: deviation about z, flexion about y,
-// roll about x). The joints are the gesture's with noise of params.pose_noise from `noise`.
-// Throws std::invalid_argument for a NaN input (naming it), pointing without a target, or a
-// target within reach of the palm centre.
-PosedHand pose_gesture(const GestureRequest& req, const HandParams& params, pil::Rng& noise);
-// the same with given joint angles (clamped; NaN throws naming the joint)
+// roll about x). The joints are q (clamped; NaN throws naming the joint); with pose noise they
+// come from perception::noisy_joints. Throws std::invalid_argument for a NaN input (naming
+// it), pointing without a target, or a target within reach of the palm centre.
 PosedHand pose_gesture(const GestureRequest& req, const HandParams& params, const HandJoints& q);
 
 // the drawn bodies: "<prefix>/palm" (hand_palm.glb scaled by length / 0.19) and one

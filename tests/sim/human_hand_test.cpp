@@ -3,6 +3,8 @@
 // orientations, per-user variation and determinism, and its bodies in a SimWorld snapshot.
 #include "sim/human_hand.h"
 
+#include "perception/hand_draws.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,7 +36,7 @@ sim::GestureRequest request(Gesture g, std::optional<Vector3d> target = std::nul
 
 sim::HandParams user(std::uint64_t seed, bool right = true) {
   pil::Rng rng = pil::Rng::derive(seed, "hand");
-  return sim::draw_hand_params(rng, right);
+  return perception::draw_hand_params(rng, right);
 }
 
 double mean_tip_to_palm(const sim::HandShape& s) {
@@ -73,7 +75,7 @@ TEST(HumanHand, JointLimitsHoldForEveryGestureAndNoise) {
     for (double sigma : {0.0, 0.05, 0.5}) {
       pil::Rng rng(17 + g);
       for (int k = 0; k < 50; ++k) {
-        const sim::HandJoints q = sim::noisy_joints(gesture(g), sigma, rng);
+        const sim::HandJoints q = perception::noisy_joints(gesture(g), sigma, rng);
         for (int j = 0; j < sim::kHandJoints; ++j) {
           EXPECT_GE(q[j], sim::hand_joint_limit(j).lo) << sim::hand_joint_name(j);
           EXPECT_LE(q[j], sim::hand_joint_limit(j).hi) << sim::hand_joint_name(j);
@@ -115,22 +117,22 @@ TEST(HumanHand, NanRaisesNamingTheJoint) {
   pil::Rng rng(1);
   sim::GestureRequest r = request(Gesture::pointing);
   r.target->y() = std::nan("");
-  EXPECT_THROW(sim::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
+  EXPECT_THROW(perception::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
   r = request(Gesture::give_me);
   r.palm_centre.x() = std::nan("");
-  EXPECT_THROW(sim::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
+  EXPECT_THROW(perception::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
   sim::HandParams p;
   p.length = std::nan("");
-  EXPECT_THROW(sim::pose_gesture(request(Gesture::give_me), p, rng), std::invalid_argument);
+  EXPECT_THROW(perception::pose_gesture(request(Gesture::give_me), p, rng), std::invalid_argument);
   p = sim::HandParams{};
   p.pose_noise = std::nan("");
-  EXPECT_THROW(sim::pose_gesture(request(Gesture::give_me), p, rng), std::invalid_argument);
+  EXPECT_THROW(perception::pose_gesture(request(Gesture::give_me), p, rng), std::invalid_argument);
   // pointing needs a target outside the hand
   r = request(Gesture::pointing);
   r.target.reset();
-  EXPECT_THROW(sim::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
+  EXPECT_THROW(perception::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
   r.target = kPalm + Vector3d(0.01, 0, 0);
-  EXPECT_THROW(sim::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
+  EXPECT_THROW(perception::pose_gesture(r, sim::HandParams{}, rng), std::invalid_argument);
 }
 
 TEST(HumanHand, BoneLengthsAreFractionsOfHandLength) {
@@ -154,7 +156,7 @@ TEST(HumanHand, BoneLengthsAreFractionsOfHandLength) {
       p.length = 0.185;
       p.right = right;
       pil::Rng rng(3);
-      const sim::HandShape s = sim::hand_shape(p, sim::noisy_joints(gesture(g), 0.05, rng));
+      const sim::HandShape s = sim::hand_shape(p, perception::noisy_joints(gesture(g), 0.05, rng));
       for (int f = 0; f < sim::kFingers; ++f) {
         const Finger fi = static_cast<Finger>(f);
         const sim::Bone drawn[3] = {f == 0 ? sim::Bone::metacarpal : sim::Bone::proximal,
@@ -190,7 +192,7 @@ TEST(HumanHand, PointingRayHitsTheTarget) {
     pil::Rng noise = pil::Rng::derive(seed, "hand_pose");
     for (const Vector3d& t : targets) {
       EXPECT_GT((t - kPalm).norm(), 0.7);
-      const sim::PosedHand h = sim::pose_gesture(request(Gesture::pointing, t), p, noise);
+      const sim::PosedHand h = perception::pose_gesture(request(Gesture::pointing, t), p, noise);
       EXPECT_LT(ray_distance(h.world.index_ray_origin, h.world.index_ray_dir, t), 1e-3)
           << "seed " << seed << " target " << t.transpose();
       // the ray is the index finger's: from its MCP through its tip
@@ -210,7 +212,7 @@ TEST(HumanHand, GiveMePalmFacesUp) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const sim::HandParams p = user(seed, seed % 2 == 0);
     pil::Rng noise = pil::Rng::derive(seed, "hand_pose");
-    const sim::PosedHand h = sim::pose_gesture(request(Gesture::give_me), p, noise);
+    const sim::PosedHand h = perception::pose_gesture(request(Gesture::give_me), p, noise);
     EXPECT_GT(h.world.palm_normal.z(), std::cos(15 * kDeg)) << "seed " << seed;
     EXPECT_LT((h.world.palm_centre - kPalm).norm(), 1e-12);
     // the fingers point towards the viewer
@@ -223,8 +225,8 @@ TEST(HumanHand, ThumbUpAndDown) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const sim::HandParams p = user(seed, seed % 2 == 0);
     pil::Rng noise = pil::Rng::derive(seed, "hand_pose");
-    const sim::PosedHand up = sim::pose_gesture(request(Gesture::thumb_up), p, noise);
-    const sim::PosedHand down = sim::pose_gesture(request(Gesture::thumb_down), p, noise);
+    const sim::PosedHand up = perception::pose_gesture(request(Gesture::thumb_up), p, noise);
+    const sim::PosedHand down = perception::pose_gesture(request(Gesture::thumb_down), p, noise);
     for (const auto* h : {&up, &down}) {
       const double sign = h == &up ? 1 : -1;
       const sim::HandShape& s = h->world;
@@ -241,7 +243,7 @@ TEST(HumanHand, SameSeedSameHandDifferentSeedsDiffer) {
   auto posed = [](std::uint64_t seed, Gesture g) {
     const sim::HandParams p = user(seed);
     pil::Rng noise = pil::Rng::derive(seed, "hand_pose");
-    return sim::hand_bodies(sim::pose_gesture(request(g), p, noise));
+    return sim::hand_bodies(perception::pose_gesture(request(g), p, noise));
   };
   auto same = [](const std::vector<sim::BodyPose>& a, const std::vector<sim::BodyPose>& b) {
     if (a.size() != b.size()) return false;
@@ -300,14 +302,14 @@ TEST(HumanHand, GesturesAreGeometricallyDistinct) {
             0.02);
   // the same fist, turned: the thumb points opposite ways in the world
   pil::Rng noise(5);
-  const sim::PosedHand up = sim::pose_gesture(request(Gesture::thumb_up), p, noise);
-  const sim::PosedHand down = sim::pose_gesture(request(Gesture::thumb_down), p, noise);
+  const sim::PosedHand up = perception::pose_gesture(request(Gesture::thumb_up), p, noise);
+  const sim::PosedHand down = perception::pose_gesture(request(Gesture::thumb_down), p, noise);
   EXPECT_LT(up.world.thumb_dir.dot(down.world.thumb_dir), -0.99);
   // release: the palm faces the viewer; grasp: the thumb's side; the fingers up as far as
   // that allows
   const Vector3d view = (kViewer - kPalm).normalized();
   for (Gesture g : {Gesture::grasp, Gesture::release}) {
-    const sim::PosedHand h = sim::pose_gesture(request(g), p, noise);
+    const sim::PosedHand h = perception::pose_gesture(request(g), p, noise);
     const Vector3d towards = g == Gesture::release ? h.world.palm_normal : h.X_WH.linear().col(1);
     EXPECT_GT(towards.dot(view), 0.999);
     EXPECT_NEAR(h.X_WH.linear().col(0).z(), std::sqrt(1 - view.z() * view.z()), 1e-9);
@@ -317,7 +319,7 @@ TEST(HumanHand, GesturesAreGeometricallyDistinct) {
 TEST(HumanHand, BodiesForTheRenderer) {
   const sim::HandParams p = user(11);
   pil::Rng noise(2);
-  const sim::PosedHand h = sim::pose_gesture(request(Gesture::grasp), p, noise);
+  const sim::PosedHand h = perception::pose_gesture(request(Gesture::grasp), p, noise);
   const std::vector<sim::BodyPose> bodies = sim::hand_bodies(h);
   ASSERT_EQ(bodies.size(), 16u);  // the palm and 15 phalanges (docs/meshes.md)
   EXPECT_EQ(bodies[0].name, "user_hand/palm");
@@ -368,7 +370,7 @@ TEST(HumanHand, SnapshotDrawsTheShapeInPlaceOfThePalm) {
   EXPECT_EQ(count(before, "user_hand"), 1);
   pil::Rng noise(1);
   const auto bodies =
-      sim::hand_bodies(sim::pose_gesture(request(Gesture::thumb_up), user(3), noise));
+      sim::hand_bodies(perception::pose_gesture(request(Gesture::thumb_up), user(3), noise));
   w.set_user_hand_shape(bodies);
   const auto with = w.snapshot();
   EXPECT_EQ(with.size(), before.size() - 1 + bodies.size());

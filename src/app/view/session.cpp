@@ -9,6 +9,7 @@
 
 #include "app/factory.h"
 #include "app/render_cmd.h"
+#include "perception/hand_draws.h"
 #include "perception/camera_perception.h"
 #include "perception/gesture_view.h"
 #include "perception/scene_view.h"
@@ -51,7 +52,7 @@ class ViewPerception final : public task::Perception {
                  std::uint64_t seed)
       : sim_(sim), world_(world), v_(v), noise_(pil::Rng::derive(seed, "view_hand")) {
     pil::Rng r = pil::Rng::derive(seed, "view_hand_params");
-    params_ = sim::draw_hand_params(r);
+    params_ = perception::draw_hand_params(r);
   }
   void set_oracle(task::Perception* p) { oracle_ = p; }
   void set_camera(perception::CameraPerception* c) {
@@ -115,7 +116,7 @@ class ViewPerception final : public task::Perception {
         req.target = sim_.scene().location(0);
     }
     try {
-      sim_.set_user_hand_shape(sim::hand_bodies(sim::pose_gesture(req, params_, noise_)));
+      sim_.set_user_hand_shape(sim::hand_bodies(perception::pose_gesture(req, params_, noise_)));
       shown_ = sim::gesture_name(*g);
     } catch (const std::invalid_argument&) {
       sim_.set_user_hand_shape(std::nullopt);  // a pose the hand cannot take: the palm
