@@ -33,18 +33,11 @@ std::optional<task::Detection> Episode::show(const task::Sign& sign) {
       ++c.feedback_gestures;
     const task::Detection d = perception_.perceive(sign);
     c.ie_s += d.duration_s;
-    char conf[16];
-    std::snprintf(conf, sizeof conf, "@%.2f", d.confidence);
+    detected_.push_back({d.discarded, d.sign.kind, d.sign.id, d.confidence});
     if (d.discarded) {
       ++c.discarded;
-      detected_.push_back(std::string("discard") + conf);
       continue;
     }
-    const pil::Vocabulary& v = vocab_.vocab();
-    detected_.push_back((d.sign.kind == task::Sign::Kind::instruction
-                             ? v.gesture(d.sign.id)
-                             : std::string(d.sign.id == 0 ? "thumb_up" : "thumb_down")) +
-                        conf);
     if (d.sign.id != sign.id || d.sign.kind != sign.kind)
       ++c.misdetections;
     else

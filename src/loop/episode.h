@@ -30,6 +30,15 @@ struct EpisodeConfig {
 enum class Source { shown, predicted, corrected };
 const char* source_name(Source s);
 
+// what the perception made of one shown sign: a discard, or a sign with its confidence
+struct DetectedSign {
+  bool discarded = false;
+  task::Sign::Kind kind = task::Sign::Kind::instruction;
+  int id = -1;
+  double confidence = 0.0;
+  bool operator==(const DetectedSign&) const = default;
+};
+
 // one announced candidate: a row of the paper's table 1, plus what chose it
 struct TraceRow {
   int t = 0;
@@ -43,9 +52,9 @@ struct TraceRow {
   int meant_gesture = -1;   // the gesture the user meant (differs when misdetected)
   int shown_feedback = -1;  // -1 silence, 0 thumb_up, 1 thumb_down (as shown)
   std::string note;         // the action's effect, when executed
-  // what the perception made of each sign shown for this row, attempt by attempt:
-  // "pointing@0.93", "discard@0.41" (the instruction gesture, then the feedback)
-  std::vector<std::string> detected;
+  // what the perception made of each sign shown for this row, attempt by attempt (the
+  // instruction gesture, then the feedback); trace.h writes them as "pointing@0.93"
+  std::vector<DetectedSign> detected;
 };
 
 struct Counters {
@@ -122,7 +131,7 @@ class Episode {
  private:
   // the user shows a sign until it is detected (discarded ones are repeated)
   std::optional<task::Detection> show(const task::Sign& sign);
-  std::vector<std::string> detected_;  // show()'s attempts since the last row began
+  std::vector<DetectedSign> detected_;  // show()'s attempts since the last row began
   void face_gaze();
   void record(TraceRow& row);
 

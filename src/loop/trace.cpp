@@ -1,6 +1,17 @@
 #include "loop/trace.h"
 
+#include <cstdio>
+
 namespace loop {
+
+std::string detected_label(const DetectedSign& d, const pil::Vocabulary& v) {
+  char conf[16];
+  std::snprintf(conf, sizeof conf, "@%.2f", d.confidence);
+  if (d.discarded) return std::string("discard") + conf;
+  if (d.kind == task::Sign::Kind::feedback)
+    return std::string(d.id == 0 ? "thumb_up" : "thumb_down") + conf;
+  return v.gesture(d.id) + conf;
+}
 
 void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
                      const pil::Vocabulary& v) {
@@ -14,7 +25,8 @@ void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
         << pil::module_name(r.module) << '\t' << source_name(r.source) << '\t'
         << (r.meant_gesture >= 0 ? v.gesture(r.meant_gesture) : "") << '\t'
         << kFeedback[r.shown_feedback + 1] << '\t';
-    for (std::size_t i = 0; i < r.detected.size(); ++i) out << (i ? ";" : "") << r.detected[i];
+    for (std::size_t i = 0; i < r.detected.size(); ++i)
+      out << (i ? ";" : "") << detected_label(r.detected[i], v);
     out << '\t' << r.note << '\n';
   }
 }

@@ -15,6 +15,7 @@
 #include <set>
 
 #include "app/factory.h"
+#include "loop/trace.h"
 #include "app/scenario.h"
 #include "app/view/cue.h"
 #include "app/view/demo.h"
@@ -52,9 +53,11 @@ std::string one_table_camera(const fs::path& dir) {
   return f.string();
 }
 
-bool has_prefix(const std::vector<std::string>& v, const std::string& p) {
-  for (const std::string& s : v)
-    if (s.rfind(p, 0) == 0) return true;
+// some detection of a row reads as p... in the trace ("release@0.97")
+bool has_prefix(const std::vector<loop::DetectedSign>& detected, const pil::Vocabulary& v,
+                const std::string& p) {
+  for (const loop::DetectedSign& d : detected)
+    if (loop::detected_label(d, v).rfind(p, 0) == 0) return true;
   return false;
 }
 
@@ -152,7 +155,7 @@ TEST(Viewer, KeyedGestureIsDetectedByTheCamera) {
   // the trace's row: g_t is the detected release, its detected column says so
   ASSERT_EQ(p.recent.size(), 1u);
   EXPECT_EQ(v.gesture(p.recent[0].s.g), "release");
-  EXPECT_TRUE(has_prefix(p.recent[0].detected, "release@")) << p.recent[0].detected.size();
+  EXPECT_TRUE(has_prefix(p.recent[0].detected, v, "release@")) << p.recent[0].detected.size();
 
   // --perception oracle on the same scenario: the hand is posed, no camera, the key stands
   a.perception = "oracle";
@@ -222,11 +225,11 @@ TEST(Viewer, PersonPlaysAndTheRobotLearnsFromIt) {
   EXPECT_EQ(v.gesture(first.s.g), "pointing");
   EXPECT_EQ(first.shown_feedback, 1);
   EXPECT_FALSE(first.ok);
-  EXPECT_TRUE(has_prefix(first.detected, "thumb_down@"));
+  EXPECT_TRUE(has_prefix(first.detected, v, "thumb_down@"));
   const loop::TraceRow& second = r1.panel.recent[1];
   EXPECT_EQ(second.shown_feedback, 0);
   EXPECT_TRUE(second.ok);
-  EXPECT_TRUE(has_prefix(second.detected, "thumb_up@"));
+  EXPECT_TRUE(has_prefix(second.detected, v, "thumb_up@"));
   EXPECT_EQ(r1.panel.counters.feedback_gestures, 2);
   EXPECT_EQ(r1.panel.counters.manipulations, 1);
   // complement feedback (equation 4) from the thumb_down, then the ok: T has cells

@@ -21,6 +21,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "loop/trace.h"
 #include "app/factory.h"
 #include "render/context.h"
 #include "render/gl.h"
@@ -490,7 +491,12 @@ nlohmann::json report_json(const ViewReport& r, const pil::Vocabulary& v) {
     pj["seen"] = {{"views", p.seen.views},         {"shown", p.seen.shown},
                   {"detected", p.seen.detected},   {"best", p.seen.best},
                   {"confidence", p.seen.confidence}, {"taken", p.seen.taken}};
-  if (!p.recent.empty()) pj["last_row_detected"] = p.recent.back().detected;
+  if (!p.recent.empty()) {
+    std::vector<std::string> labels;
+    for (const loop::DetectedSign& d : p.recent.back().detected)
+      labels.push_back(loop::detected_label(d, v));
+    pj["last_row_detected"] = labels;
+  }
   pj["caption"] = p.cue.caption;
   pj["gaze"] = p.cue.gaze_name;
   nlohmann::json cands = nlohmann::json::array();
