@@ -62,14 +62,18 @@ std::optional<task::Target> CameraPerception::target_of(const Eigen::Vector3d& q
   return best;
 }
 
-cv::Mat CameraPerception::self_mask(const render::Camera& camera) {
+cv::Mat CameraPerception::self_mask(const render::Camera& camera, const cv::Mat& seen_depth) {
   std::vector<render::Body> self;
   const int held = world_.task().held_leg();
   const std::string held_name = held >= 0 ? "leg" + std::to_string(held) : "";
   for (render::Body& b : to_bodies(sim_.snapshot()))
     if (robot_links_.count(b.name) || b.name == held_name) self.push_back(std::move(b));
   const render::Frame f = renderer_.render(self, camera);
-  cv::Mat mask = f.ids > 0;
+  // the robot is what is seen where its own model says it is, at its depth: a hand held in
+  // front of the arm is nearer than the arm and stays
+  cv::Mat behind;
+  cv::compare(seen_depth, f.depth - 0.02f, behind, cv::CMP_GE);
+  cv::Mat mask = (f.ids > 0) & behind;
   // a pixel's worth of margin round the robot's outline
   cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), 1);
   return mask;
@@ -105,7 +109,7 @@ task::Detection CameraPerception::perceive(const task::Sign& shown) {
   // self-filtering: the robot knows its own body and what it holds, so it blanks them from
   // the depth image before it looks for a hand (a held leg is skin-coloured and near)
   cv::Mat depth = view.frame.depth.clone();
-  const cv::Mat self = self_mask(view.camera);
+  const cv::Mat self = self_mask(view.camera, view.frame.depth);
   depth.setTo(0.0f, self);
   const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, pinhole(view.camera));
   last_ = d;

@@ -61,8 +61,9 @@ class CameraPerception final : public task::Perception {
  private:
   std::optional<task::Target> target_of(const Eigen::Vector3d& table_point) const;
   Eigen::Vector3d aim_of(const task::Target& t) const;
-  // the pixels of the robot's own body and the leg it holds, seen from `camera`
-  cv::Mat self_mask(const render::Camera& camera);
+  // the pixels of the robot's own body and the leg it holds, seen from `camera`: where its
+  // model is drawn and the seen depth is not nearer than the model (2 cm)
+  cv::Mat self_mask(const render::Camera& camera, const cv::Mat& seen_depth);
   std::set<std::string> robot_links_;
 
   const task::TaskVocabulary& vocab_;
