@@ -43,7 +43,8 @@ std::string asset_root() {
   return PILSIM_SOURCE_DIR;
 }
 
-std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, bool camera) {
+std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, bool camera,
+                                        std::optional<std::uint64_t> seed) {
   auto p = std::make_unique<Physical>();
   const std::string root = asset_root();
   try {
@@ -72,6 +73,17 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     o.planner.time_budget_s = sc.physics.plan_time_s;
     o.user_margin_m = sc.physics.user_margin_m;
     o.asset_root = root;
+    // where this user holds out its hand for a handover: its own spot near the scene's
+    // nominal point (the scenario's, or drawn from the seed), a little off at each handover
+    pil::Rng hr = pil::Rng::derive(seed.value_or(sc.seed), "handover");
+    Eigen::Vector3d offset(hr.uniform(-0.05, 0.05), hr.uniform(-0.05, 0.05), hr.uniform(-0.02, 0.03));
+    if (const auto& f = sc.user.handover_offset_m) offset = Eigen::Vector3d((*f)[0], (*f)[1], (*f)[2]);
+    o.user_palm = [spot = Eigen::Vector3d(scene.user_palm_handover + offset),
+                   spread = sc.user.handover_spread_m, hr](int) mutable {
+      const double dx = hr.uniform(-spread, spread), dy = hr.uniform(-spread, spread),
+                   dz = hr.uniform(-spread, spread);
+      return Eigen::Vector3d(spot + Eigen::Vector3d(dx, dy, dz));
+    };
     p->world = std::make_unique<physical::PhysicalWorld>(task::TableAssembly(sc.vocab, sc.layout),
                                                          *p->sim, o);
   } catch (const robot::ModelError& e) {
@@ -107,7 +119,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
         std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
     world = symbolic.get();
   } else {
-    phys = make_physical(sc, spec.dump_state, spec.perception == "camera");
+    phys = make_physical(sc, spec.dump_state, spec.perception == "camera", spec.seed);
     world = phys->world.get();
   }
   user::DetectorModel det = sc.detector;
@@ -148,7 +160,10 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     } catch (const std::invalid_argument& e) {
       throw InputError(sc.file + ": /vocabulary: " + e.what());
     }
-    camera->on_palm([&](const Eigen::Vector3d& p) { phys->world->set_user_palm(p); });
+    // the handover pose comes from the palm the head camera sees
+    phys->world->set_palm_eyes([&](const Eigen::Vector3d& held, const Eigen::Vector3d& expected) {
+      return camera->locate_palm(held, expected);
+    });
     perception = camera.get();
   }
   user::VirtualUser person(sc.vocab, sc.user, pil::Rng::derive(spec.seed, "user"));
@@ -199,6 +214,13 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
                          {"max_tracking_error_rad", phys->world->max_tracking_error()},
                          {"nt_plan_s", phys->world->nt_plan_s()},
                          {"nt_exec_s", phys->world->nt_exec_s()}};
+    const physical::HandoverStats& h = phys->world->handover_stats();
+    run.world_metrics.push_back({"handovers", h.handovers});
+    run.world_metrics.push_back({"handover_palms_seen", h.palms_seen});
+    run.world_metrics.push_back({"handover_palms_missed", h.palms_missed});
+    run.world_metrics.push_back(
+        {"handover_palm_error_mean_m", h.palms_seen > 0 ? h.palm_error_sum_m / h.palms_seen : 0.0});
+    run.world_metrics.push_back({"handover_palm_error_max_m", h.palm_error_max_m});
   }
   return run;
 }

@@ -51,9 +51,11 @@ struct Physical {
 };
 
 // the physical world of a scenario, Robin at its start pose; throws InputError. With
-// `camera`, the ready gaze looks where the user shows gestures (the camera perception)
+// `camera`, the ready gaze looks where the user shows gestures (the camera perception). The
+// user's handover habit is drawn from `seed` (default: the scenario's).
 std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump,
-                                        bool camera = false);
+                                        bool camera = false,
+                                        std::optional<std::uint64_t> seed = std::nullopt);
 
 // the gesture detector's model file: the scenario's detector.model, else the shipped one
 std::string detector_model(const Scenario& sc);

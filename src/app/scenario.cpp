@@ -1,5 +1,7 @@
 #include "app/scenario.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -133,6 +135,16 @@ user::UserProfile parse_user(JsonReader r, const task::TaskVocabulary& tv) {
   p.busy_prob = r.probability("busy_prob", p.busy_prob);
   p.busy_after_delivery = r.integer("busy_after_delivery", p.busy_after_delivery, 0, 100);
   p.busy_s = r.non_negative("busy_s", p.busy_s);
+  if (r.has("handover_offset_m")) {
+    const std::vector<double> o = r.numbers("handover_offset_m", {});
+    if (o.size() != 3 || std::any_of(o.begin(), o.end(), [](double x) {
+          return !(std::abs(x) <= 0.1);
+        }))
+      r.fail("handover_offset_m", "[x, y, z] in metres, each within [-0.1, 0.1]");
+    p.handover_offset_m = std::array<double, 3>{o[0], o[1], o[2]};
+  }
+  p.handover_spread_m = r.non_negative("handover_spread_m", p.handover_spread_m);
+  if (p.handover_spread_m > 0.05) r.fail("handover_spread_m", "a spread in [0, 0.05] m");
   r.finish();
   try {
     user::validate(p, tv);

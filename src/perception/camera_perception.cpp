@@ -62,21 +62,59 @@ std::optional<task::Target> CameraPerception::target_of(const Eigen::Vector3d& q
   return best;
 }
 
-cv::Mat CameraPerception::self_mask(const render::Camera& camera, const cv::Mat& seen_depth) {
-  std::vector<render::Body> self;
+cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat& seen_depth,
+                                     bool whole_scene) {
+  std::vector<render::Body> known;
   const int held = world_.task().held_leg();
   const std::string held_name = held >= 0 ? "leg" + std::to_string(held) : "";
   for (render::Body& b : to_bodies(sim_.snapshot()))
-    if (robot_links_.count(b.name) || b.name == held_name) self.push_back(std::move(b));
-  const render::Frame f = renderer_.render(self, camera);
-  // the robot is what is seen where its own model says it is, at its depth: a hand held in
+    if (robot_links_.count(b.name) || b.name == held_name ||
+        (whole_scene && b.name.rfind("user", 0) != 0))
+      known.push_back(std::move(b));
+  const render::Frame f = renderer_.render(known, camera);
+  // the known is what is seen where its model says it is, at its depth: a hand held in
   // front of the arm is nearer than the arm and stays
   cv::Mat behind;
   cv::compare(seen_depth, f.depth - 0.02f, behind, cv::CMP_GE);
   cv::Mat mask = (f.ids > 0) & behind;
-  // a pixel's worth of margin round the robot's outline
+  // a pixel's worth of margin round the outlines
   cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), 1);
   return mask;
+}
+
+vision::HandDetection CameraPerception::look(const ShownGesture& g, const GestureUser& user,
+                                             const std::optional<Eigen::Vector3d>& near) {
+  GestureView view = render_gesture(sim_, renderer_, options_.K, g, user, rng_);
+  sim_.set_user_hand_shape(std::nullopt);  // the hand drops once the gesture was seen
+  // self-filtering: the robot knows its own body and what it holds, so it blanks them from
+  // the depth image before it looks for a hand (a held leg is skin-coloured and near); when
+  // it looks for the palm near a point, it blanks the whole scene it knows (the table, the
+  // legs on the rack) and everything farther than the search radius from that point
+  cv::Mat depth = view.frame.depth.clone();
+  depth.setTo(0.0f, known_mask(view.camera, view.frame.depth, near.has_value()));
+  const vision::PinholeCamera cam = pinhole(view.camera);
+  if (near) {
+    const double r = options_.palm_search_m;
+    for (int v = 0; v < depth.rows; ++v) {
+      float* row = depth.ptr<float>(v);
+      for (int u = 0; u < depth.cols; ++u)
+        if (row[u] > 0.0f && (cam.unproject(u, v, row[u]) - *near).norm() > r) row[u] = 0.0f;
+    }
+  }
+  const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, cam);
+  last_ = d;
+  if (on_view_) on_view_(view, d);
+  return d;
+}
+
+std::optional<Eigen::Vector3d> CameraPerception::locate_palm(const Eigen::Vector3d& held_at,
+                                                             const Eigen::Vector3d& near) {
+  ShownGesture g;
+  g.gesture = sim::Gesture::give_me;
+  g.palm_at = held_at;
+  const vision::HandDetection d = look(g, user_, near);
+  if (!d.hand_found) return std::nullopt;
+  return d.palm_W;
 }
 
 task::Detection CameraPerception::perceive(const task::Sign& shown) {
@@ -104,23 +142,13 @@ task::Detection CameraPerception::perceive(const task::Sign& shown) {
     const double k = std::min(repeats_, 4);
     user.scene.offset += Eigen::Vector3d(0, (repeats_ % 2 ? -0.05 : 0.05) * k, 0.05 * k);
   }
-  GestureView view = render_gesture(sim_, renderer_, options_.K, g, user, rng_);
-  sim_.set_user_hand_shape(std::nullopt);  // the hand drops once the gesture was seen
-  // self-filtering: the robot knows its own body and what it holds, so it blanks them from
-  // the depth image before it looks for a hand (a held leg is skin-coloured and near)
-  cv::Mat depth = view.frame.depth.clone();
-  const cv::Mat self = self_mask(view.camera, view.frame.depth);
-  depth.setTo(0.0f, self);
-  const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, pinhole(view.camera));
-  last_ = d;
-  if (on_view_) on_view_(view, d);
+  const vision::HandDetection d = look(g, user, std::nullopt);
   out.confidence = d.confidence;
   if (d.gesture < 0) {
     out.discarded = true;
     ++repeats_;
     return out;
   }
-  if (on_palm_) on_palm_(d.palm_W);
   // what the robot waits for decides how it reads a sign: a thumb while it waits for an
   // instruction, or a hand shape while it waits for feedback, is not an answer: repeat
   const bool thumb = d.gesture == vision::kThumbUp || d.gesture == vision::kThumbDown;

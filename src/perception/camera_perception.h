@@ -31,6 +31,8 @@ struct CameraPerceptionOptions {
   // interaction effort per detection, drawn uniformly (section 4.2), as for the oracle
   double time_min_s = 1.5;
   double time_max_s = 2.5;
+  // locate_palm: how far from where the robot expects the palm it looks for it (m)
+  double palm_search_m = 0.2;
 };
 
 class CameraPerception final : public task::Perception {
@@ -46,9 +48,14 @@ class CameraPerception final : public task::Perception {
 
   task::Detection perceive(const task::Sign& shown) override;
 
-  // called with the detected palm's world position for each detection that has one (the
-  // handover pose comes from it, not from the simulator)
-  void on_palm(std::function<void(const Eigen::Vector3d&)> f) { on_palm_ = std::move(f); }
+  // The handover (PhysicalWorld::set_palm_eyes): the user holds the open hand out, palm up,
+  // with its centre at held_at (the simulator's truth: it only poses the hand that is drawn);
+  // renders the head camera as it looks now, blanks what the robot knows of the scene (its
+  // own body, the leg it holds, the table and the legs on it) and everything farther than
+  // palm_search_m from `near` (where the robot expects the palm), and returns the palm centre
+  // the detector finds there, or nothing when it finds no hand.
+  std::optional<Eigen::Vector3d> locate_palm(const Eigen::Vector3d& held_at,
+                                             const Eigen::Vector3d& near);
   // called with every rendered view and its detection (image dumps, the viewer)
   void on_view(std::function<void(const GestureView&, const vision::HandDetection&)> f) {
     on_view_ = std::move(f);
@@ -61,9 +68,14 @@ class CameraPerception final : public task::Perception {
  private:
   std::optional<task::Target> target_of(const Eigen::Vector3d& table_point) const;
   Eigen::Vector3d aim_of(const task::Target& t) const;
-  // the pixels of the robot's own body and the leg it holds, seen from `camera`: where its
-  // model is drawn and the seen depth is not nearer than the model (2 cm)
-  cv::Mat self_mask(const render::Camera& camera, const cv::Mat& seen_depth);
+  // the pixels of the robot's own body and the leg it holds (with `whole_scene`, of every
+  // body but the user's), seen from `camera`: where their model is drawn and the seen depth
+  // is not nearer than the model (2 cm)
+  cv::Mat known_mask(const render::Camera& camera, const cv::Mat& seen_depth, bool whole_scene);
+  // poses and renders the hand, blanks the known (and, with `near`, all that is farther than
+  // palm_search_m from it) and detects (on_view, last())
+  vision::HandDetection look(const ShownGesture& g, const GestureUser& user,
+                             const std::optional<Eigen::Vector3d>& near);
   std::set<std::string> robot_links_;
 
   const task::TaskVocabulary& vocab_;
@@ -76,7 +88,6 @@ class CameraPerception final : public task::Perception {
   GestureUser user_;
   std::vector<int> vocab_to_hand_;    // instruction gesture -> vision gesture index
   std::vector<int> hand_to_vocab_;    // vision gesture index -> instruction gesture, or -1
-  std::function<void(const Eigen::Vector3d&)> on_palm_;
   std::function<void(const GestureView&, const vision::HandDetection&)> on_view_;
   std::optional<vision::HandDetection> last_;
   int repeats_ = 0;  // discards in a row: the user moves the hand a little for each

@@ -205,9 +205,14 @@ GestureView render_gesture(sim::SimWorld& world, render::Renderer& renderer,
   const SceneVariation& sv = user.scene;
   sim::GestureRequest req;
   req.gesture = shown.gesture;
-  Vector3d palm = gesture_spot(world.scene(), v.camera, sv.distance);
-  const Vector3d los = (palm - v.camera.X_WC.translation()).normalized();
-  palm += sv.offset - sv.offset.dot(los) * los;
+  Vector3d palm;
+  if (shown.palm_at) {
+    palm = *shown.palm_at;
+  } else {
+    palm = gesture_spot(world.scene(), v.camera, sv.distance);
+    const Vector3d los = (palm - v.camera.X_WC.translation()).normalized();
+    palm += sv.offset - sv.offset.dot(los) * los;
+  }
   req.palm_centre = palm;
   req.viewer = v.camera.X_WC.translation();
   if (shown.gesture == sim::Gesture::pointing) req.target = shown.target;

@@ -64,6 +64,9 @@ Eigen::Vector3d gesture_spot(const sim::SceneSpec& scene, const render::Camera& 
 struct ShownGesture {
   sim::Gesture gesture = sim::Gesture::give_me;
   std::optional<Eigen::Vector3d> target;  // pointing only
+  // where the palm centre is (a hand held out for a handover); nullopt: the user's gesture
+  // spot in front of the chest (gesture_spot and the scene's offset)
+  std::optional<Eigen::Vector3d> palm_at;
 };
 
 // the ground truth of one view

@@ -179,6 +179,10 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& s
   o.accept = [&](const Eigen::VectorXd& qa) { return !blocked_at(qa, ignore); };
   robot::IkResult r = robot::solve_ik(arm_, X_W, seed, o);
   if (!r.reached) r = robot::solve_ik(arm_, turned, seed, o);
+  // from where the arm was before it waited for a handover (its IK hint), when the pose it
+  // waited in leads nowhere
+  if (!r.reached && ik_hint_) r = robot::solve_ik(arm_, X_W, *ik_hint_, o);
+  if (!r.reached && ik_hint_) r = robot::solve_ik(arm_, turned, *ik_hint_, o);
   if (!r.reached) {
     why = "the hand cannot reach the goal: " + r.message;
     return false;
@@ -471,7 +475,7 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     return exec + plan;
   };
   const task::ActionEffect& e = task_.vocabulary().effect(action);
-  std::string why;
+  std::string why, handover_note;
   bool ok = true;
 
   // the arm
@@ -489,14 +493,7 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
       }
     }
   } else if (e.move == Move::human) {
-    // the user holds out the open hand, palm up, where the robot brings the leg
-    const double tu = sim_.time();
-    const Eigen::Vector3d palm = handover_point();
-    move_user_hand(palm, 0.5);
-    user_time_ += sim_.time() - tu;
-    const Eigen::Vector3d p =
-        palm + Eigen::Vector3d(0, 0, options_.handover_height + options_.grasp_depth);
-    ok = move_hand(hand_pose_at(p), false, {}, why);
+    ok = reach_palm(why, handover_note);
   } else if (e.move == Move::location) {
     const Eigen::Vector3d p =
         sim_.scene().location(task_.location_target()) +
@@ -576,8 +573,8 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   } else if (out.effect.returned) {
     hold(0.5);  // the leg lands where the hand let it go
   }
-  const std::string faults = check_legs();
-  if (!faults.empty()) out.effect.note += (out.effect.note.empty() ? "" : "; ") + faults;
+  for (const std::string& n : {handover_note, check_legs()})
+    if (!n.empty()) out.effect.note += (out.effect.note.empty() ? "" : "; ") + n;
   out.duration_s = nt();
   dump(task_.vocabulary().vocab().action(action) + ": " + out.effect.note);
   return out;
@@ -690,11 +687,80 @@ std::string PhysicalWorld::check_legs() {
 }
 
 Eigen::Vector3d PhysicalWorld::handover_point() const {
-  const Eigen::Vector3d nominal = sim_.scene().user_palm_handover;
-  // a palm seen near the handover point is where the user wants the leg; one seen elsewhere
-  // (a give_me shown in front of the chest) says nothing about where to hand over
-  if (!seen_palm_ || (*seen_palm_ - nominal).norm() > options_.palm_follow_m) return nominal;
-  return *seen_palm_;
+  return seen_palm_.value_or(sim_.scene().user_palm_handover);
+}
+
+bool PhysicalWorld::reach_palm(std::string& why, std::string& note) {
+  const Eigen::Vector3d up(0, 0, options_.handover_height + options_.grasp_depth);
+  // where the user likes to take this leg; a hand already held out there (the handover
+  // before did not end in a release) stays where it is
+  const int k = handover_stats_.handovers++;
+  Eigen::Vector3d held =
+      options_.user_palm ? options_.user_palm(k) : sim_.scene().user_palm_handover;
+  const bool out = (sim_.user_hand().translation() - held).norm() < 0.1;
+  if (out) held = sim_.user_hand().translation();
+  // where the robot expects the palm: the one it saw last (it looks again below), or, when
+  // it has no eyes for it (the oracle perception), where the palm is
+  const Eigen::Vector3d expected = palm_eyes_ ? handover_point() : held;
+
+  // the arm brings the leg over the expected palm and waits there, as high as it reaches up
+  // to pre_handover_height: clear of the user's hand and of the head camera's line of sight
+  ik_hint_ = arm_.gather(sim_.targets());
+  for (const double f : {1.0, 0.6, 0.3}) {
+    const Eigen::Vector3d wait =
+        expected + up + Eigen::Vector3d(0, 0, f * options_.pre_handover_height);
+    std::string ignored;
+    if (move_hand(hand_pose_at(wait), false, {}, ignored)) break;
+  }
+  // the user holds out the open hand, palm up, under the leg
+  if (!out) {
+    const double tu = sim_.time();
+    move_user_hand(held, 0.5);
+    user_time_ += sim_.time() - tu;
+  }
+  Eigen::Vector3d palm = held;
+  if (palm_eyes_) {
+    // the robot looks before it hands over: the head turns to the expected palm and the
+    // camera locates it; only what was seen goes into the handover pose
+    look_at(expected);
+    const std::optional<Eigen::Vector3d> seen = palm_eyes_(held, expected);
+    palm = expected;
+    if (seen && (*seen - expected).norm() <= options_.palm_search_m) {
+      palm = *seen;
+      seen_palm_ = palm;
+      ++handover_stats_.palms_seen;
+      const double err = (palm - held).norm();  // evaluation only
+      handover_stats_.palm_error_sum_m += err;
+      handover_stats_.palm_error_max_m = std::max(handover_stats_.palm_error_max_m, err);
+    } else {
+      ++handover_stats_.palms_missed;
+      note = seen ? "the palm was seen too far from where it was expected: handed over there"
+                  : "the palm was not seen: handed over where it was expected";
+    }
+  }
+  // and lowers the leg onto it
+  const bool ok = move_hand(hand_pose_at(palm + up), false, {}, why);
+  ik_hint_.reset();
+  return ok;
+}
+
+double PhysicalWorld::look_at(const Eigen::Vector3d& target) {
+  const double t0 = sim_.time();
+  const Eigen::VectorXd qnow = sim_.targets();
+  // head motion within the neck's and eyes' speed limits
+  const robot::GazeResult g = head_.look_at(qnow, target);
+  const Eigen::VectorXd dq = g.q - qnow;
+  double T = 0.15;
+  for (int d = 0; d < dq.size(); ++d)
+    if (std::abs(dq[d]) > 0)
+      T = std::max(T, 1.5 * std::abs(dq[d]) / sim_.model().dof(d).limits.velocity);
+  const long n = std::lround(std::ceil(T / sim_.dt()));
+  for (long s = 1; s <= n; ++s) {
+    const double tau = static_cast<double>(s) / static_cast<double>(n);
+    sim_.set_targets(qnow + dq * (tau * tau * (3 - 2 * tau)), Eigen::VectorXd::Zero(dq.size()));
+    sim_.step();
+  }
+  return sim_.time() - t0;
 }
 
 double PhysicalWorld::gaze(int e) {
@@ -713,19 +779,7 @@ double PhysicalWorld::gaze(int e) {
   } else if (name == "position") {
     target = sc.location(task_.location_target());
   }
-  // head motion within the neck's and eyes' speed limits
-  const robot::GazeResult g = head_.look_at(qnow, target);
-  const Eigen::VectorXd dq = g.q - qnow;
-  double T = 0.15;
-  for (int d = 0; d < dq.size(); ++d)
-    if (std::abs(dq[d]) > 0)
-      T = std::max(T, 1.5 * std::abs(dq[d]) / sim_.model().dof(d).limits.velocity);
-  const long n = std::lround(std::ceil(T / sim_.dt()));
-  for (long s = 1; s <= n; ++s) {
-    const double tau = static_cast<double>(s) / static_cast<double>(n);
-    sim_.set_targets(qnow + dq * (tau * tau * (3 - 2 * tau)), Eigen::VectorXd::Zero(dq.size()));
-    sim_.step();
-  }
+  look_at(target);
   dump("gaze " + name);
   nt_exec_s_ += sim_.time() - t0;
   return sim_.time() - t0;

@@ -52,9 +52,14 @@ struct PhysicalOptions {
   // where the ready ("face") gaze looks; nullopt = the user's face. The camera perception
   // sets a point between the face and the hand, so that the gestures are in view
   std::optional<Eigen::Vector3d> ready_gaze_target;
-  // a palm the camera saw this near the scene's nominal handover point becomes the handover
-  // point (m); one seen farther away is ignored
-  double palm_follow_m = 0.1;
+  // where this user holds out the open hand for its k-th handover (k = 0, 1, ...): the
+  // user's own habit, which the robot does not know; empty: the scene's nominal handover point
+  std::function<Eigen::Vector3d(int k)> user_palm;
+  // a palm seen farther than this from where the robot expected it is not taken (m)
+  double palm_search_m = 0.15;
+  // before it hands over with its eyes on (set_palm_eyes), the arm with the leg waits this
+  // high above where it expects the palm, out of the head camera's line of sight to it (m)
+  double pre_handover_height = 0.12;
   plan::PlannerOptions planner;  // OMPL, for moves whose straight path is blocked
   // for tests: called once a motion is planned, before the arm starts (the scene may change)
   std::function<void()> after_planning;
@@ -75,6 +80,15 @@ struct PlanStats {
   std::vector<double> query_s;  // each query's wall-clock time
 };
 
+// how the handovers went (metrics.json)
+struct HandoverStats {
+  int handovers = 0;             // moves to the user's palm
+  int palms_seen = 0;            // of those, with the palm located by the robot's eyes
+  int palms_missed = 0;          // not seen (or seen too far off): handed over where expected
+  double palm_error_sum_m = 0;   // the seen palms' distance from the true one (evaluation only)
+  double palm_error_max_m = 0;
+};
+
 class UserClearance;
 
 class PhysicalWorld final : public task::World {
@@ -84,11 +98,18 @@ class PhysicalWorld final : public task::World {
 
   const task::TableAssembly& task() const override { return task_; }
   void point_at(const task::Target& target) override { task_.point_at(target); }
-  // the palm the perception saw (the camera's detector): the next handover goes there when
-  // it is within palm_follow_m of the scene's nominal handover point
-  void set_user_palm(const Eigen::Vector3d& p_W) { seen_palm_ = p_W; }
-  // where the next handover happens: the user's palm, as seen, or the nominal point
+  // The robot's eyes for a handover (the camera perception): with the user's open hand held
+  // out at `held_at` and the head turned to `expected`, where the robot expects the palm,
+  // returns the palm's centre as the detector sees it in the head camera, or nothing.
+  // `held_at` is the simulator's truth, for drawing the hand only. Unset (the oracle
+  // perception): the robot knows where the palm is.
+  using PalmEyes = std::function<std::optional<Eigen::Vector3d>(const Eigen::Vector3d& held_at,
+                                                                const Eigen::Vector3d& expected)>;
+  void set_palm_eyes(PalmEyes eyes) { palm_eyes_ = std::move(eyes); }
+  // where the robot expects the next handover: the palm it saw last, else the scene's nominal
+  // handover point (where the palm gaze looks)
   Eigen::Vector3d handover_point() const;
+  const HandoverStats& handover_stats() const { return handover_stats_; }
   task::ActionOutcome execute(int action) override;
   double gaze(int e) override;
 
@@ -162,6 +183,11 @@ class PhysicalWorld final : public task::World {
   // the user's step: takes the delivered leg to the next free socket
   void user_assembles(int leg);
   void move_user_hand(const Eigen::Vector3d& to, double seconds);
+  // turns the head to look at p within the neck's and eyes' speed limits; the time it took
+  double look_at(const Eigen::Vector3d& p);
+  // the handover: the user holds out its hand, the robot locates the palm (with its eyes, or
+  // knowing it) and brings the leg above it; false with the reason when the arm cannot
+  bool reach_palm(std::string& why, std::string& note);
   // slips and falls: updates the task, returns a note
   std::string check_legs();
   // puts the next table's legs on the rack when no leg there is left to fetch
@@ -181,7 +207,10 @@ class PhysicalWorld final : public task::World {
   int inserted_ = 0;
   double max_hold_error_ = 0.0;
   double user_time_ = 0.0;  // simulated time the user's hand moved (not the robot's NT)
-  std::optional<Eigen::Vector3d> seen_palm_;  // set_user_palm()
+  std::optional<Eigen::Vector3d> seen_palm_;  // the palm the robot's eyes saw last
+  PalmEyes palm_eyes_;
+  std::optional<Eigen::VectorXd> ik_hint_;  // a second IK seed (reach_palm)
+  HandoverStats handover_stats_;
   double plan_wall_ = 0.0;  // wall-clock time spent planning, all actions so far
   double nt_plan_s_ = 0.0, nt_exec_s_ = 0.0;
   double max_tracking_error_ = 0.0;

@@ -4,6 +4,7 @@
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -92,6 +93,7 @@ struct SimWorld::Impl {
   std::vector<std::unique_ptr<btMotionState>> states;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  btCollisionShape* no_geometry = nullptr;  // links without geometry (see the constructor)
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::unique_ptr<btMultiBody> robot;
   std::unique_ptr<btMultiBodyFixedConstraint> grasp;
@@ -197,6 +199,21 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     auto probe = std::make_unique<btCollisionObject>();
     probe->setCollisionShape(shape);
     impl_->probes.push_back(std::move(probe));
+  }
+  // Bullet solves a joint motor only in the simulation island of its link's or its parent's
+  // collider: a motor between two links without geometry (the neck's roll and yaw, the eyes'
+  // pans) was never solved and its joint never moved. Such links get a collider that
+  // collides with nothing, so that their motors belong to the robot's island.
+  for (int i = 0; i < n; ++i) {
+    if (robot_->getLink(i).m_collider) continue;
+    if (!impl_->no_geometry)
+      impl_->no_geometry = impl_->keep<btCollisionShape>(
+          std::make_unique<btSphereShape>(btScalar(0.001)), impl_->shapes);
+    auto col = std::make_unique<btMultiBodyLinkCollider>(robot_, i);
+    col->setCollisionShape(impl_->no_geometry);
+    btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
+    w.addCollisionObject(c, kRobot, 0);
+    robot_->getLink(i).m_collider = c;
   }
   btAlignedObjectArray<btQuaternion> sq;
   btAlignedObjectArray<btVector3> sm;

@@ -3,6 +3,7 @@
 // its feedback habits and its busy periods. Every draw comes from its own seeded stream.
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -37,6 +38,12 @@ struct UserProfile {
   double busy_prob = 0.0;
   int busy_after_delivery = 0;
   double busy_s = 4.0;  // how long a busy period lasts
+  // the physical world: where the user holds out its open hand for a handover, as an offset
+  // (x, y, z in metres) from the scene's nominal handover point; nullopt: drawn from the
+  // episode's seed within +-5 cm across and -2..+3 cm up (every user has its own habit)
+  std::optional<std::array<double, 3>> handover_offset_m;
+  // and how far each handover's palm strays from that spot, uniformly in each axis (m)
+  double handover_spread_m = 0.01;
 };
 
 // the paper's meanings: pointing -> object, location; give_me -> human; grasp -> close;

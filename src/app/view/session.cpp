@@ -328,7 +328,7 @@ Session::Session(const Scenario& sc, SessionOptions o)
   plays_ = options_.person_plays;
   Impl& I = *impl_;
   I.seed = spec.seed;
-  I.phys = make_physical(sc_, nullptr, camera);
+  I.phys = make_physical(sc_, nullptr, camera, spec.seed);
   user::DetectorModel det = sc_.detector;
   det.rate = spec.detection_rate;
   const pil::Vocabulary& v = sc_.vocab.vocab();
@@ -440,7 +440,10 @@ void Session::worker() {
           sc_.vocab, *I.phys->world, *I.phys->sim, *renderer, *I.detector,
           pil::Rng::derive(I.seed, "camera"), I.camera_options);
       physical::PhysicalWorld* w = I.phys->world.get();
-      camera->on_palm([w](const Eigen::Vector3d& p) { w->set_user_palm(p); });
+      perception::CameraPerception* eyes = camera.get();
+      w->set_palm_eyes([eyes](const Eigen::Vector3d& held, const Eigen::Vector3d& expected) {
+        return eyes->locate_palm(held, expected);
+      });
       ViewPerception* vp = I.perception.get();
       camera->on_view([vp](const perception::GestureView& view, const vision::HandDetection& d) {
         vp->saw(view, d);
@@ -462,6 +465,7 @@ void Session::worker() {
     }
   }
   I.perception->set_camera(nullptr);
+  I.phys->world->set_palm_eyes(nullptr);
   camera.reset();
   renderer.reset();  // while its context is current
   context.reset();
