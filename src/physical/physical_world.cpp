@@ -135,6 +135,7 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
   if (!r.reached) throw std::invalid_argument("the right arm's rest pose: " + r.message);
   arm_.scatter(left.q, q);
   right.scatter(r.q, q);
+  home_ = left.q;
   if (auto hit = sim_.collision_at(q))
     throw std::invalid_argument("the rest pose collides: " + *hit);
   if (clearance_)
@@ -179,10 +180,10 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& s
   o.accept = [&](const Eigen::VectorXd& qa) { return !blocked_at(qa, ignore); };
   robot::IkResult r = robot::solve_ik(arm_, X_W, seed, o);
   if (!r.reached) r = robot::solve_ik(arm_, turned, seed, o);
-  // from where the arm was before it waited for a handover (its IK hint), when the pose it
-  // waited in leads nowhere
-  if (!r.reached && ik_hint_) r = robot::solve_ik(arm_, X_W, *ik_hint_, o);
-  if (!r.reached && ik_hint_) r = robot::solve_ik(arm_, turned, *ik_hint_, o);
+  // when the arm's present configuration leads nowhere (a local minimum of the IK), from
+  // the arm's rest pose
+  if (!r.reached) r = robot::solve_ik(arm_, X_W, home_, o);
+  if (!r.reached) r = robot::solve_ik(arm_, turned, home_, o);
   if (!r.reached) {
     why = "the hand cannot reach the goal: " + r.message;
     return false;
@@ -384,6 +385,10 @@ bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
     waypoints.back() = X_W;
   else
     waypoints.push_back(X_W);
+  // a hand already as high as where it goes next needs no lift (after a handover, the hand
+  // taken away is near the top of the arm's reach)
+  const bool lifted = lift.translation().z() - up.z() < waypoints[1].translation().z();
+  if (!lifted) waypoints.erase(waypoints.begin());
   // every waypoint solved and every segment checked before the arm moves: a refused move
   // leaves the arm where it is
   std::vector<Stretch> route;
@@ -395,7 +400,7 @@ bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
       Eigen::VectorXd q;
       // the lift and the final descent may touch the leg the hand leaves or goes for
       const std::vector<int> skip =
-          (k == 0 || k + 1 == waypoints.size()) ? ignore : std::vector<int>{};
+          ((lifted && k == 0) || k + 1 == waypoints.size()) ? ignore : std::vector<int>{};
       if (!solve(waypoints[k], from, skip, q, why)) return false;
       std::vector<Eigen::VectorXd> path;
       if (!plan_path(from, q, skip, path, why)) return false;
@@ -705,7 +710,6 @@ bool PhysicalWorld::reach_palm(std::string& why, std::string& note) {
 
   // the arm brings the leg over the expected palm and waits there, as high as it reaches up
   // to pre_handover_height: clear of the user's hand and of the head camera's line of sight
-  ik_hint_ = arm_.gather(sim_.targets());
   for (const double f : {1.0, 0.6, 0.3}) {
     const Eigen::Vector3d wait =
         expected + up + Eigen::Vector3d(0, 0, f * options_.pre_handover_height);
@@ -739,9 +743,7 @@ bool PhysicalWorld::reach_palm(std::string& why, std::string& note) {
     }
   }
   // and lowers the leg onto it
-  const bool ok = move_hand(hand_pose_at(palm + up), false, {}, why);
-  ik_hint_.reset();
-  return ok;
+  return move_hand(hand_pose_at(palm + up), false, {}, why);
 }
 
 double PhysicalWorld::look_at(const Eigen::Vector3d& target) {
@@ -764,6 +766,8 @@ double PhysicalWorld::look_at(const Eigen::Vector3d& target) {
 }
 
 double PhysicalWorld::gaze(int e) {
+  // the next table's legs are put out before the robot looks for one
+  restock();
   const double t0 = sim_.time();
   const std::string& name = task_.vocabulary().vocab().gaze(e);
   const auto& sc = sim_.scene();

@@ -209,7 +209,7 @@ class PhysicalWorld final : public task::World {
   double user_time_ = 0.0;  // simulated time the user's hand moved (not the robot's NT)
   std::optional<Eigen::Vector3d> seen_palm_;  // the palm the robot's eyes saw last
   PalmEyes palm_eyes_;
-  std::optional<Eigen::VectorXd> ik_hint_;  // a second IK seed (reach_palm)
+  Eigen::VectorXd home_;  // the left arm's rest pose (chain positions), an IK seed
   HandoverStats handover_stats_;
   double plan_wall_ = 0.0;  // wall-clock time spent planning, all actions so far
   double nt_plan_s_ = 0.0, nt_exec_s_ = 0.0;

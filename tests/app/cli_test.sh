@@ -153,6 +153,10 @@ entries = [e for r in rows if r['detected'] for e in r['detected'].split(';')]
 for e in entries:
     assert re.fullmatch(r'(pointing|give_me|grasp|release|thumb_up|thumb_down|discard)@[01]\.\d\d', e), e
 assert len(entries) == m['gestures'], (len(entries), m['gestures'])
+# every handover went to the palm the head camera saw, within 3 cm of the true palm
+assert m['handovers'] >= 1 and m['handover_palms_seen'] == m['handovers'], m
+assert m['handover_palms_missed'] == 0, m
+assert 0 < m['handover_palm_error_mean_m'] <= m['handover_palm_error_max_m'] < 0.03, m
 PY
   env -u DISPLAY "$pilsim" run "$tmp/cam.json" --out "$tmp/b" -q || fail "second run exited $?"
   cmp "$tmp/a/trace.tsv" "$tmp/b/trace.tsv" || fail "same seed, different traces"

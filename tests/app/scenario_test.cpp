@@ -66,6 +66,29 @@ TEST(Scenario, TheUserMarginOfThePhysicalWorld) {
             std::string::npos);
 }
 
+TEST(Scenario, TheUsersHandoverSpot) {
+  // docs/physical.md, "Where the palm is": absent = drawn from the seed
+  const app::Scenario d = app::parse_scenario(json::object(), "x.json");
+  EXPECT_FALSE(d.user.handover_offset_m.has_value());
+  EXPECT_DOUBLE_EQ(d.user.handover_spread_m, 0.01);
+  const app::Scenario sc = app::parse_scenario(
+      {{"user", {{"handover_offset_m", {0.03, -0.02, 0.01}}, {"handover_spread_m", 0}}}},
+      "x.json");
+  ASSERT_TRUE(sc.user.handover_offset_m.has_value());
+  EXPECT_EQ(*sc.user.handover_offset_m, (std::array<double, 3>{0.03, -0.02, 0.01}));
+  EXPECT_DOUBLE_EQ(sc.user.handover_spread_m, 0.0);
+  for (const json& bad : {json{0.1, 0.0}, json{0.0, 0.0, 0.5}, json{0.0, "up", 0.0}, json(0.02)})
+    EXPECT_NE(error_of({{"user", {{"handover_offset_m", bad}}}}).find("s.json: /user/handover_offset_m"),
+              std::string::npos)
+        << bad.dump() << ": " << error_of({{"user", {{"handover_offset_m", bad}}}});
+  EXPECT_NE(error_of({{"user", {{"handover_offset_m", {0.0, 0.0, 0.5}}}}})
+                .find("expected [x, y, z] in metres, each within [-0.1, 0.1]"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"user", {{"handover_spread_m", 0.2}}}})
+                .find("/user/handover_spread_m: expected a spread in [0, 0.05] m"),
+            std::string::npos);
+}
+
 TEST(Scenario, MergedVocabularyAndCustomMeanings) {
   const app::Scenario sc = app::parse_scenario(
       {{"vocabulary", "merged"},

@@ -1,6 +1,7 @@
 // The physical world (issues 3 and 4): grasps that hold at full speed, legs knocked off the
 // table, slips, a 3-table episode that ends with every leg in a socket; motions timed within
-// the joint limits, blocked motions, re-planning when the scene changed, the user margin.
+// the joint limits, blocked motions, re-planning when the scene changed, the user margin;
+// the handover pose from the palm the robot's eyes saw (issue 6).
 #include "physical/physical_world.h"
 
 #include <gtest/gtest.h>
@@ -299,6 +300,65 @@ TEST(PhysicalWorld, TheArmKeepsTheUserMarginFromTheUsersHand) {
   const auto why = r.world.blocked_at(q, {});
   ASSERT_TRUE(why.has_value());
   EXPECT_NE(why->find("of the user's hand"), std::string::npos) << *why;
+}
+
+TEST(PhysicalWorld, TheHandoverGoesToThePalmTheEyesSawNotToTheTrueOne) {
+  // the user holds its hand 4 cm off the nominal point; the eyes see it 2 cm nearer the
+  // robot than it is: the leg is lowered over the palm as seen, and handed over
+  const Eigen::Vector3d nominal = sim::SceneSpec{}.user_palm_handover;
+  const Eigen::Vector3d truth = nominal + Eigen::Vector3d(0.02, -0.03, 0.01);
+  physical::PhysicalOptions o;
+  o.user_palm = [&](int) { return truth; };
+  Rig r(o);
+  std::vector<Eigen::Vector3d> asked_near;
+  Eigen::Vector3d bias(-0.02, 0, 0);
+  bool blind = false;
+  r.world.set_palm_eyes([&](const Eigen::Vector3d& held, const Eigen::Vector3d& expected)
+                            -> std::optional<Eigen::Vector3d> {
+    asked_near.push_back(expected);
+    EXPECT_LT((r.sim.user_hand().translation() - held).norm(), 1e-6) << "the hand is out";
+    if (blind) return std::nullopt;
+    return held + bias;
+  });
+  const int grasp = robin().link("left_grasp");
+  const Eigen::Vector3d up(0, 0, o.handover_height + o.grasp_depth);
+  auto hand_at = [&] { return robin().link_poses(r.sim.targets())[grasp].translation(); };
+
+  ASSERT_FALSE(r.world.execute(A("object")).failed);
+  ASSERT_TRUE(r.world.execute(A("close")).effect.grasped);
+  auto out = r.world.execute(A("human"));
+  ASSERT_FALSE(out.failed) << out.message;
+  ASSERT_EQ(asked_near.size(), 1u);
+  EXPECT_LT((asked_near[0] - nominal).norm(), 1e-12) << "the first look: the nominal point";
+  EXPECT_LT((hand_at() - (truth + bias + up)).norm(), 0.003) << "over the seen palm";
+  EXPECT_GT((hand_at() - (truth + up)).norm(), 0.015) << "not over the true one";
+  EXPECT_EQ(r.world.handover_stats().palms_seen, 1);
+  EXPECT_NEAR(r.world.handover_stats().palm_error_max_m, 0.02, 1e-9);
+  EXPECT_LT((r.world.handover_point() - (truth + bias)).norm(), 1e-12);
+  out = r.world.execute(A("open"));
+  ASSERT_FALSE(out.failed) << out.message;
+  EXPECT_TRUE(out.effect.delivered);
+  EXPECT_EQ(r.world.task().leg(0), task::LegState::delivered);
+
+  // the next handover: the robot looks where it saw the palm last; seen 30 cm off, the
+  // sighting is not taken; not seen at all, the leg goes where the robot expected the palm
+  for (const bool no_eyes : {false, true}) {
+    blind = no_eyes;
+    bias = Eigen::Vector3d(0, 0.3, 0);
+    ASSERT_FALSE(r.world.execute(A("object")).failed);
+    ASSERT_TRUE(r.world.execute(A("close")).effect.grasped);
+    out = r.world.execute(A("human"));
+    ASSERT_FALSE(out.failed) << out.message;
+    EXPECT_LT((asked_near.back() - (truth + Eigen::Vector3d(-0.02, 0, 0))).norm(), 1e-12);
+    EXPECT_NE(out.effect.note.find(no_eyes ? "not seen" : "too far"), std::string::npos)
+        << out.effect.note;
+    EXPECT_LT((hand_at() - (truth + Eigen::Vector3d(-0.02, 0, 0) + up)).norm(), 0.003);
+    ASSERT_TRUE(r.world.execute(A("open")).effect.delivered);
+  }
+  EXPECT_EQ(r.world.handover_stats().handovers, 3);
+  EXPECT_EQ(r.world.handover_stats().palms_seen, 1);
+  EXPECT_EQ(r.world.handover_stats().palms_missed, 2);
+  EXPECT_EQ(r.sim.contacts_robot_user(), 0);
 }
 
 }  // namespace
