@@ -101,7 +101,10 @@ vision::HandDetection CameraPerception::look(const ShownGesture& g, const Gestur
         if (row[u] > 0.0f && (cam.unproject(u, v, row[u]) - *near).norm() > r) row[u] = 0.0f;
     }
   }
-  const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, cam);
+  // with the known scene blanked, a hand held low over the table is still a hand
+  vision::DetectorOptions o = detector_.options();
+  if (near) o.min_hand_height_m = 0.03;
+  const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, cam, o);
   last_ = d;
   if (on_view_) on_view_(view, d);
   return d;

@@ -1,6 +1,7 @@
 #include "robot/gaze.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace robot {
@@ -35,11 +36,16 @@ GazeResult HeadGaze::look_at(const Eigen::VectorXd& q_model, const Eigen::Vector
   for (int it = 0; it < 100; ++it) {
     const Eigen::Isometry3d X = chain_.forward(q);
     r.error_rad = gaze_error(X, p_W);
-    if (r.error_rad < kTolerance * 0.2) break;
+    // the image stays upright: the camera's x axis (image right) horizontal
+    const Eigen::Vector3d x = X.linear().col(0), y = X.linear().col(1), z = X.linear().col(2);
+    const double tilt = x.z();
+    if (r.error_rad < kTolerance * 0.2 && std::abs(tilt) < 1e-3) break;
     // rotate the optical axis z onto the target direction d: dtheta = z x d
-    const Eigen::Vector3d z = X.linear().col(2);
     const Eigen::Vector3d d = (p_W - X.translation()).normalized();
-    const Eigen::Vector3d e = z.cross(d).normalized() * r.error_rad;
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    if (r.error_rad > 1e-12) e = z.cross(d).normalized() * r.error_rad;
+    // and about the optical axis until x is level again (a turn a about z moves x by a y)
+    if (std::abs(y.z()) > 0.1) e += z * std::clamp(-tilt / y.z(), -0.2, 0.2);
     const Eigen::MatrixXd Jw = chain_.jacobian(q).bottomRows<3>();
     const Eigen::Matrix3d A = Jw * W * Jw.transpose() + 1e-4 * Eigen::Matrix3d::Identity();
     Eigen::VectorXd dq = W * Jw.transpose() * A.ldlt().solve(e);

@@ -163,14 +163,20 @@ bool GestureDetector::trained() const {
   return model_ && model_->trees && model_->trees->isTrained();
 }
 
-HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& depth_in,
+HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& depth,
                                          const PinholeCamera& cam) const {
+  return observe(bgr, depth, cam, options_);
+}
+
+HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& depth_in,
+                                         const PinholeCamera& cam,
+                                         const DetectorOptions& opt) const {
   check_images(bgr, depth_in);
   const cv::Mat z = depth_in_metres(depth_in);
   HandObservation obs;
   obs.mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
   cv::Mat valid;
-  cv::inRange(z, 1e-3, options_.max_depth_m, valid);
+  cv::inRange(z, 1e-3, opt.max_depth_m, valid);
   const cv::Mat skin = skin_mask(bgr) & valid;
   const cv::Mat cut = skin & ~depth_edges(z);
 
@@ -181,7 +187,7 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
   double best_z = 1e9;
   for (int l = 1; l < n; ++l) {
     const int area = stats.at<int>(l, cv::CC_STAT_AREA);
-    if (area < options_.min_hand_pixels / 2) continue;
+    if (area < opt.min_hand_pixels / 2) continue;
     std::vector<float> zs;
     zs.reserve(static_cast<std::size_t>(area));
     const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
@@ -194,7 +200,7 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
     const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
     if (m2 < 0.002 || m2 > 0.05) continue;
     const Vector3d p = cam.unproject(centroids.at<double>(l, 0), centroids.at<double>(l, 1), zm);
-    if (p.z() < options_.table_height + 0.1) continue;
+    if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (zm < best_z) {
       best_z = zm;
       best = l;
@@ -217,7 +223,7 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
       big_area = stats.at<int>(l, cv::CC_STAT_AREA);
       big = l;
     }
-  if (big < 0 || big_area < options_.min_hand_pixels) return obs;
+  if (big < 0 || big_area < opt.min_hand_pixels) return obs;
   obs.mask = labels == big;
   obs.box = cv::Rect(stats.at<int>(big, cv::CC_STAT_LEFT), stats.at<int>(big, cv::CC_STAT_TOP),
                      stats.at<int>(big, cv::CC_STAT_WIDTH), stats.at<int>(big, cv::CC_STAT_HEIGHT));
@@ -299,15 +305,20 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
   g[k++] = static_cast<float>(reach_up * 10.0);
   g[k++] = static_cast<float>(reach_down * 10.0);
   g[k++] = static_cast<float>(np * (best_z / cam.fx) * (best_z / cam.fy) * 100.0);
-  g[k++] = static_cast<float>((obs.centroid_W.z() - options_.table_height) * 2.0);
+  g[k++] = static_cast<float>((obs.centroid_W.z() - opt.table_height) * 2.0);
   g[k++] = static_cast<float>(obs.box.width > 0 ? double(obs.box.height) / obs.box.width : 0);
   return obs;
 }
 
 HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
                                       const PinholeCamera& cam) const {
+  return detect(bgr, depth, cam, options_);
+}
+
+HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
+                                      const PinholeCamera& cam, const DetectorOptions& opt) const {
   HandDetection det;
-  const HandObservation obs = observe(bgr, depth, cam);
+  const HandObservation obs = observe(bgr, depth, cam, opt);
   if (!obs.found) return det;
   det.hand_found = true;
   det.box = obs.box;
@@ -327,7 +338,7 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
     det.best = static_cast<int>(std::max_element(det.scores.begin(), det.scores.end()) -
                                 det.scores.begin());
     det.confidence = det.scores[det.best];
-    det.gesture = det.confidence >= options_.confidence_threshold ? det.best : kNone;
+    det.gesture = det.confidence >= opt.confidence_threshold ? det.best : kNone;
   }
   // the palm: the centroid of the hand's points (with the pointing finger left out), half a
   // palm's thickness behind the visible surface
@@ -389,7 +400,7 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
       // the surface seen lies about a finger's radius in front of the finger's axis
       const Vector3d toward = (o - cam.X_WC.translation()).normalized();
       det.ray_origin_W = o + 0.008 * (toward - toward.dot(d) * d);
-      det.table_point_W = intersect_plane_z(det.ray_origin_W, det.ray_dir_W, options_.table_height);
+      det.table_point_W = intersect_plane_z(det.ray_origin_W, det.ray_dir_W, opt.table_height);
     }
   }
   return det;

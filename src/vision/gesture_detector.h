@@ -54,6 +54,9 @@ struct DetectorOptions {
   double max_depth_m = 2.5;
   // fewest hand pixels for a hand to count as found
   int min_hand_pixels = 150;
+  // a hand's centre lies at least this high above the table (skin-coloured legs lying on it
+  // are not hands); lower it where the known scene was blanked from the depth image
+  double min_hand_height_m = 0.1;
 };
 
 struct HandDetection {
@@ -114,8 +117,13 @@ class GestureDetector {
   // bgr: CV_8UC3; depth: CV_32FC1 in metres or CV_16UC1 in millimetres, 0 = no depth; both
   // the same size. Throws std::invalid_argument for images of the wrong type or size.
   HandDetection detect(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam) const;
+  // the same with other options than the detector's own (the classifier stays the same)
+  HandDetection detect(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
+                       const DetectorOptions& options) const;
   // the segmentation and features alone (what detect() classifies)
   HandObservation observe(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam) const;
+  HandObservation observe(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
+                          const DetectorOptions& options) const;
 
   // trains the classifier on feature vectors (feature_size() each) and their labels (0..5);
   // deterministic: the same samples in the same order give the same model

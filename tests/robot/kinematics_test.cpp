@@ -159,6 +159,27 @@ TEST(Gaze, LooksAtTargetsOnTheTableAndAtTheUsersFace) {
   }
 }
 
+TEST(Gaze, TheImageStaysUprightFromGazeToGaze) {
+  // the neck has a roll joint: a gaze that only aims the optical axis lets the image roll,
+  // gaze after gaze (a user seen 40 degrees askew is no longer read). Every gaze, from where
+  // the last one left the head, keeps the camera's x axis (image right) level.
+  const auto& m = robin();
+  robot::HeadGaze head(m);
+  const Eigen::Vector3d targets[] = {{0.85, 0.5, 0.86}, {1.32, 0.07, 1.31}, {0.85, 0.05, 0.83},
+                                     {0.9, 0.56, 0.75}, {1.3, -0.5, 0.8},   {0.85, 0.5, 1.2},
+                                     {1.32, 0.07, 1.31}};
+  Eigen::VectorXd q = m.zero();
+  for (int round = 0; round < 3; ++round)
+    for (const auto& p : targets) {
+      const robot::GazeResult r = head.look_at(q, p);
+      ASSERT_TRUE(r.reached) << p.transpose() << ": " << r.message;
+      const Eigen::Isometry3d X = head.chain().forward(head.chain().gather(r.q));
+      EXPECT_LT(std::abs(std::asin(X.linear()(2, 0))), 0.2 * kDeg) << p.transpose();
+      EXPECT_LT(X.linear()(2, 1), -0.5) << "image down is world down";
+      q = r.q;
+    }
+}
+
 TEST(Gaze, ATargetBehindTheHeadIsReported) {
   robot::HeadGaze head(robin());
   const robot::GazeResult r = head.look_at(robin().zero(), Eigen::Vector3d(-1.0, 0.0, 1.4));
