@@ -94,7 +94,7 @@ vision::HandDetection CameraPerception::look(const ShownGesture& g, const Gestur
   depth.setTo(0.0f, known_mask(view.camera, view.frame.depth, near.has_value()));
   const vision::PinholeCamera cam = pinhole(view.camera);
   if (near) {
-    const double r = options_.palm_search_m;
+    const double r = options_.palm_look_m;
     for (int v = 0; v < depth.rows; ++v) {
       float* row = depth.ptr<float>(v);
       for (int u = 0; u < depth.cols; ++u)

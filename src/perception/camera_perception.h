@@ -31,8 +31,8 @@ struct CameraPerceptionOptions {
   // interaction effort per detection, drawn uniformly (section 4.2), as for the oracle
   double time_min_s = 1.5;
   double time_max_s = 2.5;
-  // locate_palm: how far from where the robot expects the palm it looks for it (m)
-  double palm_search_m = 0.2;
+  // locate_palm: only what lies this near where the robot expects the palm is looked at (m)
+  double palm_look_m = 0.2;
 };
 
 class CameraPerception final : public task::Perception {
@@ -52,7 +52,7 @@ class CameraPerception final : public task::Perception {
   // with its centre at held_at (the simulator's truth: it only poses the hand that is drawn);
   // renders the head camera as it looks now, blanks what the robot knows of the scene (its
   // own body, the leg it holds, the table and the legs on it) and everything farther than
-  // palm_search_m from `near` (where the robot expects the palm), and returns the palm centre
+  // palm_look_m from `near` (where the robot expects the palm), and returns the palm centre
   // the detector finds there, or nothing when it finds no hand.
   std::optional<Eigen::Vector3d> locate_palm(const Eigen::Vector3d& held_at,
                                              const Eigen::Vector3d& near);
@@ -73,7 +73,7 @@ class CameraPerception final : public task::Perception {
   // is not nearer than the model (2 cm)
   cv::Mat known_mask(const render::Camera& camera, const cv::Mat& seen_depth, bool whole_scene);
   // poses and renders the hand, blanks the known (and, with `near`, all that is farther than
-  // palm_search_m from it) and detects (on_view, last())
+  // palm_look_m from it) and detects (on_view, last())
   vision::HandDetection look(const ShownGesture& g, const GestureUser& user,
                              const std::optional<Eigen::Vector3d>& near);
   std::set<std::string> robot_links_;

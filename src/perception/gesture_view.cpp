@@ -180,20 +180,20 @@ std::vector<render::Body> gesture_bodies(const sim::SimWorld& world, const sim::
   Vector3d out = Vector3d(0, 0.35, -1.0) - Vector3d(0, 0.35, -1.0).dot(axis) * axis;
   if (out.norm() < 1e-6) out = Vector3d::UnitY();
   const Vector3d E = S + x * axis + h * out.normalized();
-  render::Body up;
-  up.name = "user_upper_arm";
-  up.mesh = "mannequin_upper_arm.glb";
-  up.X_WB = frame_along_z(S, S - E);
-  up.scale = Vector3d(1, 1, (E - S).norm() / 0.30);
-  up.colour = scene.shirt;
-  bodies.push_back(up);
-  render::Body fa;
-  fa.name = "user_forearm";
-  fa.mesh = "mannequin_forearm.glb";
-  fa.X_WB = frame_along_z(E, E - W);
-  fa.scale = Vector3d(1, 1, (W - E).norm() / 0.27);
-  fa.colour = scene.shirt;
-  bodies.push_back(fa);
+  // a sleeved segment from `from` to `to`: the mesh (`mesh_length` long, along its -z from
+  // its origin) stretched to the distance between them
+  auto sleeve = [&](const char* name, const char* mesh, const Vector3d& from, const Vector3d& to,
+                    double mesh_length) {
+    render::Body b;
+    b.name = name;
+    b.mesh = mesh;
+    b.X_WB = frame_along_z(from, from - to);
+    b.scale = Vector3d(1, 1, (to - from).norm() / mesh_length);
+    b.colour = scene.shirt;
+    bodies.push_back(b);
+  };
+  sleeve("user_upper_arm", "mannequin_upper_arm.glb", S, E, 0.30);
+  sleeve("user_forearm", "mannequin_forearm.glb", E, W, 0.27);
   return bodies;
 }
 
