@@ -187,8 +187,12 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
       camera->on_view([&, n = 0](const perception::GestureView& view,
                                  const vision::HandDetection& d) mutable {
         char stem[96];
-        std::snprintf(stem, sizeof stem, "seen_%04d_%s_as_%s", ++n,
-                      sim::gesture_name(view.truth.gesture), vision::gesture_name(d.gesture));
+        if (view.truth.held_out)  // the handover: only the palm is looked for
+          std::snprintf(stem, sizeof stem, "seen_%04d_handover_palm_%s", ++n,
+                        d.hand_found ? "found" : "not_found");
+        else
+          std::snprintf(stem, sizeof stem, "seen_%04d_%s_as_%s", ++n,
+                        sim::gesture_name(view.truth.gesture), vision::gesture_name(d.gesture));
         images->dump_frame(view.frame, stem);
       });
     episode.set_observer([&](int step, const std::string& phase) {

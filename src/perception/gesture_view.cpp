@@ -220,6 +220,7 @@ GestureView render_gesture(sim::SimWorld& world, render::Renderer& renderer,
   v.truth.gesture = shown.gesture;
   v.truth.target = req.target;
   v.truth.palm_W = v.truth.hand.world.palm_centre;
+  v.truth.held_out = shown.palm_at.has_value();
   world.set_user_hand_shape(sim::hand_bodies(v.truth.hand));
   bool in_view = true;
   const sim::HandShape& hs = v.truth.hand.world;

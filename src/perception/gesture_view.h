@@ -76,6 +76,7 @@ struct GestureTruth {
   std::optional<Eigen::Vector3d> target;             // pointing: the aimed point
   Eigen::Vector3d palm_W = Eigen::Vector3d::Zero();  // the palm centre
   bool in_view = false;  // every key point of the hand projects inside the image
+  bool held_out = false;  // the hand held out for a handover (ShownGesture::palm_at)
 };
 
 struct GestureView {

@@ -158,8 +158,15 @@ assert m['handovers'] >= 1 and m['handover_palms_seen'] == m['handovers'], m
 assert m['handover_palms_missed'] == 0, m
 assert 0 < m['handover_palm_error_mean_m'] <= m['handover_palm_error_max_m'] < 0.03, m
 PY
-  env -u DISPLAY "$pilsim" run "$tmp/cam.json" --out "$tmp/b" -q || fail "second run exited $?"
+  # the second run dumps what the camera saw (the trace is the same with and without dumps):
+  # one look for the palm per handover, each found
+  env -u DISPLAY "$pilsim" run "$tmp/cam.json" --out "$tmp/b" --dump-images "$tmp/seen" -q \
+    || fail "second run exited $?"
   cmp "$tmp/a/trace.tsv" "$tmp/b/trace.tsv" || fail "same seed, different traces"
+  handovers=$(python3 -c "import json; print(json.load(open('$tmp/a/metrics.json'))['handovers'])")
+  found=$(ls "$tmp/seen" | grep -c "_handover_palm_found_rgb.png")
+  [ "$found" -eq "$handovers" ] || fail "$found palm views found for $handovers handovers"
+  ls "$tmp/seen" | grep -q "_handover_palm_not_found" && fail "a palm view without a palm"
   ;;
 sweep_jobs_independent)
   "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"
