@@ -18,6 +18,7 @@
 #include "app/outputs.h"
 #include "app/render_cmd.h"
 #include "app/scenario.h"
+#include "app/study.h"
 #include "app/sweep.h"
 #include "app/view/demo.h"
 #include "app/view/viewer.h"
@@ -138,10 +139,35 @@ int cmd_run(const RunArgs& a) {
   return 0;
 }
 
+// `pilsim sweep` on a scenario with a `study` block: the user study of section 4.3
+int cmd_study(const SweepArgs& a, const Scenario& sc) {
+  if (!a.methods.empty() || !a.rates.empty() || a.reps > 0)
+    throw InputError(sc.file + ": /study: the user study sets its own behaviours, rate and "
+                     "participants; --methods, --rates and --reps do not apply");
+  StudyOptions opt;
+  opt.jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.seed = a.seed_set ? a.seed : sc.seed;
+  opt.progress = !a.quiet && isatty(STDERR_FILENO);
+  const StudyResult r = run_study(sc, opt);
+  write_files(a.out, {{"results.csv", study_csv(r)},
+                      {"summary.json", summary_json({{}, r.summary}).dump(2) + "\n"},
+                      {"table2.json", table2_json(r).dump(2) + "\n"},
+                      {"table2.md", table2_md(r)}});
+  if (!a.quiet) {
+    std::cout << table2_md(r);
+    std::printf("%zu assemblies of %d participants; wrote %s/{results.csv,summary.json,"
+                "table2.json,table2.md}\n",
+                r.assemblies.size(), sc.study->participants, a.out.c_str());
+  }
+  return 0;
+}
+
 int cmd_sweep(const SweepArgs& a) {
   Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
   sc.world = "symbolic";
   sc.perception = "oracle";
+  if (sc.study) return cmd_study(a, sc);
   SweepOptions opt;
   opt.methods = a.methods.empty() ? sc.sweep.methods : split(a.methods);
   for (const auto& m : opt.methods)

@@ -27,6 +27,8 @@ double metric_value(const loop::EpisodeResult& r, const std::string& name) {
   if (name == "corrections") return c.corrections;
   if (name == "misdetections") return c.misdetections;
   if (name == "discarded") return c.discarded;
+  if (name == "unseen_gestures") return c.unseen_gestures;
+  if (name == "early_gestures") return c.early_gestures;
   throw std::invalid_argument("unknown metric '" + name + "'");
 }
 
@@ -97,7 +99,7 @@ std::string summary_text(const Scenario& sc, const EpisodeSpec& spec,
                 "%s: method %s, d = %.2f, seed %llu, %s world, %s perception\n"
                 "  legs delivered %d/%d%s%s\n"
                 "  user gestures  %d (%d instructions + %d feedback)\n"
-                "  robot actions  %d (%d manipulations + %d action gazes), %d face gazes\n"
+                "  robot actions  %d (%d manipulations + %d action gazes + %d face gazes)\n"
                 "  predictions    %d used, %d rejected; %d corrections\n"
                 "  IE %.1f s, NT %.1f s, RAD %.3f\n",
                 sc.name.c_str(), spec.method.c_str(), spec.detection_rate,

@@ -1,6 +1,7 @@
 #include "app/scenario.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -132,6 +133,9 @@ user::UserProfile parse_user(JsonReader r, const task::TaskVocabulary& tv) {
   p.thumb_up_when_right = r.probability("thumb_up_when_right", p.thumb_up_when_right);
   p.thumb_down_when_wrong = r.probability("thumb_down_when_wrong", p.thumb_down_when_wrong);
   p.trust = r.probability("trust", p.trust);
+  p.gesture_when_wrong = r.probability("gesture_when_wrong", p.gesture_when_wrong);
+  p.early_gesture_prob = r.probability("early_gesture_prob", p.early_gesture_prob);
+  p.unseen_prob = r.probability("unseen_prob", p.unseen_prob);
   p.busy_prob = r.probability("busy_prob", p.busy_prob);
   p.busy_after_delivery = r.integer("busy_after_delivery", p.busy_after_delivery, 0, 100);
   p.busy_s = r.non_negative("busy_s", p.busy_s);
@@ -152,6 +156,37 @@ user::UserProfile parse_user(JsonReader r, const task::TaskVocabulary& tv) {
     throw InputError(r.file() + ": " + r.path() + ": " + e.what());
   }
   return p;
+}
+
+// a probability range [lo, hi] that each participant's trait is drawn from
+std::array<double, 2> trait_range(JsonReader& r, const char* key, std::array<double, 2> fallback) {
+  if (!r.has(key)) return fallback;
+  const std::vector<double> v = r.numbers(key, {});
+  if (v.size() != 2 || !(v[0] >= 0.0 && v[0] <= v[1] && v[1] <= 1.0))
+    r.fail(key, "[min, max], probabilities with min <= max");
+  return {v[0], v[1]};
+}
+
+Scenario::Study parse_study(JsonReader r) {
+  Scenario::Study st;
+  st.participants = r.integer("participants", st.participants, 1, 10000);
+  st.group_1 = r.integer("group_1", st.participants / 2, 0, st.participants);
+  st.reactive = r.string("reactive", st.reactive);
+  st.proactive = r.string("proactive", st.proactive);
+  for (const char* k : {"reactive", "proactive"})
+    if (!pil::is_known_method(k == std::string("reactive") ? st.reactive : st.proactive))
+      r.fail(k, "a method name (pil2, pil1, reactive, oracle, irl1[@a], irl2[@a])");
+  JsonReader h = r.object("habits");
+  st.palm_habits = h.numbers("palm", st.palm_habits);
+  if (st.palm_habits.empty() || std::any_of(st.palm_habits.begin(), st.palm_habits.end(),
+                                            [](double x) { return !(x >= 0.0 && x <= 1.0); }))
+    h.fail("palm", "a non-empty list of palm probabilities in [0, 1]");
+  st.thumb_up_when_right = trait_range(h, "thumb_up_when_right", st.thumb_up_when_right);
+  st.early_gesture_prob = trait_range(h, "early_gesture_prob", st.early_gesture_prob);
+  st.unseen_prob = trait_range(h, "unseen_prob", st.unseen_prob);
+  h.finish();
+  r.finish();
+  return st;
 }
 
 user::DetectorModel parse_detector(JsonReader r) {
@@ -258,7 +293,9 @@ const std::vector<std::string>& metric_names() {
                                              "predictions_rejected",
                                              "corrections",
                                              "misdetections",
-                                             "discarded"};
+                                             "discarded",
+                                             "unseen_gestures",
+                                             "early_gestures"};
   return k;
 }
 
@@ -356,6 +393,8 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
     if (!(d >= 0.0 && d <= 1.0)) sw.fail("rates", "detection rates in [0, 1]");
   sc.sweep.reps = sw.integer("reps", sc.sweep.reps, 1, 100000);
   sw.finish();
+
+  if (r.has("study")) sc.study = parse_study(r.object("study"));
 
   sc.learnt_file = r.string("learnt", "");
   if (!sc.learnt_file.empty() && std::filesystem::path(sc.learnt_file).is_relative())

@@ -3,6 +3,7 @@
 // `pilsim check`. Every field has a default; every unknown field is an error.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -85,6 +86,21 @@ struct Scenario {
     std::vector<double> rates{0.6, 0.8, 1.0};
     int reps = 20;
   } sweep;
+  // the user study of section 4.3 (`pilsim sweep` runs it when present): participants
+  // with their own seeds and habits, each assembling once with each behaviour
+  struct Study {
+    int participants = 22;
+    int group_1 = 11;  // the first group_1 meet the reactive robot first, the rest proactive
+    std::string reactive = "reactive";
+    std::string proactive = "pil2";
+    // each participant's habits, drawn from its seed: palm_prob is one of `palm_habits`
+    // (always palm, always place, either), the others uniformly from [min, max]
+    std::vector<double> palm_habits{1.0, 0.0, 0.5};
+    std::array<double, 2> thumb_up_when_right{0.0, 0.2};
+    std::array<double, 2> early_gesture_prob{0.0, 0.2};
+    std::array<double, 2> unseen_prob{0.0, 0.15};
+  };
+  std::optional<Study> study;
   std::string learnt_file;  // learnt associations to start from ("" = none)
   Expect expect;
 };

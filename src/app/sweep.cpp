@@ -22,7 +22,14 @@ void draw_progress(int done, int total) {
   std::fflush(stderr);
 }
 
-// mean and sample standard deviation
+}  // namespace
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
 void mean_sd(const std::vector<double>& v, double& mean, double& sd) {
   mean = sd = 0.0;
   if (v.empty()) return;
@@ -34,13 +41,34 @@ void mean_sd(const std::vector<double>& v, double& mean, double& sd) {
   sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
 }
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  return buf;
+void run_parallel(std::size_t n, int jobs, bool progress,
+                  const std::function<void(std::size_t)>& work_on) {
+  // workers take items by index; each writes only its own slot
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex, error_mutex;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (size_t i = next++; i < n; i = next++) {
+      try {
+        work_on(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+      const int k = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        draw_progress(k, static_cast<int>(n));
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::max(1, jobs); ++j) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
 }
-
-}  // namespace
 
 SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
   SweepResult out;
@@ -49,41 +77,18 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
       for (int rep = 0; rep < opt.reps; ++rep)
         out.episodes.push_back({m, d, rep, rep_seed(opt.seed, rep), {}, 0, false});
 
-  // workers take episodes by index; each writes only its own slot
-  std::atomic<size_t> next{0};
-  std::atomic<int> done{0};
-  std::mutex progress_mutex, error_mutex;
-  std::exception_ptr error;
-  auto work = [&] {
-    for (size_t i = next++; i < out.episodes.size(); i = next++) {
-      SweepEpisode& e = out.episodes[i];
-      try {
-        EpisodeSpec spec = default_spec(sc);
-        spec.method = e.method;
-        spec.detection_rate = e.detection_rate;
-        spec.seed = e.seed;
-        spec.start = opt.start;
-        const EpisodeRun run = run_episode(sc, spec);
-        e.counters = run.result.counters;
-        e.steps = static_cast<int>(run.result.trace.size());
-        e.completed = run.result.completed;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-      const int n = ++done;
-      if (opt.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        draw_progress(n, static_cast<int>(out.episodes.size()));
-      }
-    }
-  };
-  const int jobs = std::max(1, opt.jobs);
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  run_parallel(out.episodes.size(), opt.jobs, opt.progress, [&](std::size_t i) {
+    SweepEpisode& e = out.episodes[i];
+    EpisodeSpec spec = default_spec(sc);
+    spec.method = e.method;
+    spec.detection_rate = e.detection_rate;
+    spec.seed = e.seed;
+    spec.start = opt.start;
+    const EpisodeRun run = run_episode(sc, spec);
+    e.counters = run.result.counters;
+    e.steps = static_cast<int>(run.result.trace.size());
+    e.completed = run.result.completed;
+  });
 
   // summary per (method, rate), in input order
   size_t i = 0;
@@ -114,22 +119,30 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
   return out;
 }
 
+std::string counters_csv_columns() {
+  return "gestures,instruction_gestures,feedback_gestures,robot_actions,manipulations,"
+         "action_gazes,face_gazes,predictions_used,predictions_rejected,corrections,"
+         "misdetections,discarded,unseen_gestures,early_gestures,legs_delivered,legs_total,"
+         "ie_s,nt_s,rad";
+}
+
+std::string counters_csv(const loop::Counters& c) {
+  std::ostringstream s;
+  s << c.gestures() << ',' << c.instruction_gestures << ',' << c.feedback_gestures << ','
+    << c.robot_actions() << ',' << c.manipulations << ',' << c.action_gazes << ','
+    << c.face_gazes << ',' << c.predictions_used << ',' << c.predictions_rejected << ','
+    << c.corrections << ',' << c.misdetections << ',' << c.discarded << ','
+    << c.unseen_gestures << ',' << c.early_gestures << ',' << c.legs_delivered << ','
+    << c.legs_total << ',' << fmt(c.ie_s) << ',' << fmt(c.nt_s) << ',' << fmt(c.rad());
+  return s.str();
+}
+
 std::string results_csv(const SweepResult& r) {
   std::ostringstream s;
-  s << "method,detection_rate,rep,seed,completed,gestures,instruction_gestures,"
-       "feedback_gestures,robot_actions,manipulations,action_gazes,face_gazes,steps,"
-       "predictions_used,predictions_rejected,corrections,misdetections,discarded,"
-       "legs_delivered,legs_total,ie_s,nt_s,rad\n";
-  for (const auto& e : r.episodes) {
-    const loop::Counters& c = e.counters;
+  s << "method,detection_rate,rep,seed,completed,steps," << counters_csv_columns() << '\n';
+  for (const auto& e : r.episodes)
     s << e.method << ',' << fmt(e.detection_rate) << ',' << e.rep << ',' << e.seed << ','
-      << (e.completed ? 1 : 0) << ',' << c.gestures() << ',' << c.instruction_gestures << ','
-      << c.feedback_gestures << ',' << c.robot_actions() << ',' << c.manipulations << ','
-      << c.action_gazes << ',' << c.face_gazes << ',' << e.steps << ',' << c.predictions_used << ','
-      << c.predictions_rejected << ',' << c.corrections << ',' << c.misdetections << ','
-      << c.discarded << ',' << c.legs_delivered << ',' << c.legs_total << ',' << fmt(c.ie_s) << ','
-      << fmt(c.nt_s) << ',' << fmt(c.rad()) << '\n';
-  }
+      << (e.completed ? 1 : 0) << ',' << e.steps << ',' << counters_csv(e.counters) << '\n';
   return s.str();
 }
 

@@ -2,7 +2,9 @@
 // rate, `reps` repetitions each, in parallel, with the same results for any number of jobs.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -40,6 +42,18 @@ struct SweepResult {
 };
 
 SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt);
+
+// calls work_on(i) for every i < n on `jobs` threads (items taken in order, each call
+// writing only its own slot), with a progress bar on stderr; rethrows the first exception
+void run_parallel(std::size_t n, int jobs, bool progress,
+                  const std::function<void(std::size_t)>& work_on);
+// the counters of one episode as CSV columns (the header, then the values)
+std::string counters_csv_columns();
+std::string counters_csv(const loop::Counters& c);
+// a number as the CSV files write it ("%.6f")
+std::string fmt(double v);
+// mean and sample standard deviation (sd 0 for fewer than two values)
+void mean_sd(const std::vector<double>& v, double& mean, double& sd);
 
 // results.csv: one row per episode
 std::string results_csv(const SweepResult& r);

@@ -31,9 +31,19 @@ std::optional<task::Detection> Episode::show(const task::Sign& sign) {
       ++c.instruction_gestures;
     else
       ++c.feedback_gestures;
+    if (sign.kind == task::Sign::Kind::instruction && user_.shows_unseen()) {
+      // outside the camera's view or too brief (section 4.3): nothing is detected; the user
+      // sees no reaction and shows it again once the window has passed
+      ++c.unseen_gestures;
+      c.wait_s += config_.ready_window_s;
+      DetectedSign u;
+      u.unseen = true;
+      detected_.push_back(u);
+      continue;
+    }
     const task::Detection d = perception_.perceive(sign);
     c.ie_s += d.duration_s;
-    detected_.push_back({d.discarded, d.sign.kind, d.sign.id, d.confidence});
+    detected_.push_back({d.discarded, false, d.sign.kind, d.sign.id, d.confidence});
     if (d.discarded) {
       ++c.discarded;
       continue;
@@ -59,22 +69,55 @@ void Episode::record(TraceRow& row) {
   if (observer_) observer_(static_cast<int>(result_.trace.size()), "end");
 }
 
+Episode::Admitted Episode::admit(const task::Detection& det, int& doubted) {
+  Admitted out;
+  out.gesture = det.sign.id;
+  pil::Correction corr{out.gesture, false, false};
+  if (out.gesture != doubted)
+    corr = policy_.correct_gesture(out.gesture, s_prev_.value_or(pil::State{}), a_t_, h_t_,
+                                   world_.task().allowed(), s_prev_.has_value());
+  doubted = -1;
+  if (corr.invalid && !corr.corrected) {
+    // an invalid state the robot cannot correct: it looks at the user and waits; the same
+    // gesture shown again stands
+    ++result_.counters.invalid_uncorrected;
+    doubted = out.gesture;
+    out.stands = false;
+    return out;
+  }
+  if (corr.corrected) {
+    out.gesture = corr.gesture;
+    out.source = Source::corrected;
+    ++result_.counters.corrections;
+  } else if (det.sign.target.kind != task::Target::Kind::none) {
+    world_.point_at(det.sign.target);
+  }
+  return out;
+}
+
+bool Episode::goes_on() const {
+  // module 3 (pil-spec.md, "The ready window"): a proactive robot with a predicted gesture
+  // whose state has a known action does not gaze at the face; it goes on
+  return policy_.proactive() && prediction_ &&
+         policy_.knows(pil::State{*prediction_, a_t_, h_t_}) && !world_.task().allowed().empty();
+}
+
 EpisodeResult Episode::run() {
   result_ = {};
   Counters& c = result_.counters;
   const pil::Vocabulary& v = vocab_.vocab();
 
   // start: hand open and free at home, a_0 = open (section 2.2); the robot looks up, ready
-  int a_t = vocab_.initial_action();
-  int h_t = world_.task().hand_state();
+  a_t_ = vocab_.initial_action();
+  h_t_ = world_.task().hand_state();
+  s_prev_.reset();
+  prediction_.reset();
   if (observer_) observer_(0, "start");
   face_gaze();
 
-  std::optional<pil::State> s_prev;  // s_{t-1} of the last executed step
-  std::optional<int> prediction;     // g_{t+1} predicted after the last execution
   std::optional<std::pair<pil::State, int>> pending_rejection;  // a rejected predicted step
-  bool robot_waits = false;  // after a rejected prediction: wait for a gesture
-  int doubted = -1;          // a gesture just found invalid and not corrected
+  bool going_on = false;  // the last execution left a usable prediction: no face gaze
+  int doubted = -1;       // a gesture just found invalid and not corrected
   int t = 0;
   int windows = 0;
   int failures_in_a_row = 0;
@@ -85,39 +128,25 @@ EpisodeResult Episode::run() {
       break;
     }
 
-    // ---- the ready window: which gesture is in force? ----
+    // ---- which gesture is in force? ----
     user::Intent want = user_.intent(world_.task());
     if (want.action < 0 || want.sign.id < 0) {
       result_.stop_reason = "the user has no gesture for the next step";
       break;
     }
     const bool busy = user_.busy_now();
-    bool silent = busy || user_.relies_on_robot(want, world_.task());
-    if (person_) {  // a person in the loop overrides the virtual user
-      const PersonChoice pc = person_->instruction(want, silent, false);
-      if (pc.kind == PersonChoice::Kind::silence) silent = true;
-      if (pc.kind == PersonChoice::Kind::sign) silent = false, want.sign = pc.sign;
-    }
-
     pil::State s;
     Source source = Source::shown;
-    bool predicted = false;
-    if (silent && !robot_waits && prediction && policy_.proactive()) {
-      // module 3: go on as if the predicted gesture had been shown, if its state is known
-      const pil::State sp{*prediction, a_t, h_t};
-      if (policy_.knows(sp) && !world_.task().allowed().empty()) {
-        s = sp;
-        source = Source::predicted;
-        c.wait_s += config_.ready_window_s;  // the window passed without a gesture
-        predicted = true;
-        ++c.predictions_used;
-      }
-    }
-    if (!predicted) {
-      // the robot waits; a silent user shows its gesture once the window has passed
-      if (silent) c.wait_s += busy ? user_.busy_s() : config_.ready_window_s;
-      if (silent && person_) {
-        const PersonChoice pc = person_->instruction(want, true, true);
+    if (going_on) {
+      // module 3: go on as if the predicted gesture had been shown (section 3.3)
+      s = {*prediction_, a_t_, h_t_};
+      source = Source::predicted;
+      ++c.predictions_used;
+    } else {
+      // the robot gazed at the face and waits; a busy user shows its gesture when it is free
+      if (busy) c.wait_s += user_.busy_s();
+      if (person_) {
+        const PersonChoice pc = person_->instruction(want, false, true);
         if (pc.kind == PersonChoice::Kind::sign) want.sign = pc.sign;
       }
       const auto det = show(want.sign);
@@ -126,43 +155,27 @@ EpisodeResult Episode::run() {
             "a gesture was not detected after " + std::to_string(config_.max_repeats) + " attempts";
         break;
       }
-      int g = det->sign.id;
-      pil::Correction corr{g, false, false};
-      if (g != doubted)
-        corr = policy_.correct_gesture(g, s_prev.value_or(pil::State{}), a_t, h_t,
-                                       world_.task().allowed(), s_prev.has_value());
-      doubted = -1;
-      if (corr.invalid && !corr.corrected) {
-        // an invalid state the robot cannot correct: it looks at the user and waits; the
-        // same gesture shown again stands
-        ++c.invalid_uncorrected;
-        doubted = g;
-        robot_waits = true;
+      const Admitted adm = admit(*det, doubted);
+      if (!adm.stands) {
         face_gaze();
         continue;
       }
-      if (corr.corrected) {
-        g = corr.gesture;
-        source = Source::corrected;
-        ++c.corrections;
-      } else if (det->sign.target.kind != task::Target::Kind::none) {
-        world_.point_at(det->sign.target);
-      }
-      s = {g, a_t, h_t};
+      s = {adm.gesture, a_t_, h_t_};
+      source = adm.source;
       policy_.begin_state(s);
-      user_.settled(want.sign.id);
     }
-    robot_waits = false;
+    going_on = false;
 
     // ---- announce candidates until one is accepted ----
     pil::ActionMask rejected;
-    if (pending_rejection && !predicted && pending_rejection->first == s) {
+    if (pending_rejection && source != Source::predicted && pending_rejection->first == s) {
       // the user showed the gesture the robot had predicted: its rejection holds here too
       policy_.feedback(s, pending_rejection->second, false);
       rejected.set(pending_rejection->second);
     }
     pending_rejection.reset();
 
+    bool waits = false;  // the robot ends the step looking at the user, waiting
     while (true) {
       const pil::ActionMask allowed = world_.task().allowed();
       pil::ActionMask cands = allowed.without(rejected);
@@ -187,13 +200,57 @@ EpisodeResult Episode::run() {
       c.nt_s += world_.gaze(row.gaze);
       ++c.action_gazes;
       if (observer_) observer_(static_cast<int>(result_.trace.size()) + 1, "gaze");
-      bool ok = true;
       if (config_.face_for_feedback) {
         // the robot looks back at the user for the feedback window (the paper's section 5
         // suggestion; a camera has to see the thumb): a face gaze, counted as one
         face_gaze();
         if (observer_) observer_(static_cast<int>(result_.trace.size()) + 1, "feedback");
       }
+
+      if (source == Source::predicted) {
+        // the robot went on by itself: a user who wants something else (or does not trust
+        // it) shows its gesture during this gaze, and the gesture stands
+        bool speak = !busy && user_.speaks_up(prop.action, want, world_.task());
+        row.meant_gesture = want.sign.id;
+        if (person_) {
+          const PersonChoice pc = person_->instruction(want, !speak, false);
+          if (pc.kind == PersonChoice::Kind::silence) speak = false;
+          if (pc.kind == PersonChoice::Kind::sign) speak = true, want.sign = pc.sign;
+        }
+        if (speak) {
+          const auto det = show(want.sign);
+          if (!det) {
+            result_.stop_reason = "a gesture was not detected after " +
+                                  std::to_string(config_.max_repeats) + " attempts";
+            record(row);
+            break;
+          }
+          const Admitted adm = admit(*det, doubted);
+          if (!adm.stands || adm.gesture != s.g) {
+            // another gesture: the predicted proposal is dropped (no feedback on a state
+            // the user never showed) and the robot takes up the gesture shown
+            ++c.predictions_rejected;
+            row.note = "interrupted by " + v.gesture(det->sign.id);
+            record(row);
+            if (!adm.stands) {
+              waits = true;
+              break;
+            }
+            s = {adm.gesture, a_t_, h_t_};
+            source = adm.source;
+            policy_.begin_state(s);
+            rejected = {};
+            continue;
+          }
+          // the gesture the robot predicted: the state is the user's, the proposal stands
+          source = adm.source;
+          row.source = source;
+          policy_.begin_state(s);
+        }
+      }
+
+      bool ok = true;
+      // (a busy user does not speak up, but it sees a wrong announcement and stops it)
       std::optional<task::Sign> fb = user_.feedback_for(prop.action, want);
       if (person_) {
         const PersonChoice pc = person_->feedback(prop.action, fb);
@@ -217,12 +274,11 @@ EpisodeResult Episode::run() {
 
       if (!ok) {
         record(row);
-        if (predicted) {
+        if (source == Source::predicted) {
           // a wrong prediction: drop it, look at the user and wait for the gesture
           ++c.predictions_rejected;
           pending_rejection = {s, prop.action};
-          robot_waits = true;
-          face_gaze();
+          waits = true;
           break;
         }
         policy_.feedback(s, prop.action, false);  // complement feedback, eq. 4
@@ -230,10 +286,7 @@ EpisodeResult Episode::run() {
         continue;
       }
 
-      if (predicted) {
-        policy_.begin_state(s);
-        user_.settled(want.sign.id);
-      }
+      if (source == Source::predicted) policy_.begin_state(s);
       policy_.feedback(s, prop.action, true);  // eq. 3
       const task::ActionOutcome out = world_.execute(prop.action);
       c.nt_s += out.duration_s;
@@ -249,25 +302,29 @@ EpisodeResult Episode::run() {
                                 out.message;
           break;
         }
-        robot_waits = true;
-        face_gaze();
+        waits = true;
         break;
       }
       failures_in_a_row = 0;
       ++c.manipulations;
+      // a naive user shows its next gesture while the robot is still busy (section 4.3):
+      // counted, not acted on
+      if (user_.gestures_early()) ++c.instruction_gestures, ++c.early_gestures;
       policy_.executed(s, prop.action);
-      user_.observe_executed(prop.action, a_t, h_t, out.effect);
-      s_prev = s;
-      a_t = prop.action;
-      h_t = world_.task().hand_state();
-      prediction = policy_.predict_next_gesture(s, prop.action);
-      row.predicted = prediction;
+      user_.observe_executed(out.effect);
+      s_prev_ = s;
+      a_t_ = prop.action;
+      h_t_ = world_.task().hand_state();
+      prediction_ = policy_.predict_next_gesture(s, prop.action);
+      row.predicted = prediction_;
       row.note = out.effect.note;
       record(row);
-      face_gaze();
+      going_on = goes_on();
+      waits = !going_on;
       break;
     }
     if (!result_.stop_reason.empty()) break;
+    if (waits) face_gaze();
   }
 
   policy_.end_episode();

@@ -33,6 +33,7 @@ const char* source_name(Source s);
 // what the perception made of one shown sign: a discard, or a sign with its confidence
 struct DetectedSign {
   bool discarded = false;
+  bool unseen = false;  // shown outside the camera's view or too briefly: nothing detected
   task::Sign::Kind kind = task::Sign::Kind::instruction;
   int id = -1;
   double confidence = 0.0;
@@ -62,8 +63,10 @@ struct Counters {
   int feedback_gestures = 0;     // thumb_up and thumb_down shown, repeats included
   int manipulations = 0;         // executed actions
   int action_gazes = 0;          // gazes that announce an action
-  int face_gazes = 0;            // ready gazes, apart
+  int face_gazes = 0;            // gazes at the user's face (E's "face", section 2.2)
   int discarded = 0;             // low-confidence detections the user repeated
+  int unseen_gestures = 0;       // shown out of view or too briefly, repeated (section 4.3)
+  int early_gestures = 0;        // shown while the robot was busy, not acted on (section 4.3)
   int misdetections = 0;         // gestures detected as another one
   int detected_correctly = 0;    // signs detected as the one shown (repeats included)
   int predictions_used = 0;      // steps that went on from a predicted gesture
@@ -83,7 +86,9 @@ struct Counters {
   double detection_rate_measured() const {
     return gestures() > 0 ? static_cast<double>(detected_correctly) / gestures() : 0.0;
   }
-  int robot_actions() const { return manipulations + action_gazes; }
+  // section 4.1: "the sum of the number of manipulation actions from A and the number of
+  // gaze movements from E", where E includes face (section 2.2)
+  int robot_actions() const { return manipulations + action_gazes + face_gazes; }
   double rad() const { return ie_s + nt_s > 0.0 ? ie_s / (ie_s + nt_s) : 0.0; }  // eq. 8
 };
 
@@ -129,11 +134,26 @@ class Episode {
   const EpisodeResult& progress() const { return result_; }
 
  private:
-  // the user shows a sign until it is detected (discarded ones are repeated)
+  // the user shows a sign until it is detected (discarded and unseen ones are repeated)
   std::optional<task::Detection> show(const task::Sign& sign);
   std::vector<DetectedSign> detected_;  // show()'s attempts since the last row began
   void face_gaze();
   void record(TraceRow& row);
+  // a detected instruction gesture, checked by module 3's correction (section 3.3)
+  struct Admitted {
+    bool stands = true;  // false: invalid and not corrected; the robot waits
+    int gesture = -1;    // the gesture in force (the corrected one, when corrected)
+    Source source = Source::shown;
+  };
+  Admitted admit(const task::Detection& det, int& doubted);
+  // after an execution: does the robot go on from its prediction, without a face gaze?
+  bool goes_on() const;
+
+  // the step that led here: s_{t-1}, a_t, h_t, and g_{t+1} predicted after it
+  std::optional<pil::State> s_prev_;
+  int a_t_ = 0;
+  int h_t_ = 0;
+  std::optional<int> prediction_;
 
   const task::TaskVocabulary& vocab_;
   task::World& world_;

@@ -7,6 +7,7 @@ namespace loop {
 std::string detected_label(const DetectedSign& d, const pil::Vocabulary& v) {
   char conf[16];
   std::snprintf(conf, sizeof conf, "@%.2f", d.confidence);
+  if (d.unseen) return "unseen";
   if (d.discarded) return std::string("discard") + conf;
   if (d.kind == task::Sign::Kind::feedback)
     return std::string(d.id == 0 ? "thumb_up" : "thumb_down") + conf;

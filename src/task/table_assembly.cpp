@@ -55,17 +55,31 @@ bool TableAssembly::at(Move m) const {
   return false;
 }
 
+bool TableAssembly::hand_done(HandOp h) const {
+  return h == HandOp::none || (h == HandOp::open && !closed_) || (h == HandOp::close && closed_);
+}
+
 bool TableAssembly::redundant(int action) const {
   const ActionEffect& e = vocab_.effect(action);
-  const bool hand_done = e.hand == HandOp::none || (e.hand == HandOp::open && !closed_) ||
-                         (e.hand == HandOp::close && closed_);
-  return at(e.move) && hand_done;
+  // a merged action (section 4.3: reach-and-close, deliver-and-open, place-and-open) is
+  // offered only when each of its parts would be offered on its own (pil-spec.md)
+  // (bringing a leg somewhere and opening there needs a leg in the hand)
+  if (e.move != Move::none && e.hand != HandOp::none)
+    return at(e.move) || hand_done(e.hand) || (e.hand == HandOp::open && held_ < 0);
+  return at(e.move) && hand_done(e.hand);
 }
 
 pil::ActionMask TableAssembly::allowed() const {
   pil::ActionMask m;
   for (int a = 0; a < vocab_.vocab().num_actions(); ++a)
     if (!redundant(a)) m.set(a);
+  if (!m.empty()) return m;
+  // a state the merged actions cannot leave part by part (a grasp that slipped leaves a
+  // closed, empty hand at the leg): offer what would change anything at all
+  for (int a = 0; a < vocab_.vocab().num_actions(); ++a) {
+    const ActionEffect& e = vocab_.effect(a);
+    if (!(at(e.move) && hand_done(e.hand))) m.set(a);
+  }
   return m;
 }
 

@@ -71,8 +71,10 @@ class TableAssembly {
 
   // true when the action's effect already holds (pil-spec.md): the hand is already open or
   // closed as asked and the arm already where it would go
+  // (a merged action: when either of its parts is, pil-spec.md)
   bool redundant(int action) const;
-  // the actions that are not redundant now
+  // the actions that are not redundant now; where that leaves none (a merged vocabulary
+  // with a closed, empty hand), those whose whole effect does not yet hold
   pil::ActionMask allowed() const;
 
   // applies the action's effect at once
@@ -88,6 +90,7 @@ class TableAssembly {
 
  private:
   bool at(Move m) const;
+  bool hand_done(HandOp h) const;  // the hand part of an action already holds
   TaskVocabulary vocab_;
   TaskLayout layout_;
   std::vector<LegState> legs_;

@@ -33,6 +33,9 @@ void validate(const UserProfile& p, const task::TaskVocabulary& tv) {
   prob(p.thumb_up_when_right, "thumb_up_when_right");
   prob(p.thumb_down_when_wrong, "thumb_down_when_wrong");
   prob(p.trust, "trust");
+  prob(p.gesture_when_wrong, "gesture_when_wrong");
+  prob(p.early_gesture_prob, "early_gesture_prob");
+  prob(p.unseen_prob, "unseen_prob");
   prob(p.busy_prob, "busy_prob");
   if (p.busy_after_delivery < 0) throw std::invalid_argument("busy_after_delivery: expected >= 0");
   if (!(p.busy_s >= 0.0)) throw std::invalid_argument("busy_s: expected >= 0");
@@ -161,22 +164,8 @@ bool VirtualUser::busy_now() {
   return rng_.bernoulli(profile_.busy_prob);
 }
 
-bool VirtualUser::relies_on_robot(Intent& intent, const task::TableAssembly& task) {
-  if (!last_context_) return false;
-  auto it = experience_.find(*last_context_);
-  if (it == experience_.end()) return false;
-  // the robot saw the same as the user: will the most frequent follower be the wanted one?
-  const std::vector<int>& counts = it->second;
-  int best = -1, best_n = 0;
-  bool tie = false;
-  for (int g = 0; g < static_cast<int>(counts.size()); ++g) {
-    if (counts[g] > best_n)
-      best = g, best_n = counts[g], tie = false;
-    else if (counts[g] == best_n && best_n > 0)
-      tie = true;
-  }
-  if (best != intent.sign.id || tie) return false;
-  if (!rng_.bernoulli(profile_.trust)) return false;
+bool VirtualUser::speaks_up(int action, Intent& intent, const task::TableAssembly& task) {
+  if (action != intent.action) return rng_.bernoulli(profile_.gesture_when_wrong);
 
   // the deviation habit: change the current leg's delivery instead of going along
   const int held = task.held_leg();
@@ -184,9 +173,9 @@ bool VirtualUser::relies_on_robot(Intent& intent, const task::TableAssembly& tas
     deviated_[held] = true;
     plans_[held] = plan_for(held) == Delivery::palm ? Delivery::location : Delivery::palm;
     intent = this->intent(task);
-    return false;
+    return true;
   }
-  return true;
+  return !rng_.bernoulli(profile_.trust);
 }
 
 std::optional<task::Sign> VirtualUser::feedback_for(int action, const Intent& wanted) {
@@ -202,21 +191,7 @@ std::optional<task::Sign> VirtualUser::feedback_for(int action, const Intent& wa
   return s;
 }
 
-void VirtualUser::settled(int gesture) {
-  // what the user meant to follow the last executed step: its own experience grows
-  if (!recorded_ && last_context_) {
-    auto& counts = experience_[*last_context_];
-    counts.resize(vocab_.vocab().num_gestures(), 0);
-    counts[gesture] += 1;
-    recorded_ = true;
-  }
-  meant_ = gesture;
-}
-
-void VirtualUser::observe_executed(int action, int a_before, int h_before,
-                                   const task::Effect& effect) {
-  last_context_ = Context{meant_, a_before, h_before, action};
-  recorded_ = false;
+void VirtualUser::observe_executed(const task::Effect& effect) {
   if (effect.delivered) busy_windows_ += profile_.busy_after_delivery;
 }
 

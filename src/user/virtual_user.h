@@ -6,7 +6,6 @@
 #include <array>
 #include <map>
 #include <optional>
-#include <tuple>
 #include <vector>
 
 #include "pil/rng.h"
@@ -24,16 +23,25 @@ struct UserProfile {
   double palm_prob = 0.5;
   // a fixed plan per leg (leg i uses plan[i % size]); empty: drawn with palm_prob
   std::vector<Delivery> plan;
-  // chance, at a ready window where the user would let the robot go on, that it changes
-  // the current leg's delivery instead (and shows the gesture for the other one)
+  // chance, when a proactive robot goes on and announces the wanted action, that the user
+  // changes the current leg's delivery instead (and shows the gesture for the other one)
   double deviation_prob = 0.0;
   // chance of a thumb_up when the announced action is the one wanted (else silence, also ok)
   double thumb_up_when_right = 0.1;
   // chance of a thumb_down when the announced action is not wanted (else silence)
   double thumb_down_when_wrong = 1.0;
-  // chance that the user stays silent when its own experience says the robot will propose
-  // the wanted action by itself (section 3.3's proactive step)
+  // chance that the user lets a proactive robot go on when its gaze announces the wanted
+  // action (else it shows its planned gesture anyway, section 5's participant)
   double trust = 1.0;
+  // chance that the user answers a proactive robot's wrong announcement by showing its own
+  // gesture, which stands (table 1, row 13 after row 12), rather than with thumb_down
+  double gesture_when_wrong = 1.0;
+  // naive users (section 4.3): chance, per executed action, that the user shows its next
+  // gesture while the robot is still busy with the action (counted, not acted on) ...
+  double early_gesture_prob = 0.0;
+  // ... and chance that a shown instruction gesture is outside the camera's view or too
+  // brief to be detected (counted, not detected, shown again)
+  double unseen_prob = 0.0;
   // chance to miss a ready window, and windows missed after each delivery (attaching a leg)
   double busy_prob = 0.0;
   int busy_after_delivery = 0;
@@ -71,17 +79,21 @@ class VirtualUser {
   // seconds until a busy user looks up again
   double busy_s() const { return profile_.busy_s; }
 
-  // a ready window, the user free: stay silent and let the robot go on? Applies the
-  // deviation habit, which may change `intent` (the user then shows its gesture).
-  bool relies_on_robot(Intent& intent, const task::TableAssembly& task);
+  // a proactive robot went on without waiting and announces `action` with its gaze: does
+  // the user, watching, show its gesture (true) or answer with feedback (false)? Applies
+  // the deviation habit, which may change `intent` (the user then shows its gesture).
+  bool speaks_up(int action, Intent& intent, const task::TableAssembly& task);
+  // naive habits (section 4.3): a gesture shown while the robot is busy with an action, and
+  // a gesture shown where or so briefly that it is not detected
+  // (a habit at 0 draws nothing, so a user without it meets the same draws as before)
+  bool gestures_early() { return habit(profile_.early_gesture_prob); }
+  bool shows_unseen() { return habit(profile_.unseen_prob); }
 
   // the robot announced `action` with its gaze: thumb_up, thumb_down or silence
   std::optional<task::Sign> feedback_for(int action, const Intent& wanted);
 
-  // the gesture in force for the step just settled (what the user meant)
-  void settled(int gesture);
   // the robot executed an action; `effect` is what it did
-  void observe_executed(int action, int a_before, int h_before, const task::Effect& effect);
+  void observe_executed(const task::Effect& effect);
 
   Delivery plan_for(int leg);
   const UserProfile& profile() const { return profile_; }
@@ -90,6 +102,7 @@ class VirtualUser {
 
  private:
   int choose_action(const task::TableAssembly& task);
+  bool habit(double p) { return p > 0.0 && rng_.bernoulli(p); }
 
   const task::TaskVocabulary& vocab_;
   UserProfile profile_;
@@ -98,13 +111,6 @@ class VirtualUser {
   std::map<int, Delivery> plans_;
   std::map<int, bool> deviated_;
   int busy_windows_ = 0;
-  // the user's own experience of what follows what: (meant g, a_t, h_t, a_{t+1}) -> gesture
-  // counts, mirrored from what it showed; used to judge if the robot will predict right
-  using Context = std::tuple<int, int, int, int>;
-  std::map<Context, std::vector<int>> experience_;
-  std::optional<Context> last_context_;
-  bool recorded_ = true;
-  int meant_ = -1;
 };
 
 }  // namespace user

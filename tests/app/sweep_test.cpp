@@ -35,8 +35,8 @@ TEST(Sweep, SummaryHasARowPerMethodAndRate) {
 
 TEST(Sweep, PapersFindingsThatThisImplementationShows) {
   // section 4.1 / figure 4, on the default experiment (3 tables, 20 repetitions): counts
-  // fall as d rises; the proactive methods need fewer gestures than reactive and the IRL
-  // methods at every d; the oracle is at or below pil2. (docs/protocol.md discusses the
+  // fall as d rises; the proactive methods need fewer gestures and fewer robot actions than
+  // reactive and the IRL methods at every d; the oracle is at or below pil2. (docs/protocol.md discusses the
   // findings that a faithful implementation does not show.)
   const auto r = sweep(2, 20);
   std::map<std::pair<std::string, double>, app::SummaryRow> cells;
@@ -50,6 +50,10 @@ TEST(Sweep, PapersFindingsThatThisImplementationShows) {
     for (const char* slow : {"reactive", "irl1@0.3", "irl1@0.9", "irl2@0.3", "irl2@0.9"}) {
       EXPECT_LT(cell("pil1", d).gestures_mean, cell(slow, d).gestures_mean) << slow << d;
       EXPECT_LT(cell("pil2", d).gestures_mean, cell(slow, d).gestures_mean) << slow << d;
+      // robot actions count face gazes (section 4.1, E includes face): a proactive robot
+      // that goes on from its prediction saves them
+      EXPECT_LT(cell("pil1", d).actions_mean, cell(slow, d).actions_mean) << slow << d;
+      EXPECT_LT(cell("pil2", d).actions_mean, cell(slow, d).actions_mean) << slow << d;
     }
     EXPECT_LE(cell("oracle", d).gestures_mean, cell("pil2", d).gestures_mean) << d;
     EXPECT_LE(cell("oracle", d).actions_mean, cell("pil2", d).actions_mean) << d;

@@ -66,9 +66,9 @@ TEST(Episode, CountersAgreeWithTheTrace) {
   // feedback gestures: every shown one, plus the repeats of discarded detections
   EXPECT_GE(c.feedback_gestures, shown_feedback);
   EXPECT_EQ(c.gestures(), c.instruction_gestures + c.feedback_gestures);
-  EXPECT_EQ(c.robot_actions(), c.manipulations + c.action_gazes);
-  // a face gaze at the start and after every executed action, apart from the action gazes
-  EXPECT_GE(c.face_gazes, c.manipulations + 1);
+  // section 4.1: manipulations plus every gaze of E, face included (section 2.2)
+  EXPECT_EQ(c.robot_actions(), c.manipulations + c.action_gazes + c.face_gazes);
+  EXPECT_GE(c.face_gazes, 1);  // the start
   // IE from 1.5-2.5 s per detection
   EXPECT_GE(c.ie_s, 1.5 * c.gestures());
   EXPECT_LE(c.ie_s, 2.5 * c.gestures());
@@ -88,7 +88,7 @@ TEST(Episode, SameSeedGivesAByteIdenticalTraceAndAnotherSeedDoesNot) {
 
 TEST(Episode, PredictionSavesInstructionGesturesOverReactive) {
   // with a perfect detector the reactive robot needs an instruction for every action,
-  // pil1 only where the user's experience says the robot would not predict right
+  // pil1 only where it has no usable prediction or its announcement is not the wanted one
   Config s;
   const auto reactive = run(s, "reactive", 4);
   const auto pil1 = run(s, "pil1", 4);
@@ -96,6 +96,119 @@ TEST(Episode, PredictionSavesInstructionGesturesOverReactive) {
   EXPECT_EQ(reactive.counters.predictions_used, 0);
   EXPECT_GT(pil1.counters.predictions_used, 20);
   EXPECT_LT(pil1.counters.instruction_gestures, reactive.counters.instruction_gestures / 2);
+}
+
+// the face gazes the trace implies: one at the start, one after each executed row that the
+// robot did not go on from, one after each predicted proposal stopped by thumb_down
+int face_gazes_implied(const loop::EpisodeResult& r) {
+  int n = 1;
+  for (size_t i = 0; i + 1 < r.trace.size(); ++i) {
+    const auto& row = r.trace[i];
+    const bool executed = row.ok && row.note.rfind("failed", 0) != 0;
+    if (executed && r.trace[i + 1].source != loop::Source::predicted) ++n;
+    if (!row.ok && row.source == loop::Source::predicted && row.note.rfind("interrupted", 0) != 0)
+      ++n;
+  }
+  return n;
+}
+
+TEST(Episode, TheReactiveRobotGazesAtTheFaceAfterEveryActionTheProactiveOneGoesOn) {
+  // section 4.3: the reactive robot "always performs a face gaze after each manipulation
+  // action and waits"; the proactive one "begins to act independently" (pil-spec.md)
+  Config s;
+  const auto reactive = run(s, "reactive", 4);
+  EXPECT_EQ(reactive.counters.face_gazes, reactive.counters.manipulations + 1);
+  for (const char* m : {"pil1", "pil2", "oracle"}) {
+    const auto r = run(s, m, 4);
+    SCOPED_TRACE(m);
+    EXPECT_TRUE(r.completed);
+    EXPECT_GT(r.counters.predictions_used, 20);
+    // every predicted row follows an executed one, with no face gaze in between
+    for (size_t i = 0; i < r.trace.size(); ++i)
+      if (r.trace[i].source == loop::Source::predicted) {
+        ASSERT_GT(i, 0u);
+        EXPECT_TRUE(r.trace[i - 1].ok && r.trace[i - 1].predicted.has_value()) << "row " << i;
+      }
+    const int implied = face_gazes_implied(r);
+    EXPECT_TRUE(r.counters.face_gazes == implied || r.counters.face_gazes == implied + 1)
+        << r.counters.face_gazes << " face gazes, the trace implies " << implied;
+    EXPECT_LT(r.counters.face_gazes, r.counters.manipulations / 2);
+    EXPECT_LT(r.counters.robot_actions(), reactive.counters.robot_actions());
+  }
+}
+
+TEST(Episode, AGestureShownDuringTheGoingOnGazeStands) {
+  // table 1, rows 12-13: the robot goes on from a wrong prediction (give_me) and the user,
+  // who wants the leg at a location, points during that gaze: the state is the pointing,
+  // the same a_t and h_t, and no face gaze comes between
+  Config s;
+  s.profile.plan = {user::Delivery::palm, user::Delivery::location};
+  int interrupted = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const auto r = run(s, "pil2", seed);
+    EXPECT_TRUE(r.completed);
+    for (size_t i = 0; i + 1 < r.trace.size(); ++i) {
+      const auto& row = r.trace[i];
+      if (row.note.rfind("interrupted by ", 0) != 0) continue;
+      ++interrupted;
+      EXPECT_EQ(row.source, loop::Source::predicted);
+      EXPECT_FALSE(row.ok);
+      EXPECT_EQ(row.shown_feedback, -1);  // no thumb_down: the gesture did it
+      const auto& next = r.trace[i + 1];
+      EXPECT_NE(next.source, loop::Source::predicted);
+      EXPECT_NE(next.s.g, row.s.g);
+      EXPECT_EQ(next.s.a, row.s.a);
+      EXPECT_EQ(next.s.h, row.s.h);
+    }
+    const int implied = face_gazes_implied(r);
+    EXPECT_TRUE(r.counters.face_gazes == implied || r.counters.face_gazes == implied + 1);
+  }
+  EXPECT_GT(interrupted, 0);
+}
+
+TEST(Episode, AUserWhoAnswersAWrongGoingOnWithThumbDownMakesTheRobotWait) {
+  Config s;
+  s.profile.plan = {user::Delivery::palm, user::Delivery::location};
+  s.profile.gesture_when_wrong = 0.0;
+  const auto r = run(s, "pil2", 2);
+  EXPECT_TRUE(r.completed);
+  int stopped = 0;
+  for (const auto& row : r.trace) {
+    EXPECT_EQ(row.note.rfind("interrupted", 0), std::string::npos);
+    if (row.source == loop::Source::predicted && !row.ok) {
+      ++stopped;
+      EXPECT_EQ(row.shown_feedback, 1);  // thumb_down
+    }
+  }
+  EXPECT_GT(stopped, 0);
+  EXPECT_EQ(r.counters.predictions_rejected, stopped);
+  const int implied = face_gazes_implied(r);
+  EXPECT_TRUE(r.counters.face_gazes == implied || r.counters.face_gazes == implied + 1);
+}
+
+TEST(Episode, NaiveUsersGestureUnseenAndWhileTheRobotIsBusy) {
+  // section 4.3: gestures shown out of view or too briefly are shown again; gestures shown
+  // while the robot is busy are counted and not acted on
+  Config plain;  // a user whose choices need no draws: a fixed plan, no thumb_up
+  plain.profile.plan = {user::Delivery::palm, user::Delivery::location};
+  plain.profile.thumb_up_when_right = 0.0;
+  Config s = plain;
+  s.profile.unseen_prob = 0.3;
+  s.profile.early_gesture_prob = 0.5;
+  const auto base = run(plain, "reactive", 6);
+  const auto r = run(s, "reactive", 6);
+  EXPECT_TRUE(r.completed);
+  EXPECT_GT(r.counters.unseen_gestures, 0);
+  EXPECT_GT(r.counters.early_gestures, 0);
+  int unseen_in_trace = 0;
+  for (const auto& row : r.trace)
+    for (const auto& d : row.detected) unseen_in_trace += d.unseen;
+  EXPECT_EQ(unseen_in_trace, r.counters.unseen_gestures);
+  // neither changes what the reactive robot does, only what the user pays
+  EXPECT_EQ(r.counters.manipulations, base.counters.manipulations);
+  EXPECT_EQ(r.counters.instruction_gestures, base.counters.instruction_gestures +
+                                                 r.counters.unseen_gestures +
+                                                 r.counters.early_gestures);
 }
 
 TEST(Episode, OracleWithAPerfectDetectorAnnouncesAlmostOnlyRightActions) {

@@ -91,8 +91,42 @@ TEST(TableAssembly, MergedActionsOfTheUserStudy) {
   const auto& v = t.vocabulary().vocab();
   const auto e = t.apply(v.find_action("object"));  // reach and close
   EXPECT_TRUE(e.grasped);
-  EXPECT_TRUE(t.redundant(v.find_action("object")) == false);  // next leg, hand closed anyway
-  EXPECT_TRUE(t.apply(v.find_action("human")).delivered);      // move and open
+  EXPECT_TRUE(t.apply(v.find_action("human")).delivered);  // move and open
+}
+
+TEST(TableAssembly, AMergedActionIsOfferedOnlyWhenEachPartWouldBe) {
+  // pil-spec.md, section 4.3's merged actions: reach-and-close needs an open hand,
+  // deliver-and-open and place-and-open a closed hand holding a leg
+  task::TableAssembly t(task::TaskVocabulary::merged(), {1, 4, 2});
+  const auto& v = t.vocabulary().vocab();
+  const int reach = v.find_action("object"), deliver = v.find_action("human"),
+            place = v.find_action("location");
+  // at home, hand open and empty: only reach-and-close
+  EXPECT_FALSE(t.redundant(reach));
+  EXPECT_TRUE(t.redundant(deliver));
+  EXPECT_TRUE(t.redundant(place));
+  t.apply(reach);
+  // holding leg 0: reaching for the next leg would close a closed hand
+  EXPECT_TRUE(t.redundant(reach));
+  EXPECT_FALSE(t.redundant(deliver));
+  EXPECT_FALSE(t.redundant(place));
+  EXPECT_EQ(t.allowed().count(), 2);
+  t.apply(place);
+  // the leg is down at a location, the hand open there: placing again would open an open hand
+  EXPECT_FALSE(t.redundant(reach));
+  EXPECT_TRUE(t.redundant(deliver));
+  EXPECT_TRUE(t.redundant(place));
+}
+
+TEST(TableAssembly, ASlippedGraspUnderMergedActionsStillLeavesACandidate) {
+  // a closed, empty hand at the leg: no merged action passes part by part, so those that
+  // change anything are offered rather than none
+  task::TableAssembly t(task::TaskVocabulary::merged(), {1, 4, 2});
+  const auto& v = t.vocabulary().vocab();
+  t.apply(v.find_action("object"));
+  t.slipped(0);
+  EXPECT_FALSE(t.allowed().empty());
+  EXPECT_TRUE(t.allowed().has(v.find_action("human")));
 }
 
 TEST(TableAssembly, DoneWhenEveryLegIsDelivered) {

@@ -90,7 +90,7 @@ TEST(VirtualUser, BusyAfterEachDelivery) {
   EXPECT_FALSE(u.busy_now());
   task::Effect delivered;
   delivered.delivered = true;
-  u.observe_executed(A("open"), A("human"), 1, delivered);
+  u.observe_executed(delivered);
   EXPECT_TRUE(u.busy_now());
   EXPECT_TRUE(u.busy_now());
   EXPECT_FALSE(u.busy_now());

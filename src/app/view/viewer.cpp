@@ -359,10 +359,9 @@ void draw_panels(const Panel& p, Session& s, Ui& ui, const ViewReport& rep, int 
   const loop::Counters& c = p.counters;
   ImGui::Text("user gestures %d (instruction %d, feedback %d)", c.gestures(),
               c.instruction_gestures, c.feedback_gestures);
-  ImGui::Text("robot actions %d (manipulations %d, action gazes %d)", c.robot_actions(),
-              c.manipulations, c.action_gazes);
-  ImGui::Text("face gazes %d; predictions used %d, rejected %d", c.face_gazes,
-              c.predictions_used, c.predictions_rejected);
+  ImGui::Text("robot actions %d (manipulations %d, action gazes %d, face gazes %d)",
+              c.robot_actions(), c.manipulations, c.action_gazes, c.face_gazes);
+  ImGui::Text("predictions used %d, rejected %d", c.predictions_used, c.predictions_rejected);
   ImGui::Text("corrections %d, misdetections %d, discarded %d", c.corrections, c.misdetections,
               c.discarded);
   ImGui::Text("legs %d/%d delivered, %d lost", c.legs_delivered, c.legs_total, c.legs_lost);
@@ -511,6 +510,7 @@ nlohmann::json report_json(const ViewReport& r, const pil::Vocabulary& v) {
                     {"manipulations", c.manipulations},
                     {"action_gazes", c.action_gazes},
                     {"face_gazes", c.face_gazes},
+                    {"robot_actions", c.robot_actions()},
                     {"legs_delivered", c.legs_delivered}};
   j["panel"] = pj;
   return j;
