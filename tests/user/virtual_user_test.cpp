@@ -83,6 +83,43 @@ TEST(VirtualUser, FeedbackHabits) {
   EXPECT_EQ(yes->id, 0);
 }
 
+TEST(VirtualUser, AtAGoingOnGazeSpeaksUpOnlyWhenTheAnnouncedActionIsNotWanted) {
+  // pil-spec.md, "The ready window": the user stops a wrong proposal by showing its gesture
+  // (table 1, row 13 after row 12) or with thumb_down; lets a right one go on
+  user::UserProfile p;
+  user::VirtualUser u(kTV, p, pil::Rng(1));
+  task::TableAssembly t(kTV, {1, 4, 2});
+  auto it = u.intent(t);  // object, by pointing
+  EXPECT_FALSE(u.speaks_up(it.action, it, t));
+  EXPECT_TRUE(u.speaks_up(A("human"), it, t));
+  EXPECT_EQ(it.action, A("object"));  // the intent stands
+
+  p.gesture_when_wrong = 0.0;  // stops it with thumb_down instead
+  user::VirtualUser quiet(kTV, p, pil::Rng(1));
+  EXPECT_FALSE(quiet.speaks_up(A("human"), it, t));
+
+  p.trust = 0.0;  // shows its planned gesture even when the robot is right (section 5)
+  user::VirtualUser doubter(kTV, p, pil::Rng(1));
+  EXPECT_TRUE(doubter.speaks_up(it.action, it, t));
+}
+
+TEST(VirtualUser, TheDeviationHabitChangesTheDeliveryAtAGoingOnGaze) {
+  user::UserProfile p;
+  p.plan = {user::Delivery::palm};
+  p.deviation_prob = 1.0;
+  user::VirtualUser u(kTV, p, pil::Rng(1));
+  task::TableAssembly t(kTV, {1, 4, 2});
+  t.apply(A("object"));
+  t.apply(A("close"));
+  auto it = u.intent(t);
+  ASSERT_EQ(it.action, A("human"));
+  // the robot announces the palm, as the user wanted; the user changes its mind once
+  EXPECT_TRUE(u.speaks_up(A("human"), it, t));
+  EXPECT_EQ(it.action, A("location"));
+  EXPECT_EQ(it.sign.id, G("pointing"));
+  EXPECT_FALSE(u.speaks_up(A("location"), it, t));  // at most once per leg
+}
+
 TEST(VirtualUser, BusyAfterEachDelivery) {
   user::UserProfile p;
   p.busy_after_delivery = 2;
