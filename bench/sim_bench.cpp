@@ -35,6 +35,17 @@ void BM_PhysicsStepFullScene(benchmark::State& st) {
 }
 BENCHMARK(BM_PhysicsStepFullScene)->Unit(benchmark::kMicrosecond);
 
+// one planner check: the acting arm and hand at a configuration against the scene and Robin's
+// own body (issue 18: the planner checks a motion every 5 mm of the farthest point's travel)
+void BM_CollisionQueryAtRest(benchmark::State& st) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, app::asset_root());
+  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  const Eigen::VectorXd q = w.targets();
+  for (auto _ : st) benchmark::DoNotOptimize(w.collision_at(q));
+}
+BENCHMARK(BM_CollisionQueryAtRest)->Unit(benchmark::kMicrosecond);
+
 // the default scenario end to end in the physical world (3 tables, pil2, oracle perception)
 void BM_PhysicalEpisode3Tables(benchmark::State& st) {
   const app::Scenario sc = app::parse_scenario(nlohmann::json::object(), "default.json");

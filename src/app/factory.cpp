@@ -71,6 +71,9 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     o.speed_scale = sc.physics.speed_scale;
     o.planner.planner = sc.physics.planner;
     o.planner.time_budget_s = sc.physics.plan_time_s;
+    // OMPL's samples come from the episode's seed: the same episode plans the same paths,
+    // in a fresh process or after other episodes
+    o.planner.seed = pil::Rng::derive(seed.value_or(sc.seed), "planner").next();
     o.user_margin_m = sc.physics.user_margin_m;
     o.asset_root = root;
     // where this user holds out its hand for a handover: its own spot near the scene's

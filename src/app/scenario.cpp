@@ -359,7 +359,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
     ph.fail("speed_scale", "a share of the speed limits in (0, 1]");
   sc.physics.planner = ph.string("planner", sc.physics.planner);
   if (!plan::ArmPlanner::known_planner(sc.physics.planner))
-    ph.fail("planner", "rrt_connect, rrt, prm or kpiece");
+    ph.fail("planner", "rrt_connect, rrt or kpiece");
   sc.physics.plan_time_s = ph.number("plan_time_s", sc.physics.plan_time_s);
   if (!(sc.physics.plan_time_s > 0.0 && sc.physics.plan_time_s <= 60.0))
     ph.fail("plan_time_s", "a time budget in (0, 60] seconds");

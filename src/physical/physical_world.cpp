@@ -122,10 +122,15 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
       q[m.dof_of(p + "proximal_joint")] = kOpenProximal;
       q[m.dof_of(p + "distal_joint")] = kOpenDistal;
     }
+  // the IK's null space pulls towards a bent elbow and wrist, not the straight arm (q = 0,
+  // singular at the elbow and the wrist)
   auto rest = [&](const robot::Chain& c, const Eigen::Vector3d& p) {
-    robot::IkResult r = robot::solve_ik(c, at(p, palm_down(Eigen::Vector3d::UnitX())), c.gather(q));
+    robot::IkOptions o;
+    o.rest = robot::bent_elbow_rest(c, 1.4, -0.6);
+    robot::IkResult r =
+        robot::solve_ik(c, at(p, palm_down(Eigen::Vector3d::UnitX())), c.gather(q), o);
     if (!r.reached)
-      r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q));
+      r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q), o);
     return r;
   };
   const robot::IkResult left = rest(arm_, Eigen::Vector3d(0.8, 0.3, 0.97));
@@ -177,6 +182,7 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& s
   turned.rotate(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
   // several seeds in turn, until a solution leaves the arm free of collisions
   robot::IkOptions o;
+  o.rest = home_;  // the rest pose: elbow and wrist bent (see the constructor)
   o.accept = [&](const Eigen::VectorXd& qa) { return !blocked_at(qa, ignore); };
   robot::IkResult r = robot::solve_ik(arm_, X_W, seed, o);
   if (!r.reached) r = robot::solve_ik(arm_, turned, seed, o);
@@ -192,12 +198,29 @@ bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& s
   return true;
 }
 
+plan::PlannerOptions PhysicalWorld::planner_options() const {
+  plan::PlannerOptions o = options_.planner;
+  // checked in Cartesian terms: the hand, and a held leg from its holding frame to its far
+  // end (held near its middle: half its length and its radius beyond its centre)
+  double tool = options_.hand_reach_m;
+  if (sim_.held_leg() >= 0)
+    tool = std::max(tool, sim_.held_offset().translation().norm() +
+                              sim_.scene().leg_length / 2 + sim_.scene().leg_radius);
+  o.reach_m = arm_.reach_bounds(tool);
+  o.check_step_m = options_.check_step_m;
+  // each query its own stream of the episode's planning seed
+  std::uint64_t z = options_.planner.seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(
+                                                  plan_stats_.queries + plan_stats_.rechecks + 1));
+  z = (z ^ (z >> 31)) * 0xBF58476D1CE4E5B9ull;
+  o.seed = z ^ (z >> 29);
+  return o;
+}
+
 bool PhysicalWorld::plan_path(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                               const std::vector<int>& ignore, std::vector<Eigen::VectorXd>& path,
                               std::string& why) {
   // the arm is valid where the Bullet world finds nothing in the way and the user is clear
-  plan::PlannerOptions o = options_.planner;
-  o.resolution_rad = options_.check_step_rad;
+  plan::PlannerOptions o = planner_options();
   std::string hit;
   const plan::ArmPlanner planner(
       usable_,
@@ -280,8 +303,8 @@ PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
         WallTimer timer(plan_wall_);
         const plan::ArmPlanner checker(
             usable_, [&](const Eigen::VectorXd& q) { return !blocked_at(q, st.ignore); },
-            options_.planner);
-        free = checker.path_valid(p.remaining(t), options_.check_step_rad);
+            planner_options());
+        free = checker.path_valid(p.remaining(t));
       }
       if (!free) {
         brake(p, t);

@@ -33,7 +33,11 @@ struct PhysicalOptions {
   double handover_height = 0.085;  // leg centre above the user's palm (m)
   double place_height = 0.03;      // a leg put down is let go this high above the table (m)
   double slip_tolerance = 0.01;    // a held leg that moved this far in the hand slipped (m)
-  double check_step_rad = 0.03;    // straight moves are checked at this joint spacing
+  // motions are checked so densely that no point of the arm, the hand or a held leg moves
+  // more than this between two checks (m; the fingers are 20 mm wide, the legs 40 mm)
+  double check_step_m = 0.005;
+  // how far the hand reaches around the grasp frame (m): the fingers and palm
+  double hand_reach_m = 0.2;
   // the LWR 4+ data give speed limits only: each joint may reach its speed limit in this time
   // (acceleration limit = speed limit / accel_time_s, both scaled by speed_scale)
   double accel_time_s = 0.25;
@@ -60,7 +64,9 @@ struct PhysicalOptions {
   // before it hands over with its eyes on (set_palm_eyes), the arm with the leg waits this
   // high above where it expects the palm, out of the head camera's line of sight to it (m)
   double pre_handover_height = 0.12;
-  plan::PlannerOptions planner;  // OMPL, for moves whose straight path is blocked
+  // OMPL, for moves whose straight path is blocked; its seed is the episode's planning seed,
+  // from which each query takes its own (so that the same episode plans the same paths)
+  plan::PlannerOptions planner;
   // for tests: called once a motion is planned, before the arm starts (the scene may change)
   std::function<void()> after_planning;
   // for tests: called at every physics step of an arm motion with the arm's reference (chain
@@ -139,6 +145,8 @@ class PhysicalWorld final : public task::World {
   Eigen::Isometry3d placement_pose(int leg) const;
 
  private:
+  // the planner options of the next query: the Cartesian check density, its own seed
+  plan::PlannerOptions planner_options() const;
   // a collision-free path of the left arm from q0 to q1 (chain positions): the straight one
   // when free, else one OMPL finds; false with the reason when there is none
   bool plan_path(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,

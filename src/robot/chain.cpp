@@ -19,6 +19,16 @@ Chain::Chain(const RobotModel& model, const std::string& base, const std::string
   }
 }
 
+std::vector<double> Chain::reach_bounds(double tool_m) const {
+  std::vector<double> reach(dofs_.size(), 0.0);
+  double below = tool_m;  // from the current step's joint origin to the farthest point
+  for (auto s = steps_.rbegin(); s != steps_.rend(); ++s) {
+    if (s->index >= 0) reach[s->index] = below;
+    below += s->X_PJ.translation().norm();
+  }
+  return reach;
+}
+
 Eigen::Isometry3d Chain::forward(const Eigen::VectorXd& q) const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (const Step& s : steps_) {

@@ -31,6 +31,11 @@ class Chain {
   // its angular velocity, per unit joint speed
   Jacobian jacobian(const Eigen::VectorXd& q) const;
 
+  // per chain joint, an upper bound on the distance from its axis to any point it moves: the
+  // distances between the joint origins down to the tip, plus `tool_m` around the tip (the
+  // hand, a held object). A motion dq moves no point more than sum_i reach_i |dq_i|.
+  std::vector<double> reach_bounds(double tool_m) const;
+
   // chain positions taken from / written into a full model position vector
   Eigen::VectorXd gather(const Eigen::VectorXd& q_model) const;
   void scatter(const Eigen::VectorXd& q, Eigen::VectorXd& q_model) const;

@@ -1,6 +1,7 @@
 #include "robot/inverse_kinematics.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -31,6 +32,26 @@ double next_unit(std::uint64_t& s) {
 }
 
 }  // namespace
+
+double ik_damping(double sigma_min, const IkOptions& o) {
+  if (sigma_min >= o.singular_threshold) return o.damping;
+  // Maciejewski and Klein's rule: lambda^2 grows smoothly as sigma_min falls to zero
+  const double f = 1.0 - (sigma_min / o.singular_threshold) * (sigma_min / o.singular_threshold);
+  return std::sqrt(o.damping * o.damping + f * o.max_damping * o.max_damping);
+}
+
+Eigen::VectorXd bent_elbow_rest(const Chain& chain, double elbow_rad, double wrist_rad,
+                                double margin_rad) {
+  const int n = chain.size();
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i)
+    q[i] = (chain.limits(i).lower + chain.limits(i).upper) / 2.0;
+  if (n >= 4) q[3] += elbow_rad;
+  if (n >= 6) q[5] += wrist_rad;
+  for (int i = 0; i < n; ++i)
+    q[i] = std::clamp(q[i], chain.limits(i).lower + margin_rad, chain.limits(i).upper - margin_rad);
+  return q;
+}
 
 IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen::VectorXd& seed,
                   const IkOptions& o) {
@@ -73,11 +94,17 @@ IkResult solve_ik(const Chain& chain, const Eigen::Isometry3d& goal, const Eigen
       }
       // damped least squares step, plus the rest posture in the null space
       const Jacobian J = chain.jacobian(q);
+      const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+      // the extra damping guards the large steps; it fades as the goal nears (within 5 cm),
+      // so that a goal at a singular posture is still reached exactly
+      const Eigen::Matrix<double, 6, 1> e = twist_error(X, goal);
+      const double fade = std::min(1.0, e.norm() / 0.05);
+      const double lambda = o.damping + (ik_damping(sigma_min, o) - o.damping) * fade;
       const Eigen::Matrix<double, 6, 6> JJt =
-          J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
+          J * J.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
       const Eigen::MatrixXd Jpinv =
           J.transpose() * JJt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
-      Eigen::VectorXd dq = Jpinv * twist_error(X, goal);
+      Eigen::VectorXd dq = Jpinv * e;
       const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - Jpinv * J;
       dq += N * (o.null_gain * (rest - q));
       const double m = dq.cwiseAbs().maxCoeff();

@@ -49,7 +49,16 @@ RobotModel RobotModel::load(const std::string& file) {
   r.geometry_.resize(r.links_.size());
   for (const auto& [name, l] : m->links_) {
     LinkGeometry& g = r.geometry_[link_index[name]];
-    if (l->inertial) g.mass = l->inertial->mass;
+    if (l->inertial) {
+      const urdf::Inertial& in = *l->inertial;
+      g.mass = in.mass;
+      g.X_LI = to_eigen(in.origin);
+      g.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      if (!(in.mass >= 0.0) || !std::isfinite(g.inertia.sum()) ||
+          g.inertia.diagonal().minCoeff() < 0.0)
+        throw ModelError(file + ": link " + name + ": <inertial> needs a mass >= 0 and a " +
+                         "non-negative inertia diagonal");
+    }
     if (!l->collision || !l->collision->geometry) continue;
     if (l->collision->geometry->type != urdf::Geometry::MESH)
       throw ModelError(file + ": link " + name + ": only mesh collision geometry is supported");
@@ -75,6 +84,8 @@ RobotModel RobotModel::load(const std::string& file) {
       if (!uj->limits) throw ModelError(file + ": joint " + name + ": no <limit>");
       try {
         j.limits = JointLimits(uj->limits->lower, uj->limits->upper, uj->limits->velocity);
+        j.effort = uj->limits->effort;
+        if (!(j.effort >= 0.0)) throw ModelError("effort must be >= 0");
       } catch (const ModelError& e) {
         throw ModelError(file + ": joint " + name + ": " + e.what());
       }

@@ -34,6 +34,7 @@ struct Joint {
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // joint frame in the parent link
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         // unit, in the joint frame
   JointLimits limits;                                      // hard limits (revolute only)
+  double effort = 0.0;  // N m, the URDF's <limit effort> (revolute only; 0: unlimited)
   int dof = -1;        // index into the position vector, or -1 (fixed or mimic)
   int mimic_dof = -1;  // a mimic joint follows this dof ...
   double mimic_multiplier = 1.0, mimic_offset = 0.0;  // ... as q = m * q_dof + offset
@@ -45,6 +46,10 @@ struct LinkGeometry {
   Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  // the mesh frame in the link frame
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   double mass = 0.0;  // kg, from <inertial> (0: none)
+  // the URDF's <inertial>: the centre of mass frame in the link frame and the inertia
+  // tensor about the centre of mass, in that frame (kg m^2)
+  Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
 };
 
 class RobotModel {
@@ -75,6 +80,11 @@ class RobotModel {
   std::vector<int> path(int base, int tip) const;
   // the root link
   int root() const { return root_; }
+  // the parent link of a link (-1 for the root)
+  int parent(int link) const {
+    const int j = parent_joint_.at(link);
+    return j < 0 ? -1 : joints_[j].parent_link;
+  }
   // the joints, parents before children
   const std::vector<int>& joint_order() const { return order_; }
   // a link's collision geometry and mass (mesh empty when it has none)

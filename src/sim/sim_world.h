@@ -94,9 +94,10 @@ class SimWorld {
   void set_user_hand_shape(std::optional<std::vector<BodyPose>> bodies);
   const std::optional<std::vector<BodyPose>>& user_hand_shape() const { return user_hand_shape_; }
 
-  // the first thing the robot at configuration q would hit (the arm and hand links and the
-  // held leg against the table, racks, legs, the table top and the user), or nothing;
-  // legs in `ignore` are left out (the one about to be grasped)
+  // the first thing the robot at configuration q would hit (the acting arm's and hand's
+  // links and the held leg against the table, racks, legs, the table top, the user and
+  // Robin's own torso, neck, head and right arm, a link's tree neighbour excepted), or
+  // nothing; legs in `ignore` are left out (the one about to be grasped)
   std::optional<std::string> collision_at(const Eigen::VectorXd& q,
                                           const std::vector<int>& ignore = {}) const;
 
@@ -121,6 +122,9 @@ class SimWorld {
   btRigidBody* add_static(const std::string& name, const std::string& mesh, btCollisionShape* shape,
                           const Eigen::Isometry3d& X, const Eigen::Vector3d& scale);
   void count_contacts();
+  // the acting arm's links (left_lwr_base and below: the left arm and hand)
+  bool acting_link(int model_link) const;
+  void find_allowed_self_contacts();
 
   const robot::RobotModel& model_;
   SceneSpec scene_;
@@ -139,6 +143,9 @@ class SimWorld {
   std::vector<btCollisionObject*> link_colliders_;  // per model link, or null
   std::vector<btCollisionShape*> link_shapes_;
   std::vector<Eigen::Isometry3d> link_shape_offset_;  // X_LG of the collider
+  std::vector<const btCollisionObject*> self_obstacles_;  // robot links not of the acting arm
+  // per model link of the acting arm: the robot links it may touch (find_allowed_self_contacts)
+  std::vector<std::vector<const btCollisionObject*>> self_allowed_;
   btCollisionShape* leg_shape_ = nullptr;
   btRigidBody* user_hand_ = nullptr;
   btMultiBodyFixedConstraint* grasp_ = nullptr;

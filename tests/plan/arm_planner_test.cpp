@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <ctime>
+#include <iostream>
+#include <optional>
 
 #include "physical/physical_world.h"
 #include "plan/trajectory.h"
@@ -57,7 +59,7 @@ TEST(ArmPlanner, APathAroundTheRackIsCheckedDenselyAndFoundFree) {
   ASSERT_TRUE(w.free(a));
   ASSERT_TRUE(w.free(b));
   plan::ArmPlanner planner(w.usable(), [&](const Eigen::VectorXd& q) { return w.free(q); }, {});
-  ASSERT_FALSE(planner.path_valid({a, b}, 0.01)) << "the straight path should be blocked";
+  ASSERT_FALSE(planner.path_valid({a, b})) << "the straight path should be blocked";
   const std::clock_t c0 = std::clock();
   const plan::PlanResult r = planner.plan(a, b);
   const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
@@ -200,10 +202,142 @@ TEST(TimedPath, BrakingStopsOnThePathWithinTheAccelerationLimit) {
 }
 
 TEST(ArmPlanner, UnknownPlannersAreRefused) {
-  EXPECT_THROW(plan::ArmPlanner({}, [](const Eigen::VectorXd&) { return true; },
-                                {"rrt_disconnect", 1.0, 0.02, true}),
+  plan::PlannerOptions o;
+  o.planner = "rrt_disconnect";
+  EXPECT_THROW(plan::ArmPlanner({}, [](const Eigen::VectorXd&) { return true; }, o),
                std::invalid_argument);
-  EXPECT_TRUE(plan::ArmPlanner::known_planner("prm"));
+  // PRM grows its roadmap on a second thread: it cannot replay, so it is not offered
+  EXPECT_FALSE(plan::ArmPlanner::known_planner("prm"));
+  EXPECT_TRUE(plan::ArmPlanner::known_planner("kpiece"));
+}
+
+// issue 18, item 2: checks bounded in Cartesian terms
+TEST(ArmPlanner, ChecksAreSpacedSoThatNoPointMovesMoreThanTheStep) {
+  World w;
+  plan::PlannerOptions o;
+  o.reach_m = w.arm.reach_bounds(0.2);
+  o.check_step_m = 0.005;
+  plan::ArmPlanner planner(w.usable(), [](const Eigen::VectorXd&) { return true; }, o);
+  const Eigen::VectorXd a = w.at({0.8, 0.3, 0.97}), b = w.at({0.7, -0.1, 1.1});
+  const int n = planner.checks_between(a, b);
+  // the fingertips (0.2 m around the grasp frame) and the hand move at most 5 mm per check
+  const robot::Chain tip{robin(), "torso", "left_sdh_f1_tip"};
+  for (int k = 1; k <= n; ++k) {
+    const Eigen::VectorXd q0 = a + (b - a) * (static_cast<double>(k - 1) / n);
+    const Eigen::VectorXd q1 = a + (b - a) * (static_cast<double>(k) / n);
+    // (sub-sampled inside the step: the motion between two checks, not only its ends)
+    for (int m = 1; m <= 4; ++m) {
+      const Eigen::VectorXd qm = q0 + (q1 - q0) * (m / 4.0);
+      EXPECT_LE((w.arm.forward(qm).translation() - w.arm.forward(q0).translation()).norm(),
+                0.005 + 1e-9);
+    }
+  }
+  // the reach bounds are upper bounds: the grasp frame's distance from each joint's origin
+  const auto reach = w.arm.reach_bounds(0.0);
+  ASSERT_EQ(reach.size(), 7u);
+  for (size_t i = 1; i < reach.size(); ++i) EXPECT_LE(reach[i], reach[i - 1]);
+  EXPECT_GT(reach[0], 0.5);  // the LWR 4+ from its base: 0.31 + 0.4 + 0.39 m and the hand
+}
+
+TEST(ArmPlanner, AThinObstacleTheOldJointSpacingSteppedOverIsFound) {
+  // the shoulder turns 0.6 rad with the hand held out: the old checks, every 0.03 rad of the
+  // largest joint change, are 20 along the arc and 13 mm apart at the hand; a 1 cm slab
+  // across the arc between two of them is stepped over. 5 mm Cartesian checks find it.
+  World w;
+  const Eigen::VectorXd a = w.at({0.75, 0.0, 1.05});
+  Eigen::VectorXd b = a;
+  b[0] += 0.6;
+  auto hand = [&](double f) { return Eigen::Vector3d(w.arm.forward(a + (b - a) * f).translation()); };
+  const Eigen::Vector3d P = hand(0.525), n = (hand(0.526) - hand(0.524)).normalized();
+  ASSERT_GT((hand(0.55) - hand(0.5)).norm(), 0.011) << "two old checks lie either side of the slab";
+  auto valid = [&](const Eigen::VectorXd& q) {
+    return std::abs((w.arm.forward(q).translation() - P).dot(n)) >= 0.005;
+  };
+  plan::PlannerOptions old_spacing;
+  old_spacing.resolution_rad = 0.03;
+  plan::PlannerOptions bounded;
+  bounded.reach_m = w.arm.reach_bounds(0.2);
+  bounded.check_step_m = 0.005;
+  const plan::ArmPlanner coarse(w.usable(), valid, old_spacing), fine(w.usable(), valid, bounded);
+  EXPECT_EQ(coarse.checks_between(a, b), 20);
+  EXPECT_TRUE(coarse.path_valid({a, b})) << "the old spacing steps over the slab";
+  EXPECT_FALSE(fine.path_valid({a, b}));
+}
+
+// issue 18, item 7: planning replays within one process
+TEST(ArmPlanner, TheSameQueryWithTheSameSeedGivesTheSamePathTwiceInOneProcess) {
+  // a wall the hand has to get round (cheap to check, so that the test is quick): the grasp
+  // frame may not be within 4 cm of the plane y = 0.2 below 1.25 m
+  World w;
+  const Eigen::VectorXd a = w.at({0.75, 0.0, 1.0}), b = w.at({0.75, 0.4, 1.0});
+  auto valid = [&](const Eigen::VectorXd& q) {
+    const Eigen::Vector3d p = w.arm.forward(q).translation();
+    return !(std::abs(p.y() - 0.2) < 0.04 && p.z() < 1.25);
+  };
+  plan::PlannerOptions o;
+  o.reach_m = w.arm.reach_bounds(0.2);
+  o.seed = 42;
+  o.time_budget_s = 60.0;  // a safety net only: the iterations end the search
+  const plan::ArmPlanner planner(w.usable(), valid, o);
+  const plan::PlanResult first = planner.plan(a, b);
+  ASSERT_TRUE(first.solved) << first.message;
+  ASSERT_FALSE(first.straight);
+  EXPECT_FALSE(first.time_capped);
+  EXPECT_GT(first.iterations, 0);
+  EXPECT_TRUE(planner.path_valid(first.path)) << "OMPL's motions are checked as densely";
+  // other queries in between draw from OMPL's process-wide generator
+  o.seed = 7;
+  const plan::PlanResult other = plan::ArmPlanner(w.usable(), valid, o).plan(a, b);
+  ASSERT_TRUE(other.solved) << other.message;
+  const plan::PlanResult again = planner.plan(a, b);
+  ASSERT_EQ(again.path.size(), first.path.size());
+  for (size_t k = 0; k < first.path.size(); ++k)
+    EXPECT_EQ(again.path[k], first.path[k]) << "waypoint " << k;
+  EXPECT_EQ(again.iterations, first.iterations);
+  // and another seed searches differently
+  bool differs = other.path.size() != first.path.size();
+  for (size_t k = 0; !differs && k < first.path.size(); ++k)
+    differs = other.path[k] != first.path[k];
+  EXPECT_TRUE(differs);
+}
+
+}  // namespace
+
+namespace {
+
+// issue 18, item 1: the acting arm against Robin's own torso, neck, head and right arm
+TEST(ArmPlanner, APathThatFoldsTheArmThroughTheTorsoIsRefused) {
+  World w;
+  const Eigen::VectorXd rest = w.arm.gather(w.sim.targets());
+  ASSERT_TRUE(w.free(rest)) << "the rest pose touches only the shoulder's own flange";
+  // turn the arm in towards the body: somewhere the hand or forearm meets the torso (the
+  // right arm counted before; the torso, neck and head did not)
+  std::optional<Eigen::VectorXd> inside;
+  std::string what;
+  for (double d = 0.05; d <= 3.0 && !inside; d += 0.05)
+    for (int j : {0, 1, 3, 5})
+      for (double sign : {1.0, -1.0}) {
+        Eigen::VectorXd q = rest;
+        q[j] = w.arm.limits(j).clamp(q[j] + sign * d);
+        Eigen::VectorXd full = w.sim.targets();
+        w.arm.scatter(q, full);
+        const auto hit = w.sim.collision_at(full);
+        if (!inside && hit && (hit->find("Robin's torso") != std::string::npos ||
+                               hit->find("Robin's neck") != std::string::npos ||
+                               hit->find("Robin's head") != std::string::npos)) {
+          inside = q;
+          what = *hit;
+        }
+      }
+  ASSERT_TRUE(inside.has_value()) << "no configuration folds the arm into Robin's body";
+  SCOPED_TRACE(what);  // e.g. "left_link2 would hit Robin's torso"
+  plan::PlannerOptions o;
+  o.reach_m = w.arm.reach_bounds(0.2);
+  const plan::ArmPlanner planner(w.usable(), [&](const Eigen::VectorXd& q) { return w.free(q); }, o);
+  EXPECT_FALSE(planner.path_valid({rest, *inside})) << what;
+  const plan::PlanResult r = planner.plan(rest, *inside);
+  EXPECT_FALSE(r.solved);
+  EXPECT_NE(r.message.find("in collision"), std::string::npos) << r.message;
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <random>
 
+#include <Eigen/Dense>
+
 #include "robot/chain.h"
 #include "robot/gaze.h"
 #include "robot/inverse_kinematics.h"
@@ -130,6 +132,53 @@ TEST(Kinematics, InverseKinematicsReachesReachablePosesWithin1mmAndHalfADegree) 
   }
   // every goal was made from a posture inside the usable limits, so all are reachable
   EXPECT_EQ(reached, n);
+}
+
+double sigma_min(const robot::Chain& arm, const Eigen::VectorXd& q) {
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(arm.jacobian(q)).singularValues().minCoeff();
+}
+
+// issue 18, item 6: the IK's rest posture and its damping near singularities
+TEST(Kinematics, TheBentElbowRestIsFarFromTheStraightArmsSingularities) {
+  robot::Chain arm(robin(), "torso", "left_grasp");
+  // q = 0, the old rest: the straight arm, singular (A4 = 0 and A6 = 0)
+  EXPECT_LT(sigma_min(arm, Eigen::VectorXd::Zero(7)), 1e-9);
+  const Eigen::VectorXd rest = robot::bent_elbow_rest(arm, 1.4, -0.6);
+  EXPECT_NEAR(rest[3], 1.4, 1e-12);
+  EXPECT_NEAR(rest[5], -0.6, 1e-12);
+  EXPECT_GT(sigma_min(arm, rest), 0.05);
+  // clamped to the usable range
+  const Eigen::VectorXd far = robot::bent_elbow_rest(arm, 5.0, -5.0);
+  EXPECT_NEAR(far[3], arm.limits(3).upper - 10 * kDeg, 1e-12);
+  EXPECT_NEAR(far[5], arm.limits(5).lower + 10 * kDeg, 1e-12);
+}
+
+TEST(Kinematics, DampingGrowsAsTheArmNearsASingularity) {
+  robot::IkOptions o;
+  EXPECT_EQ(robot::ik_damping(0.2, o), o.damping);  // far from one: the small damping
+  EXPECT_EQ(robot::ik_damping(o.singular_threshold, o), o.damping);
+  double last = o.damping;
+  for (double s = o.singular_threshold; s >= 0.0; s -= o.singular_threshold / 10) {
+    const double l = robot::ik_damping(std::max(s, 0.0), o);
+    EXPECT_GE(l, last - 1e-15);
+    last = l;
+  }
+  EXPECT_NEAR(robot::ik_damping(0.0, o), std::hypot(o.damping, o.max_damping), 1e-12);
+}
+
+TEST(Kinematics, FromTheStraightArmTheStepsStaySmallAndTheNullSpacePullBendsTheElbow) {
+  // a goal the straight arm is near: with the old fixed damping of 0.01 the first steps from
+  // the singular seed are huge (clamped by max_step_rad), with growing damping they are not
+  robot::Chain arm(robin(), "torso", "left_grasp");
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(7);
+  q0[3] = 0.3;
+  const Eigen::Isometry3d goal = arm.forward(q0);
+  robot::IkOptions o;
+  o.rest = robot::bent_elbow_rest(arm, 1.4, -0.6);
+  const robot::IkResult r = robot::solve_ik(arm, goal, Eigen::VectorXd::Zero(7), o);
+  ASSERT_TRUE(r.reached) << r.message;
+  // the solution keeps away from the straight arm: the null space pulled the wrist bent
+  EXPECT_GT(sigma_min(arm, r.q), sigma_min(arm, q0) * 0.5);
 }
 
 TEST(Kinematics, UnreachablePosesAreReported) {
