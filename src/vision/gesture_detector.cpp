@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
@@ -29,12 +30,12 @@ constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
 // the finger of a pointing hand: points this far from the palm centre (m)
 constexpr double kFingerRadius = 0.075;
 
-cv::Mat depth_in_metres(const cv::Mat& depth) {
+// the depth in metres: the image itself when it is CV_32FC1, else converted into `buf`
+cv::Mat depth_in_metres(const cv::Mat& depth, cv::Mat& buf) {
   if (depth.type() == CV_32FC1) return depth;
   if (depth.type() == CV_16UC1) {
-    cv::Mat m;
-    depth.convertTo(m, CV_32FC1, 0.001);
-    return m;
+    depth.convertTo(buf, CV_32FC1, 0.001);
+    return buf;
   }
   throw std::invalid_argument("vision: depth must be CV_32FC1 (m) or CV_16UC1 (mm)");
 }
@@ -46,24 +47,10 @@ void check_images(const cv::Mat& bgr, const cv::Mat& depth) {
     throw std::invalid_argument("vision: the colour and depth images differ in size");
 }
 
-// skin: hue red to orange-yellow, saturated but not fully, not too dark
-cv::Mat skin_mask(const cv::Mat& bgr) {
-  cv::Mat hsv;
-  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
-  cv::Mat a, b;
-  cv::inRange(hsv, cv::Scalar(0, 45, 25), cv::Scalar(24, 175, 255), a);
-  cv::inRange(hsv, cv::Scalar(172, 45, 25), cv::Scalar(180, 175, 255), b);
-  return a | b;
-}
-
-// pixels where depth jumps (an object's outline): 3x3 max - min beyond 3 cm
-cv::Mat depth_edges(const cv::Mat& z) {
-  cv::Mat mx, mn, edge;
-  const cv::Mat k = cv::Mat::ones(3, 3, CV_8U);
-  cv::dilate(z, mx, k);
-  cv::erode(z, mn, k);
-  cv::compare(mx - mn, 0.03, edge, cv::CMP_GT);
-  return edge;
+// r grown by `pad` pixels on each side, within an image of `size`
+cv::Rect grown_rect(const cv::Rect& r, int pad, cv::Size size) {
+  return cv::Rect(r.x - pad, r.y - pad, r.width + 2 * pad, r.height + 2 * pad) &
+         cv::Rect(0, 0, size.width, size.height);
 }
 
 struct Frame3 {
@@ -152,9 +139,26 @@ struct GestureDetector::Model {
   cv::Ptr<cv::ml::RTrees> trees;
 };
 
+struct GestureDetector::Scratch {
+  std::mutex busy;
+  // full-frame images, reallocated only when the frame size changes
+  cv::Mat z_mm, hsv, skin, range, valid, cut, depth_max, depth_min, labels, mask;
+  cv::Mat z;  // the depth in metres: the caller's image or z_mm converted
+  // hand-sized ones (the candidate's neighbourhood, the hand's box)
+  cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
+  cv::Mat stats, centroids, hand_stats, hand_centroids;
+  const cv::Mat k3 = cv::Mat::ones(3, 3, CV_8U), k7 = cv::Mat::ones(7, 7, CV_8U);
+  std::vector<float> zs;
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Point> hull;
+  std::vector<Vector3d> palm_pts, finger_pts;
+  HandObservation obs;
+};
+
 int GestureDetector::feature_size() { return kFeatures; }
 
-GestureDetector::GestureDetector(DetectorOptions options) : options_(options) {}
+GestureDetector::GestureDetector(DetectorOptions options)
+    : options_(options), scratch_(std::make_unique<Scratch>()) {}
 GestureDetector::~GestureDetector() = default;
 GestureDetector::GestureDetector(GestureDetector&&) noexcept = default;
 GestureDetector& GestureDetector::operator=(GestureDetector&&) noexcept = default;
@@ -163,35 +167,77 @@ bool GestureDetector::trained() const {
   return model_ && model_->trees && model_->trees->isTrained();
 }
 
+// runs f on the detector's scratch, or on a fresh one while another thread holds it (or the
+// detector was moved from)
+template <typename Scratch, typename F>
+auto with_scratch(Scratch* own, F&& f) {
+  std::unique_lock<std::mutex> lock;
+  if (own) lock = std::unique_lock<std::mutex>(own->busy, std::try_to_lock);
+  if (own && lock.owns_lock()) return f(*own);
+  Scratch mine;
+  return f(mine);
+}
+
 HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& depth,
                                          const PinholeCamera& cam) const {
   return observe(bgr, depth, cam, options_);
 }
 
-HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& depth_in,
+HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& depth,
                                          const PinholeCamera& cam,
                                          const DetectorOptions& opt) const {
+  return with_scratch(scratch_.get(), [&](Scratch& s) {
+    observe_into(s, bgr, depth, cam, opt);
+    HandObservation out = s.obs;
+    out.mask = s.obs.mask.clone();  // the caller's own, not a view of the scratch
+    return out;
+  });
+}
+
+void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth_in,
+                                   const PinholeCamera& cam, const DetectorOptions& opt) const {
   check_images(bgr, depth_in);
-  const cv::Mat z = depth_in_metres(depth_in);
-  HandObservation obs;
-  obs.mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
-  cv::Mat valid;
-  cv::inRange(z, 1e-3, opt.max_depth_m, valid);
-  const cv::Mat skin = skin_mask(bgr) & valid;
-  const cv::Mat cut = skin & ~depth_edges(z);
+  s.z = depth_in_metres(depth_in, s.z_mm);
+  const cv::Mat& z = s.z;
+  HandObservation& obs = s.obs;
+  obs.found = false;
+  obs.box = cv::Rect();
+  obs.pixels = 0;
+  obs.points_W.clear();
+  obs.centroid_W = Vector3d::Zero();
+  obs.features.clear();
+  s.mask.create(bgr.size(), CV_8UC1);
+  s.mask.setTo(0);
+  obs.mask = s.mask;
+
+  // skin: hue red to orange-yellow, saturated but not fully, not too dark; with depth in range
+  cv::cvtColor(bgr, s.hsv, cv::COLOR_BGR2HSV);
+  cv::inRange(s.hsv, cv::Scalar(0, 45, 25), cv::Scalar(24, 175, 255), s.skin);
+  cv::inRange(s.hsv, cv::Scalar(172, 45, 25), cv::Scalar(180, 175, 255), s.range);
+  cv::bitwise_or(s.skin, s.range, s.skin);
+  cv::inRange(z, 1e-3, opt.max_depth_m, s.valid);
+  cv::bitwise_and(s.skin, s.valid, s.skin);
+  // cut at depth jumps (an object's outline): 3x3 max - min beyond 3 cm
+  cv::dilate(z, s.depth_max, s.k3);
+  cv::erode(z, s.depth_min, s.k3);
+  cv::subtract(s.depth_max, s.depth_min, s.depth_max);
+  cv::compare(s.depth_max, 0.03, s.cut, cv::CMP_LE);
+  cv::bitwise_and(s.skin, s.cut, s.cut);
 
   // candidates: skin blobs of a hand's metric size, held above the table; the nearest wins
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(cut, labels, stats, centroids, 8, CV_32S);
+  cv::Mat& labels = s.labels;
+  const int n = cv::connectedComponentsWithStats(s.cut, labels, s.stats, s.centroids, 8, CV_32S);
   int best = -1;
   double best_z = 1e9;
+  cv::Rect best_box;
   for (int l = 1; l < n; ++l) {
-    const int area = stats.at<int>(l, cv::CC_STAT_AREA);
+    const int area = s.stats.at<int>(l, cv::CC_STAT_AREA);
     if (area < opt.min_hand_pixels / 2) continue;
-    std::vector<float> zs;
-    zs.reserve(static_cast<std::size_t>(area));
-    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
-                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    std::vector<float>& zs = s.zs;
+    zs.clear();
+    const cv::Rect box(s.stats.at<int>(l, cv::CC_STAT_LEFT), s.stats.at<int>(l, cv::CC_STAT_TOP),
+                       s.stats.at<int>(l, cv::CC_STAT_WIDTH),
+                       s.stats.at<int>(l, cv::CC_STAT_HEIGHT));
     for (int r = box.y; r < box.y + box.height; ++r)
       for (int c = box.x; c < box.x + box.width; ++c)
         if (labels.at<int>(r, c) == l) zs.push_back(z.at<float>(r, c));
@@ -199,34 +245,41 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
     const double zm = zs[zs.size() / 2];
     const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
     if (m2 < 0.002 || m2 > 0.05) continue;
-    const Vector3d p = cam.unproject(centroids.at<double>(l, 0), centroids.at<double>(l, 1), zm);
+    const Vector3d p =
+        cam.unproject(s.centroids.at<double>(l, 0), s.centroids.at<double>(l, 1), zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (zm < best_z) {
       best_z = zm;
       best = l;
+      best_box = box;
     }
   }
-  if (best < 0) return obs;
+  if (best < 0) return;
 
-  // the hand: skin pixels near the chosen blob, within 12 cm of its depth
-  cv::Mat seed = labels == best;
-  cv::Mat grown;
-  cv::dilate(seed, grown, cv::Mat::ones(7, 7, CV_8U));
-  cv::Mat near;
-  cv::inRange(z, best_z - 0.12, best_z + 0.12, near);
-  cv::Mat hand = skin & near & grown;
+  // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth; all of it
+  // lies within the blob's box grown by 3 pixels, so the rest of the frame is not looked at
+  const cv::Rect roi = grown_rect(best_box, 3, bgr.size());
+  cv::compare(labels(roi), best, s.seed, cv::CMP_EQ);
+  cv::dilate(s.seed, s.grown, s.k7);
+  cv::inRange(z(roi), best_z - 0.12, best_z + 0.12, s.near);
+  cv::bitwise_and(s.skin(roi), s.near, s.hand);
+  cv::bitwise_and(s.hand, s.grown, s.hand);
   // keep the largest connected part
-  const int m = cv::connectedComponentsWithStats(hand, labels, stats, centroids, 8, CV_32S);
+  const int m = cv::connectedComponentsWithStats(s.hand, s.hand_labels, s.hand_stats,
+                                                 s.hand_centroids, 8, CV_32S);
   int big = -1, big_area = 0;
   for (int l = 1; l < m; ++l)
-    if (stats.at<int>(l, cv::CC_STAT_AREA) > big_area) {
-      big_area = stats.at<int>(l, cv::CC_STAT_AREA);
+    if (s.hand_stats.at<int>(l, cv::CC_STAT_AREA) > big_area) {
+      big_area = s.hand_stats.at<int>(l, cv::CC_STAT_AREA);
       big = l;
     }
-  if (big < 0 || big_area < opt.min_hand_pixels) return obs;
-  obs.mask = labels == big;
-  obs.box = cv::Rect(stats.at<int>(big, cv::CC_STAT_LEFT), stats.at<int>(big, cv::CC_STAT_TOP),
-                     stats.at<int>(big, cv::CC_STAT_WIDTH), stats.at<int>(big, cv::CC_STAT_HEIGHT));
+  if (big < 0 || big_area < opt.min_hand_pixels) return;
+  cv::Mat mask_roi = s.mask(roi);
+  cv::compare(s.hand_labels, big, mask_roi, cv::CMP_EQ);
+  obs.box = cv::Rect(roi.x + s.hand_stats.at<int>(big, cv::CC_STAT_LEFT),
+                     roi.y + s.hand_stats.at<int>(big, cv::CC_STAT_TOP),
+                     s.hand_stats.at<int>(big, cv::CC_STAT_WIDTH),
+                     s.hand_stats.at<int>(big, cv::CC_STAT_HEIGHT));
   obs.pixels = big_area;
   obs.found = true;
 
@@ -281,14 +334,15 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
   g[k++] = static_cast<float>(m3 / np / std::pow(std::max(m2u / np, 1e-9), 1.5));
   g[k++] = static_cast<float>(m3r / np / std::pow(std::max(m2r / np, 1e-9), 1.5));
   // the outline: solidity, and how far the farthest point reaches from the centroid
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(obs.mask(obs.box).clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<std::vector<cv::Point>>& contours = s.contours;
+  obs.mask(obs.box).copyTo(s.outline);  // findContours may change its input
+  cv::findContours(s.outline, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   double solidity = 0;
   if (!contours.empty()) {
     const auto& ct =
         *std::max_element(contours.begin(), contours.end(),
                           [](const auto& x, const auto& y) { return x.size() < y.size(); });
-    std::vector<cv::Point> hull;
+    std::vector<cv::Point>& hull = s.hull;
     cv::convexHull(ct, hull);
     const double ha = cv::contourArea(hull);
     solidity = ha > 0 ? cv::contourArea(ct) / ha : 0;
@@ -307,8 +361,8 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
   g[k++] = static_cast<float>(np * (best_z / cam.fx) * (best_z / cam.fy) * 100.0);
   g[k++] = static_cast<float>((obs.centroid_W.z() - opt.table_height) * 2.0);
   g[k++] = static_cast<float>(obs.box.width > 0 ? double(obs.box.height) / obs.box.width : 0);
-  return obs;
 }
+
 
 HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
                                       const PinholeCamera& cam) const {
@@ -317,8 +371,16 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
 
 HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
                                       const PinholeCamera& cam, const DetectorOptions& opt) const {
+  return with_scratch(scratch_.get(),
+                      [&](Scratch& s) { return detect_with(s, bgr, depth, cam, opt); });
+}
+
+HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
+                                           const PinholeCamera& cam,
+                                           const DetectorOptions& opt) const {
   HandDetection det;
-  const HandObservation obs = observe(bgr, depth, cam, opt);
+  observe_into(s, bgr, depth, cam, opt);
+  const HandObservation& obs = s.obs;
   if (!obs.found) return det;
   det.hand_found = true;
   det.box = obs.box;
@@ -342,14 +404,17 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
   }
   // the palm: the centroid of the hand's points (with the pointing finger left out), half a
   // palm's thickness behind the visible surface
-  std::vector<Vector3d> palm_pts;
-  palm_pts.reserve(obs.points_W.size());
-  // a first guess of the palm centre: the point of the mask deepest inside (distance transform)
-  cv::Mat dt;
-  cv::distanceTransform(obs.mask, dt, cv::DIST_L2, 5);
+  std::vector<Vector3d>& palm_pts = s.palm_pts;
+  palm_pts.clear();
+  // a first guess of the palm centre: the point of the mask deepest inside (distance
+  // transform). Over the hand's box grown by 2 pixels, all zero outside the hand: the 5x5
+  // mask's steps reach 2 pixels, so every pixel's nearest zero lies within, as over the frame
+  const cv::Rect dt_box = grown_rect(obs.box, 2, obs.mask.size());
+  cv::distanceTransform(obs.mask(dt_box), s.dt, cv::DIST_L2, 5);
   cv::Point in;
-  cv::minMaxLoc(dt, nullptr, nullptr, nullptr, &in);
-  const cv::Mat z = depth_in_metres(depth);
+  cv::minMaxLoc(s.dt, nullptr, nullptr, nullptr, &in);
+  in += dt_box.tl();
+  const cv::Mat& z = s.z;
   Vector3d core = cam.unproject(in.x, in.y, z.at<float>(in.y, in.x));
   Vector3d sum = Vector3d::Zero();
   for (const Vector3d& p : obs.points_W)
@@ -373,7 +438,8 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
     std::size_t used = 0;
     for (int it = 0; it < 4 && (tip - core).norm() > kFingerRadius; ++it) {
       const double tol = it == 0 ? 0.02 : 0.012;
-      std::vector<Vector3d> fp;
+      std::vector<Vector3d>& fp = s.finger_pts;
+      fp.clear();
       Vector3d fs = Vector3d::Zero();
       for (const Vector3d& p : obs.points_W) {
         const double along = (p - core).dot(d);

@@ -116,6 +116,8 @@ class GestureDetector {
 
   // bgr: CV_8UC3; depth: CV_32FC1 in metres or CV_16UC1 in millimetres, 0 = no depth; both
   // the same size. Throws std::invalid_argument for images of the wrong type or size.
+  // Reuses the detector's scratch images: after the first frame of a size, a frame allocates
+  // no full-frame image of its own.
   HandDetection detect(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam) const;
   // the same with other options than the detector's own (the classifier stays the same)
   HandDetection detect(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
@@ -134,8 +136,20 @@ class GestureDetector {
 
  private:
   struct Model;
+  struct Scratch;
+  // fills s.obs (its mask a view of s's buffer) from the frame; s.z holds the depth in metres
+  void observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
+                    const DetectorOptions& options) const;
+  HandDetection detect_with(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
+                            const PinholeCamera& cam, const DetectorOptions& options) const;
+
   DetectorOptions options_;
   std::unique_ptr<Model> model_;
+  // the images and vectors one frame needs, kept from frame to frame so that a frame of the
+  // same size allocates no full-frame buffer (a heap that grows and trims each frame costs
+  // more than the detection: docs/vision.md). A call that finds them in use by another thread
+  // works on its own, so detect() stays safe to call concurrently.
+  std::unique_ptr<Scratch> scratch_;
 };
 
 // geometry used by the detector (world frame)

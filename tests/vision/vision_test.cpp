@@ -17,6 +17,65 @@
 #include "render/image_io.h"
 #include "vision/gesture_detector.h"
 
+// Counting the heap: malloc and its kin are interposed for this program (not under the
+// sanitizers, which interpose them themselves); counting is on only inside a test's window.
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define PILSIM_COUNTS_ALLOCATIONS 1
+#include <atomic>
+#include <cerrno>
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+}
+namespace heap {
+std::atomic<bool> counting{false};
+std::atomic<std::size_t> bytes{0}, calls{0}, largest{0};
+std::atomic<std::size_t> sizes[64];
+std::atomic<int> nsizes{0};
+void note(std::size_t n) {
+  if (!counting.load(std::memory_order_relaxed)) return;
+  bytes += n;
+  ++calls;
+  if (n >= 65536) {
+    const int k = nsizes++;
+    if (k < 64) sizes[k] = n;
+  }
+  std::size_t l = largest.load();
+  while (n > l && !largest.compare_exchange_weak(l, n)) {
+  }
+}
+}  // namespace heap
+extern "C" void* malloc(std::size_t n) {
+  heap::note(n);
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t a, std::size_t b) {
+  heap::note(a * b);
+  return __libc_calloc(a, b);
+}
+extern "C" void* realloc(void* p, std::size_t n) {
+  heap::note(n);
+  return __libc_realloc(p, n);
+}
+extern "C" void* memalign(std::size_t al, std::size_t n) {
+  heap::note(n);
+  return __libc_memalign(al, n);
+}
+extern "C" void* aligned_alloc(std::size_t al, std::size_t n) {
+  heap::note(n);
+  return __libc_memalign(al, n);
+}
+extern "C" int posix_memalign(void** out, std::size_t al, std::size_t n) {
+  heap::note(n);
+  void* p = __libc_memalign(al, n);
+  if (!p) return ENOMEM;
+  *out = p;
+  return 0;
+}
+#endif
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -224,6 +283,50 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   // towards the camera from the fingers held towards it)
   ASSERT_GE(t.palm_error_m.size(), 50u);
   EXPECT_LE(app::quantile(t.palm_error_m, 0.5), 0.05) << t.text();
+}
+
+// issue 18: a frame allocates no full-frame image of the detector's own. It made about 15
+// full-frame temporaries per frame, and a heap that grows and trims each frame made
+// eval-detector's median 35 ms against the benchmark's 4 ms. After the first frame of a size,
+// no allocation is larger than one 8-bit frame (OpenCV's connected components allocate their
+// own label table, a quarter of the frame's int32 labels, which the detector cannot hand
+// them) and all of a frame's together stay under three 8-bit frames (700 kB measured, with
+// OpenCV's filter rows and contour storage); the float and int32 temporaries were 1.2 MB each.
+TEST(VisionHeap, AFrameAllocatesNoFullFrameImage) {
+#ifndef PILSIM_COUNTS_ALLOCATIONS
+  GTEST_SKIP() << "malloc is the sanitizer's here";
+#else
+  const vision::GestureDetector det = vision::GestureDetector::load(model_file());
+  std::vector<app::GestureScene::Sample> frames;
+  for (int i = 0; i < 3; ++i) frames.push_back(scene().sample(5, i, perception::Split::held_out));
+  std::vector<cv::Mat> depths;
+  for (const auto& s : frames) depths.push_back(render::depth_to_mm16(s.view.frame.depth));
+  const auto detect = [&](int i) {
+    return det.detect(frames[i].view.frame.rgb, depths[i], perception::pinhole(frames[i].view.camera));
+  };
+  detect(0);  // the first frame of this size allocates the scratch images
+  const std::size_t frame_bytes = frames[0].view.frame.rgb.total();  // 8-bit pixels: 307 kB
+  const auto big = [] {
+    std::string list;
+    for (int k = 0; k < std::min(64, heap::nsizes.load()); ++k)
+      list += std::to_string(heap::sizes[k].load()) + " ";
+    return list;
+  };
+  for (int i = 1; i < 3; ++i) {
+    heap::nsizes = 0;
+    heap::bytes = 0;
+    heap::calls = 0;
+    heap::largest = 0;
+    heap::counting = true;
+    const vision::HandDetection d = detect(i);
+    heap::counting = false;
+    EXPECT_TRUE(d.hand_found);
+    EXPECT_LT(heap::bytes.load(), 3 * frame_bytes)
+        << "frame " << i << ": " << heap::calls.load() << " allocations, largest "
+        << heap::largest.load() << "; of 64 kB or more: " << big();
+    EXPECT_LE(heap::largest.load(), frame_bytes + 1024) << "frame " << i;
+  }
+#endif
 }
 
 }  // namespace
