@@ -35,7 +35,10 @@ float lit_fraction(vec3 n) {
 void main() {
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_camera_pos - v_world);
-  if (dot(n, v) < 0.0) n = -n;  // two-sided: thin parts seen from behind
+  // two-sided: a face seen from behind (thin parts, open meshes) is lit on the side seen. The
+  // face's winding decides, not the smoothed normal: near a silhouette that normal turns away
+  // from the camera on faces that still face it, and flipping it there darkened the outline
+  if (!gl_FrontFacing) n = -n;
   vec3 c = u_colour;  // unlit: shown as given
   if (!u_unlit) {
     vec3 base = pow(u_colour, vec3(2.2));  // material colours are sRGB

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/gl.h"
+#include "render/gl_object.h"
 
 namespace render {
 namespace {
@@ -33,8 +34,20 @@ std::string egl_error_name(EGLint e) {
   }
 }
 
+// PILSIM_EGL_IGNORE_EXTENSIONS: EGL extensions to treat as missing (spaces or commas between),
+// to try the paths taken on drivers without them
+bool ignored(const char* name) {
+  const char* env = std::getenv("PILSIM_EGL_IGNORE_EXTENSIONS");
+  if (!env) return false;
+  const std::size_t n = std::strlen(name);
+  for (const char* p = env; (p = std::strstr(p, name)) != nullptr; p += n)
+    if ((p == env || p[-1] == ' ' || p[-1] == ',') && (p[n] == ' ' || p[n] == ',' || p[n] == '\0'))
+      return true;
+  return false;
+}
+
 bool has_extension(const char* list, const char* name) {
-  if (!list) return false;
+  if (!list || ignored(name)) return false;
   const std::size_t n = std::strlen(name);
   for (const char* p = list; (p = std::strstr(p, name)) != nullptr; p += n) {
     if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
@@ -47,8 +60,10 @@ F proc(const char* name) {
   return reinterpret_cast<F>(eglGetProcAddress(name));
 }
 
-// initialises `d` and makes a 4.x core context current; "" on success, else why not
-std::string try_display(EGLDisplay d, EGLContext* out) {
+// initialises `d` and makes a 4.x core context current; "" on success, else why not. Without
+// EGL_KHR_no_config_context the context gets a config that can render OpenGL (no surface is
+// ever made: it draws into framebuffer objects)
+std::string try_display(EGLDisplay d, EGLContext* out, std::string* config_note) {
   if (d == EGL_NO_DISPLAY) return "no display (" + egl_error_name(eglGetError()) + ")";
   EGLint major = 0, minor = 0;
   if (!eglInitialize(d, &major, &minor))
@@ -61,6 +76,21 @@ std::string try_display(EGLDisplay d, EGLContext* out) {
     eglTerminate(d);
     return "no EGL_KHR_surfaceless_context";
   }
+  EGLConfig config = EGL_NO_CONFIG_KHR;
+  config_note->clear();
+  if (!has_extension(eglQueryString(d, EGL_EXTENSIONS), "EGL_KHR_no_config_context")) {
+    // any surface type (the default asks for windows, which a surfaceless display has none of)
+    const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
+    EGLint n = 0;
+    if (!eglChooseConfig(d, want, &config, 1, &n) || n < 1) {
+      eglTerminate(d);
+      return "no EGL_KHR_no_config_context and no config for OpenGL (" +
+             egl_error_name(eglGetError()) + ")";
+    }
+    EGLint id = 0;
+    eglGetConfigAttrib(d, config, EGL_CONFIG_ID, &id);
+    *config_note = " (EGL config " + std::to_string(id) + ": no EGL_KHR_no_config_context)";
+  }
   for (int minor_version : {6, 5, 3}) {
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                               4,
@@ -69,7 +99,7 @@ std::string try_display(EGLDisplay d, EGLContext* out) {
                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               EGL_NONE};
-    EGLContext c = eglCreateContext(d, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+    EGLContext c = eglCreateContext(d, config, EGL_NO_CONTEXT, attribs);
     if (c == EGL_NO_CONTEXT) continue;
     if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) {
       eglDestroyContext(d, c);
@@ -101,6 +131,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create() {
   auto query_device_string = proc<PFNEGLQUERYDEVICESTRINGEXTPROC>("eglQueryDeviceStringEXT");
   std::vector<std::string> tried;
   std::unique_ptr<HeadlessContext> ctx(new HeadlessContext());
+  std::string config_note;
 
   auto finish = [&](EGLDisplay d, EGLContext c, const std::string& platform,
                     const std::string& what) {
@@ -108,7 +139,8 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create() {
     ctx->context_ = c;
     ctx->platform_ = platform;
     ctx->renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    ctx->description_ = what + ": " + describe_current_gl();
+    ctx->description_ = what + config_note + ": " + describe_current_gl();
+    enable_gl_debug_output_in_debug_builds();
   };
 
   // 1. the device platform: GPUs first (or the device PILSIM_EGL_DEVICE names)
@@ -141,7 +173,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create() {
       }
       EGLDisplay d = get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
       EGLContext c = EGL_NO_CONTEXT;
-      const std::string why = try_display(d, &c);
+      const std::string why = try_display(d, &c, &config_note);
       if (why.empty()) {
         finish(d, c, "device", name);
         return ctx;
@@ -157,7 +189,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create() {
       EGLDisplay d = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
                                           nullptr);
       EGLContext c = EGL_NO_CONTEXT;
-      const std::string why = try_display(d, &c);
+      const std::string why = try_display(d, &c, &config_note);
       if (why.empty()) {
         finish(d, c, "surfaceless", "Mesa surfaceless");
         return ctx;

@@ -2,6 +2,9 @@
 // device that is a GPU (the device platform), then Mesa's surfaceless platform (llvmpipe).
 // PILSIM_EGL_DEVICE=<index> picks a device by its index in eglQueryDevicesEXT's list,
 // software devices included. When nothing works the error names every attempt and the fix.
+// A display without EGL_KHR_no_config_context gets a context with an OpenGL config; the
+// description then names it (PILSIM_EGL_IGNORE_EXTENSIONS="EGL_KHR_no_config_context" takes that
+// path anywhere). Debug builds turn on the driver's KHR_debug messages (stderr).
 #pragma once
 
 #include <memory>

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "render/gl.h"
+#include "render/gl_object.h"
 
 namespace render {
 namespace fs = std::filesystem;
@@ -178,7 +179,11 @@ void box_mesh(std::vector<Vertex>& v, std::vector<unsigned>& idx) {
         x.n[axis] = static_cast<float>(sign);
         v.push_back(x);
       }
-      for (unsigned t : {0u, 1u, 2u, 0u, 2u, 3u}) idx.push_back(base + t);
+      // counter-clockwise seen from outside (the shader tells front from back by it)
+      if (sign > 0)
+        for (unsigned t : {0u, 1u, 2u, 0u, 2u, 3u}) idx.push_back(base + t);
+      else
+        for (unsigned t : {0u, 2u, 1u, 0u, 3u, 2u}) idx.push_back(base + t);
     }
   }
 }
@@ -225,10 +230,11 @@ void cylinder_mesh(std::vector<Vertex>& v, std::vector<unsigned>& idx, int n = 3
                           static_cast<float>(0.5 * std::sin(ph)), z},
                          {0, 0, z * 2}});
     }
+    // counter-clockwise seen from outside: from above for the top, from below for the bottom
     for (unsigned j = 0; j < static_cast<unsigned>(n); ++j) {
       idx.push_back(centre);
-      idx.push_back(centre + 1 + j);
-      idx.push_back(centre + 2 + j);
+      idx.push_back(z > 0 ? centre + 1 + j : centre + 2 + j);
+      idx.push_back(z > 0 ? centre + 2 + j : centre + 1 + j);
     }
   }
 }
@@ -265,15 +271,39 @@ std::string find_shader_dir() {
   throw RenderError(msg + " (set PILSIM_SHADER_DIR to the shaders/ folder)");
 }
 
+struct Renderer::Targets {
+  GlFramebuffer fbo, shadow_fbo;
+  GlTexture colour, depth, id, shadow;
+  GlRenderbuffer depth_rb;
+  int width = 0, height = 0;
+  int shadow_size = 0;  // the shadow texture's side as allocated
+};
+
 Renderer::Renderer(std::string asset_root, std::string shader_dir, RenderOptions options)
-    : asset_root_(std::move(asset_root)), options_(options) {
+    : asset_root_(std::move(asset_root)), options_(options), targets_(std::make_unique<Targets>()) {
   if (shader_dir.empty()) shader_dir = find_shader_dir();
   scene_ = std::make_unique<Program>(shader_dir, "scene");
   shadow_ = std::make_unique<Program>(shader_dir, "shadow");
+  ensure_shadow_map();
+}
 
+Renderer::~Renderer() {
+  meshes_.clear();
+  targets_.reset();
+}
+
+void Renderer::ensure_shadow_map() {
+  Targets& t = *targets_;
   const int S = options_.shadow_map_size;
-  glGenTextures(1, &shadow_tex_);
-  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  if (t.shadow && S == t.shadow_size) return;
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (S < 1 || S > max_size)
+    throw RenderError("shadow_map_size " + std::to_string(S) + ": outside 1.." +
+                      std::to_string(max_size) + " (this context's GL_MAX_TEXTURE_SIZE)");
+  // made aside and moved in once complete: a throw leaves the old map, or none, and no names
+  GlTexture tex = GlTexture::make();
+  glBindTexture(GL_TEXTURE_2D, tex.get());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, S, S, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
                nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -282,23 +312,29 @@ Renderer::Renderer(std::string asset_root, std::string shader_dir, RenderOptions
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  glGenFramebuffers(1, &shadow_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
+  GlFramebuffer fbo = GlFramebuffer::make();
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, tex.get(), 0);
   glDrawBuffer(GL_NONE);
   glReadBuffer(GL_NONE);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderError("the shadow-map framebuffer is incomplete");
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError("the shadow-map framebuffer (" + std::to_string(S) + "x" +
+                      std::to_string(S) + ") is incomplete");
+  check_gl("the shadow map");
+  t.shadow = std::move(tex);
+  t.shadow_fbo = std::move(fbo);
+  t.shadow_size = S;
 }
 
-Renderer::~Renderer() {
-  meshes_.clear();
-  GLuint tex[] = {colour_tex_, depth_tex_, id_tex_, shadow_tex_};
-  glDeleteTextures(4, tex);
-  glDeleteRenderbuffers(1, &depth_rb_);
-  GLuint fbos[] = {fbo_, shadow_fbo_};
-  glDeleteFramebuffers(2, fbos);
+int Renderer::shadow_map_texture_size() const {
+  GLint bound = 0, side = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  glBindTexture(GL_TEXTURE_2D, targets_->shadow.get());
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &side);
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
+  return side;
 }
 
 const Renderer::Mesh& Renderer::mesh(const std::string& name) {
@@ -365,42 +401,45 @@ const Renderer::Mesh& Renderer::mesh(const std::string& name) {
 }
 
 void Renderer::ensure_targets(int width, int height) {
-  if (width == width_ && height == height_ && fbo_) return;
-  GLuint tex[] = {colour_tex_, depth_tex_, id_tex_};
-  if (fbo_) {
-    glDeleteTextures(3, tex);
-    glDeleteRenderbuffers(1, &depth_rb_);
-    glDeleteFramebuffers(1, &fbo_);
-  }
-  width_ = width;
-  height_ = height;
+  Targets& t = *targets_;
+  if (width == t.width && height == t.height && t.fbo) return;
   auto texture = [&](GLenum internal, GLenum format, GLenum type) {
-    GLuint t = 0;
-    glGenTextures(1, &t);
-    glBindTexture(GL_TEXTURE_2D, t);
+    GlTexture tex = GlTexture::make();
+    glBindTexture(GL_TEXTURE_2D, tex.get());
     glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), width, height, 0, format, type,
                  nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    return t;
+    return tex;
   };
-  colour_tex_ = texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
-  depth_tex_ = texture(GL_R32F, GL_RED, GL_FLOAT);
-  id_tex_ = texture(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
-  glGenRenderbuffers(1, &depth_rb_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+  // made aside and moved in once complete (the old ones go then)
+  GlTexture colour = texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+  GlTexture depth = texture(GL_R32F, GL_RED, GL_FLOAT);
+  GlTexture id = texture(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+  GlRenderbuffer depth_rb = GlRenderbuffer::make();
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-  glGenFramebuffers(1, &fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_tex_, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, depth_tex_, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, id_tex_, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  GlFramebuffer fbo = GlFramebuffer::make();
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour.get(), 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, depth.get(), 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, id.get(), 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb.get());
   const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
   glDrawBuffers(3, bufs);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     throw RenderError("the offscreen framebuffer (" + std::to_string(width) + "x" +
                       std::to_string(height) + ") is incomplete");
+  }
+  check_gl("the offscreen framebuffer");
+  t.fbo = std::move(fbo);
+  t.colour = std::move(colour);
+  t.depth = std::move(depth);
+  t.id = std::move(id);
+  t.depth_rb = std::move(depth_rb);
+  t.width = width;
+  t.height = height;
 }
 
 namespace {
@@ -411,8 +450,8 @@ Eigen::Matrix4f model_matrix(const Body& b) {
 }  // namespace
 
 void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp) {
-  const int S = options_.shadow_map_size;
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  const int S = targets_->shadow_size;
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_->shadow_fbo.get());
   glViewport(0, 0, S, S);
   glClear(GL_DEPTH_BUFFER_BIT);
   glUseProgram(shadow_->id);
@@ -429,15 +468,18 @@ void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4
 
 void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
   for (const Body& b : bodies) mesh(b.mesh);  // load (and fail) before drawing anything
+  ensure_shadow_map();
   ensure_targets(camera.K.width, camera.K.height);
+  check_gl("before drawing");
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
   const Eigen::Matrix4f light_vp = light_view_projection(options_.light);
   shadow_pass(bodies, light_vp);
 
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glViewport(0, 0, width_, height_);
+  const Targets& t = *targets_;
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
+  glViewport(0, 0, t.width, t.height);
   const Eigen::Vector3d& bg = options_.background;
   const GLfloat colour[] = {static_cast<float>(bg.x()), static_cast<float>(bg.y()),
                             static_cast<float>(bg.z()), 1.0f};
@@ -458,9 +500,9 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
   P.set("u_light_colour", options_.light.colour);
   P.set("u_ambient", options_.light.ambient);
   P.set("u_camera_pos", Eigen::Vector3d(camera.X_WC.translation()));
-  P.set("u_shadow_texel", 1.0f / static_cast<float>(options_.shadow_map_size));
+  P.set("u_shadow_texel", 1.0f / static_cast<float>(t.shadow_size));
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  glBindTexture(GL_TEXTURE_2D, t.shadow.get());
   P.set_int("u_shadow_map", 0);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Body& b = bodies[i];
@@ -469,6 +511,8 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
     P.set("u_normal_matrix", Eigen::Matrix3f(M.block<3, 3>(0, 0).inverse().transpose()));
     P.set_uint("u_instance", static_cast<unsigned>(i + 1));
     P.set_int("u_unlit", b.unlit ? 1 : 0);
+    // a mirroring scale turns the winding, and so front and back, inside out
+    glFrontFace(M.block<3, 3>(0, 0).determinant() < 0 ? GL_CW : GL_CCW);
     for (const Part& p : mesh(b.mesh).parts) {
       P.set("u_colour", b.colour.value_or(p.colour));
       P.set("u_roughness", static_cast<float>(p.roughness));
@@ -477,12 +521,14 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
     }
   }
   glBindVertexArray(0);
+  glFrontFace(GL_CCW);
+  check_gl("drawing");
 }
 
 Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera) {
   draw(bodies, camera);
   Frame f;
-  const int W = width_, H = height_;
+  const int W = targets_->width, H = targets_->height;
   cv::Mat rgba(H, W, CV_8UC4);
   f.depth.create(H, W, CV_32FC1);
   f.ids.create(H, W, CV_32SC1);
@@ -494,6 +540,7 @@ Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera) {
   glReadBuffer(GL_COLOR_ATTACHMENT2);
   glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, f.ids.data);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("reading the frame back");
   // OpenGL's rows run bottom up
   cv::Mat flipped;
   cv::flip(rgba, flipped, 0);
@@ -508,9 +555,9 @@ Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera) {
 }
 
 void Renderer::blit(int x, int y, int width, int height) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_->fbo.get());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
+  glBlitFramebuffer(0, 0, targets_->width, targets_->height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
                     GL_LINEAR);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }

@@ -47,19 +47,24 @@ struct Frame {
 struct RenderOptions {
   Light light;
   Eigen::Vector3d background{0.80, 0.83, 0.86};  // sRGB
+  // the shadow map's side in texels, 1 to the context's GL_MAX_TEXTURE_SIZE; a change through
+  // Renderer::options() takes effect at the next draw (the map is reallocated)
   int shadow_map_size = 2048;
 };
 
 class Renderer {
  public:
   // asset_root: the folder that holds assets/ (mesh names resolve against it); shader_dir:
-  // where the GLSL programs are ("" = find_shader_dir()). Throws RenderError naming the file.
+  // where the GLSL programs are ("" = find_shader_dir()). Throws RenderError naming the file,
+  // or for a shadow_map_size the context cannot hold; nothing stays allocated in the context
+  // when it throws.
   Renderer(std::string asset_root, std::string shader_dir = "", RenderOptions options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // draws and reads back; throws RenderError for a missing or unreadable mesh
+  // draws and reads back; throws RenderError for a missing or unreadable mesh, a shadow map
+  // size the context cannot hold, or an error the GL context reports
   Frame render(const std::vector<Body>& bodies, const Camera& camera);
   // draws into the offscreen framebuffer without reading back; then blit() copies its colour
   // into the framebuffer bound for drawing (the viewer's window) at the given rectangle
@@ -70,12 +75,17 @@ class Renderer {
   RenderOptions& options() { return options_; }
   // meshes uploaded so far (each file once)
   int meshes_loaded() const { return static_cast<int>(meshes_.size()); }
+  // the side of the shadow map's texture as the GL context holds it (texels)
+  int shadow_map_texture_size() const;
 
  private:
   struct Part;
   struct Mesh;
   struct Program;
+  struct Targets;
   const Mesh& mesh(const std::string& name);
+  // (re)allocates the shadow map when options_.shadow_map_size differs from the texture's
+  void ensure_shadow_map();
   void ensure_targets(int width, int height);
   void shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp);
 
@@ -83,9 +93,8 @@ class Renderer {
   RenderOptions options_;
   std::unique_ptr<Program> scene_, shadow_;
   std::map<std::string, std::unique_ptr<Mesh>> meshes_;
-  unsigned fbo_ = 0, colour_tex_ = 0, depth_tex_ = 0, id_tex_ = 0, depth_rb_ = 0;
-  unsigned shadow_fbo_ = 0, shadow_tex_ = 0;
-  int width_ = 0, height_ = 0;
+  // the GL objects of the offscreen framebuffer and the shadow map (owning handles)
+  std::unique_ptr<Targets> targets_;
 };
 
 // the folder of the GLSL programs: $PILSIM_SHADER_DIR, else the installed share/pilsim/shaders,

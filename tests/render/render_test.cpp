@@ -2,17 +2,21 @@
 // projection to the pixel and the millimetre, golden images, ids against depth edges, a gaze
 // that moves the head camera's view, and clear errors. Runs headless: DISPLAY is unset.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "perception/scene_view.h"
 #include "physical/physical_world.h"
 #include "render/context.h"
+#include "render/gl.h"
+#include "render/gl_object.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
 #include "robot/gaze.h"
@@ -353,6 +357,149 @@ TEST(ImageIo, DepthIsSixteenBitMillimetres) {
   const cv::Mat c = render::ids_to_colour(ids);
   EXPECT_EQ(c.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
   EXPECT_NE(c.at<cv::Vec3b>(0, 1), c.at<cv::Vec3b>(0, 2));
+}
+
+// live GL names of textures and framebuffers in the current context (names are small integers)
+std::pair<int, int> live_texture_and_framebuffer_names() {
+  int tex = 0, fbo = 0;
+  for (GLuint i = 1; i < 4096; ++i) {
+    tex += glIsTexture(i) == GL_TRUE;
+    fbo += glIsFramebuffer(i) == GL_TRUE;
+  }
+  return {tex, fbo};
+}
+
+// issue 18: the shadow map follows options().shadow_map_size (it once changed the viewport
+// only, so the map was sampled at the wrong scale): after a change the render is the one a
+// renderer made with that size gives, and the texture has that size
+TEST(Renderer, ShadowMapSizeChangedThroughOptionsResizesTheTexture) {
+  context();
+  StartScene& s = start_scene();
+  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
+  const auto bodies = perception::to_bodies(s.sim.snapshot());
+  const render::Camera cam = perception::overview_camera(K);
+  render::Renderer r(PILSIM_SOURCE_DIR);
+  EXPECT_EQ(r.shadow_map_texture_size(), 2048);
+  const render::Frame first = r.render(bodies, cam);
+  r.options().shadow_map_size = 512;
+  const render::Frame changed = r.render(bodies, cam);
+  EXPECT_EQ(r.shadow_map_texture_size(), 512);
+  render::RenderOptions o;
+  o.shadow_map_size = 512;
+  render::Renderer fresh(PILSIM_SOURCE_DIR, "", o);
+  const render::Frame want = fresh.render(bodies, cam);
+  double mx = 0, over = 0;
+  EXPECT_LT(mean_abs_diff(changed.rgb, want.rgb, &mx, &over), 0.01) << "max " << mx;
+  // the size made a difference (the shadows' edges), and going back gives the first picture
+  EXPECT_GT(mean_abs_diff(first.rgb, changed.rgb, &mx, &over), 0.01);
+  r.options().shadow_map_size = 2048;
+  const render::Frame back = r.render(bodies, cam);
+  EXPECT_EQ(r.shadow_map_texture_size(), 2048);
+  EXPECT_LT(mean_abs_diff(back.rgb, first.rgb, &mx, &over), 0.01) << "max " << mx;
+}
+
+// issue 18: a constructor that throws leaves no texture or framebuffer behind (the shadow
+// map's were leaked), and a size the context cannot hold is named
+TEST(Renderer, AFailedConstructorLeavesNoGlObjects) {
+  context();
+  renderer();
+  const auto before = live_texture_and_framebuffer_names();
+  for (int size : {0, -4, 1 << 20}) {
+    render::RenderOptions o;
+    o.shadow_map_size = size;
+    try {
+      render::Renderer r(PILSIM_SOURCE_DIR, "", o);
+      ADD_FAILURE() << "expected a RenderError for shadow_map_size " << size;
+    } catch (const render::RenderError& e) {
+      EXPECT_NE(std::string(e.what()).find("shadow"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(live_texture_and_framebuffer_names(), before) << "shadow_map_size " << size;
+  }
+  // a renderer that goes deletes its names too
+  { render::Renderer r(PILSIM_SOURCE_DIR); }
+  EXPECT_EQ(live_texture_and_framebuffer_names(), before);
+}
+
+// GL errors are reported, not ignored; KHR_debug messages reach the given sink
+TEST(Renderer, GlErrorsAreReportedAndDebugOutputReachesItsSink) {
+  context();
+  render::check_gl("a clean context");
+  glEnable(0xDEAD);  // not a capability: GL_INVALID_ENUM
+  try {
+    render::check_gl("after glEnable(0xDEAD)");
+    ADD_FAILURE() << "expected a RenderError";
+  } catch (const render::RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("after glEnable(0xDEAD): GL_INVALID_ENUM"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(render::check_gl("drained"));
+  std::ostringstream sink;
+  ASSERT_TRUE(render::enable_gl_debug_output(&sink)) << "an OpenGL 4.3+ context has KHR_debug";
+  glEnable(0xDEAD);
+  glGetError();
+  glDebugMessageCallback(nullptr, nullptr);
+  glDisable(GL_DEBUG_OUTPUT);
+  EXPECT_NE(sink.str().find("pilsim GL error"), std::string::npos) << sink.str();
+}
+
+// issue 18: without EGL_KHR_no_config_context the context is made with a config that renders
+// OpenGL (it was created with EGL_NO_CONFIG_KHR unchecked)
+TEST(Context, WithoutNoConfigContextAConfigIsChosen) {
+  context();
+  setenv("PILSIM_EGL_IGNORE_EXTENSIONS", "EGL_KHR_no_config_context", 1);
+  std::unique_ptr<render::HeadlessContext> c;
+  try {
+    c = render::HeadlessContext::create();
+  } catch (const render::RenderError& e) {
+    unsetenv("PILSIM_EGL_IGNORE_EXTENSIONS");
+    FAIL() << e.what();
+  }
+  unsetenv("PILSIM_EGL_IGNORE_EXTENSIONS");
+  EXPECT_NE(c->description().find("EGL config"), std::string::npos) << c->description();
+  {
+    render::Renderer r(PILSIM_SOURCE_DIR);
+    render::Body b;
+    b.name = "box";
+    b.mesh = "primitive:box";
+    b.X_WB.translation() = Eigen::Vector3d(1, 0, 1);
+    b.colour = Eigen::Vector3d(0.9, 0.1, 0.1);
+    const auto K = render::Intrinsics::from_hfov(64, 48, 65.0);
+    const render::Frame f = r.render({b}, render::Camera::look_at({0, 0, 1}, {1, 0, 1}, K));
+    EXPECT_EQ(f.ids.at<int32_t>(24, 32), 1);
+  }
+  c.reset();
+  context().make_current();
+}
+
+// issue 18: a face turned towards the camera is lit on its front even where its smoothed
+// normal leans away from the camera (near a silhouette): the shader asks gl_FrontFacing. It
+// flipped such normals by dot(n, v) and drew them dark. A quad facing the camera, with vertex
+// normals leaning 11 degrees away from it, lit from the side they lean to.
+TEST(Renderer, FrontFacesAreLitByTheirNormalNotFlippedBySilhouette) {
+  context();
+  const fs::path obj = fs::temp_directory_path() / ("pilsim_leaning_quad_" +
+                                                    std::to_string(::getpid()) + ".obj");
+  // the quad in y = 0, counter-clockwise seen from -y (the camera), normals (1, 0.2, 0)
+  std::ofstream(obj) << "v -0.5 0 -0.5\nv 0.5 0 -0.5\nv 0.5 0 0.5\nv -0.5 0 0.5\n"
+                        "vn 1 0.2 0\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n";
+  render::RenderOptions o;
+  o.light.direction = Eigen::Vector3d(-0.6, 0.8, 0);  // towards the scene; lights +x, -y
+  o.light.scene_centre = Eigen::Vector3d::Zero();
+  o.light.scene_radius = 1.0;
+  o.light.ambient = Eigen::Vector3d(0.05, 0.05, 0.05);
+  render::Renderer r(PILSIM_SOURCE_DIR, "", o);
+  render::Body b;
+  b.name = "quad";
+  b.mesh = obj.string();
+  b.colour = Eigen::Vector3d(0.8, 0.8, 0.8);
+  const auto K = render::Intrinsics::from_hfov(64, 48, 40.0);
+  const render::Frame f = r.render({b}, render::Camera::look_at({0, -2, 0}, {0, 0, 0}, K));
+  fs::remove(obj);
+  ASSERT_EQ(f.ids.at<int32_t>(24, 32), 1);
+  // lit: diffuse 0.43 of a 0.8 grey, about 150 of 255 after gamma; ambient alone is about 50
+  const cv::Vec3b c = f.rgb.at<cv::Vec3b>(24, 32);
+  EXPECT_GT(c[1], 120) << "the front face was drawn as if seen from behind";
 }
 
 }  // namespace
