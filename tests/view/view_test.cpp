@@ -20,6 +20,7 @@
 #include "app/view/cue.h"
 #include "app/view/demo.h"
 #include "app/view/viewer.h"
+#include "app/view/window_pacing.h"
 #include "perception/gesture_view.h"
 #include "perception/scene_view.h"
 #include "render/context.h"
@@ -271,4 +272,54 @@ TEST(Demo, VideoHasTheFramesWritten) {
   cv::Mat first;
   ASSERT_TRUE(cap.read(first));
   EXPECT_EQ(first.rows, 240);
+}
+
+// issue 18: on a HiDPI display (a framebuffer of 2x2 pixels per screen unit) ImGui's panels
+// are placed in screen units and the inset is blitted in pixels: it once put the panels at
+// framebuffer coordinates, off the window's right half
+TEST(ViewerLayout, HiDpiPlacesPanelsInScreenUnitsAndBlitsInPixels) {
+  const WindowLayout lo = window_layout(1280, 800, 1280, 800, 320, 240);
+  EXPECT_EQ(lo.inset_x, 1280 - 320 - 8);
+  EXPECT_EQ(lo.blit_x, lo.inset_x);
+  EXPECT_EQ(lo.blit_y, 800 - 240 - 8);  // GL's y runs bottom up
+  EXPECT_EQ(lo.blit_w, 320);
+  const WindowLayout hi = window_layout(1280, 800, 2560, 1600, 320, 240);
+  EXPECT_DOUBLE_EQ(hi.scale_x, 2.0);
+  EXPECT_EQ(hi.inset_x, 1280 - 320 - 8);  // the same place on the screen
+  EXPECT_EQ(hi.inset_w, 320);
+  EXPECT_EQ(hi.blit_x, 2 * (1280 - 320 - 8));
+  EXPECT_EQ(hi.blit_y, 1600 - 2 * (240 + 8));
+  EXPECT_EQ(hi.blit_w, 640);
+  EXPECT_EQ(hi.blit_h, 480);
+}
+
+// issue 18: an idle window waits for events instead of spinning, and a minimised one too
+TEST(ViewerPacing, QuietOrMinimisedWindowsWait) {
+  PaceInput p;
+  EXPECT_EQ(idle_wait_s(p), 0.0);  // just changed: draw at once
+  p.quiet_frames = 5;
+  EXPECT_GE(idle_wait_s(p), 0.1);  // paused and nothing moves
+  p.playing = true;
+  EXPECT_GT(idle_wait_s(p), 0.0);
+  EXPECT_LE(idle_wait_s(p), 0.05);  // the worker's next pause shows within a frame or two
+  p = PaceInput{};
+  p.minimised = true;
+  EXPECT_GE(idle_wait_s(p), 0.1);
+}
+
+// the same in the window: paused, with no input, 13 interactive frames take seconds (three at
+// once, then up to 0.25 s each), not what a spinning loop takes (it ran as fast as frames
+// draw: 10.8 fps under Xvfb on the loaded 2-core machine, 1.2 s for the 13)
+TEST(Viewer, AnIdleWindowDoesNotSpin) {
+  const fs::path d = tmp_dir("idle");
+  ViewArgs a;
+  a.scenario = one_table(d);
+  a.frames = 0;  // interactive
+  a.keys = "12:q";
+  a.paused = true;
+  a.quiet = true;
+  const ViewReport rep = run_viewer(a, kDefault);
+  EXPECT_EQ(rep.frames, 13);
+  EXPECT_GT(rep.seconds, 2.0) << rep.fps << " fps";
+  EXPECT_LT(rep.fps, 6.5);
 }

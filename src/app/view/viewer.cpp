@@ -1,4 +1,5 @@
 #include "app/view/viewer.h"
+#include "app/view/window_pacing.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -25,6 +26,7 @@
 #include "app/factory.h"
 #include "render/context.h"
 #include "render/gl.h"
+#include "render/gl_object.h"
 #include "render/renderer.h"
 
 namespace app::view {
@@ -54,11 +56,13 @@ struct Input {
   double last_x = 0, last_y = 0;
   double scroll = 0;
   Orbit* orbit = nullptr;
+  int events = 0;  // input events seen (ImGui's own included): the frame is not quiet
 };
 
 Input* input_of(GLFWwindow* w) { return static_cast<Input*>(glfwGetWindowUserPointer(w)); }
 
 void on_key(GLFWwindow* w, int key, int, int action, int) {
+  ++input_of(w)->events;
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
   const auto it = key_names().find(key);
@@ -67,6 +71,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
 
 void on_button(GLFWwindow* w, int button, int action, int) {
   Input& in = *input_of(w);
+  ++in.events;
   const bool down = action == GLFW_PRESS;
   if (down && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
   glfwGetCursorPos(w, &in.last_x, &in.last_y);
@@ -77,6 +82,7 @@ void on_button(GLFWwindow* w, int button, int action, int) {
 
 void on_cursor(GLFWwindow* w, double x, double y) {
   Input& in = *input_of(w);
+  ++in.events;
   const double dx = x - in.last_x, dy = y - in.last_y;
   in.last_x = x;
   in.last_y = y;
@@ -85,6 +91,7 @@ void on_cursor(GLFWwindow* w, double x, double y) {
 }
 
 void on_scroll(GLFWwindow* w, double, double dy) {
+  ++input_of(w)->events;
   if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
   input_of(w)->orbit->zoom(std::pow(0.9, dy));
 }
@@ -230,6 +237,7 @@ void apply_key(const std::string& k, Ui& ui, Orbit& orbit, Session& s) {
   else if (k == "q") ui.quit = true;
 }
 
+// fbw, fbh: the window in screen units (ImGui's coordinates), not framebuffer pixels
 void draw_panels(const Panel& p, Session& s, Ui& ui, const ViewReport& rep, int fbw, int fbh,
                  int inset_w, int inset_h, const SeenTexture& seen) {
   const pil::Vocabulary& v = s.vocab();
@@ -548,6 +556,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
         "gives one: install libgl1-mesa-dri; or run with xvfb-run -a -s \"-screen 0 1280x800x24\")");
   glfwMakeContextCurrent(win);
   glfwSwapInterval(a.frames > 0 ? 0 : 1);
+  render::enable_gl_debug_output_in_debug_builds();
 
   ViewReport rep;
   rep.orbit = Orbit::overview();
@@ -597,9 +606,18 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
     const auto t0 = std::chrono::steady_clock::now();
     auto last_release = t0;
     int frame = 0;
+    PaceInput pace;
+    int events_seen = 0;
     for (; !glfwWindowShouldClose(win) && !ui.quit && (a.frames == 0 || frame < a.frames);
          ++frame) {
-      glfwPollEvents();
+      // scripted runs never wait; an interactive window sleeps until input (or the worker's
+      // next pause is due) once frames have gone quiet, and while minimised
+      const double wait = a.frames > 0 ? 0.0 : idle_wait_s(pace);
+      if (wait > 0)
+        glfwWaitEventsTimeout(wait);
+      else
+        glfwPollEvents();
+      bool changed = !input.keys.empty() || keys.count(frame) > 0;
       for (auto [it, end] = keys.equal_range(frame); it != end; ++it)
         apply_key(it->second, ui, rep.orbit, session);
       for (const std::string& k : input.keys) apply_key(k, ui, rep.orbit, session);
@@ -626,9 +644,15 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
 
       const Panel p = session.panel();
       Picture pic = session.picture();
-      int fbw = 0, fbh = 0;
+      int fbw = 0, fbh = 0, winw = 0, winh = 0;
       glfwGetFramebufferSize(win, &fbw, &fbh);
-      if (fbw <= 0 || fbh <= 0) continue;  // minimised
+      glfwGetWindowSize(win, &winw, &winh);
+      pace.minimised = fbw <= 0 || fbh <= 0 || glfwGetWindowAttrib(win, GLFW_ICONIFIED);
+      pace.playing = ui.playing;
+      pace.worker_busy = !session.idle();
+      if (pace.minimised) continue;
+      // ImGui places panels in screen units, GL draws in framebuffer pixels (HiDPI)
+      const WindowLayout L = window_layout(winw, winh, fbw, fbh, inset_w, inset_h);
       rep.width = fbw;
       rep.height = fbh;
       rep.camera = rep.orbit.camera(fbw, fbh);
@@ -644,6 +668,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
         main_view.draw(scene, rep.camera);
         drawn = key;
         ++rep.scene_draws;
+        changed = true;
       }
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
@@ -655,16 +680,17 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       if (inset_drawn != p.pauses) {
         inset_view.draw(pic.bodies, head);
         inset_drawn = p.pauses;
+        changed = true;
       }
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      inset_view.blit(fbw - inset_w - 8, fbh - inset_h - 8, inset_w, inset_h);
+      inset_view.blit(L.blit_x, L.blit_y, L.blit_w, L.blit_h);
       glViewport(0, 0, fbw, fbh);
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       seen_tex.update(p.seen);
-      draw_panels(p, session, ui, rep, fbw, fbh, inset_w, inset_h, seen_tex);
+      draw_panels(p, session, ui, rep, L.window_w, L.window_h, inset_w, inset_h, seen_tex);
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
@@ -683,6 +709,9 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
           throw std::runtime_error(a.screenshot + ": cannot write the screenshot");
       }
       glfwSwapBuffers(win);
+      changed = changed || input.events != events_seen;
+      events_seen = input.events;
+      pace.quiet_frames = changed ? 0 : pace.quiet_frames + 1;
       rep.panel = p;
       rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       rep.frames = frame + 1;
