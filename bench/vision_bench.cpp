@@ -10,6 +10,9 @@
 // rendered in a child process: this benchmark once rendered them in its own process, and the
 // renderer's and the world's allocations above the detector's on the heap kept glibc from
 // trimming it between frames, which hid what eval-detector paid (4 ms against 35 ms).
+// Both report the median and 95th percentile per frame (frame_median_ms, frame_p95_ms), the
+// figures eval-detector prints, beside Google Benchmark's mean. PILSIM_BENCH_DATASET=DIR runs
+// them over a dataset that `pilsim dataset` wrote (the frames eval-detector reads) instead.
 // Run the vision benchmarks alone (other benchmarks before them change the heap):
 //   build/pilsim_bench --benchmark_filter=Vision --benchmark_repetitions=10
 //     --benchmark_report_aggregates_only=true
@@ -19,9 +22,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <string>
@@ -44,9 +49,49 @@ struct Frames {
   vision::GestureDetector det;
   static constexpr int kFrames = 12;
 
+  bool own_dir = true;
+
   Frames()
       : dir(std::filesystem::temp_directory_path() /
             ("pilsim_vision_bench_" + std::to_string(::getpid()))) {
+    if (const char* ds = std::getenv("PILSIM_BENCH_DATASET"); ds && *ds) {
+      read_dataset(ds);
+    } else {
+      render_frames();
+    }
+    for (std::size_t i = 0; i < rgb_png.size(); ++i) {
+      rgb.push_back(cv::imread(rgb_png[i], cv::IMREAD_COLOR));
+      depth.push_back(cv::imread(depth_png[i], cv::IMREAD_UNCHANGED));
+      if (rgb.back().empty() || depth.back().empty())
+        throw std::runtime_error("vision bench: cannot read " + rgb_png[i]);
+    }
+    det = vision::GestureDetector::load(app::default_detector_model());
+  }
+
+  // the frames and cameras of a dataset folder (dataset.json, labels.jsonl, ID_{rgb,depth}.png)
+  void read_dataset(const std::filesystem::path& ds) {
+    own_dir = false;
+    std::ifstream m(ds / "dataset.json");
+    const nlohmann::json meta = nlohmann::json::parse(m);
+    std::ifstream labels(ds / "labels.jsonl");
+    for (std::string line; std::getline(labels, line);) {
+      if (line.empty()) continue;
+      const nlohmann::json j = nlohmann::json::parse(line);
+      vision::PinholeCamera c;
+      c.fx = meta.at("fx");
+      c.fy = meta.at("fy");
+      c.cx = meta.at("cx");
+      c.cy = meta.at("cy");
+      for (int r = 0; r < 4; ++r)
+        for (int k = 0; k < 4; ++k) c.X_WC.matrix()(r, k) = j.at("X_WC").at(4 * r + k);
+      cams.push_back(c);
+      const std::string id = j.at("id");
+      rgb_png.push_back((ds / (id + "_rgb.png")).string());
+      depth_png.push_back((ds / (id + "_depth.png")).string());
+    }
+  }
+
+  void render_frames() {
     std::filesystem::create_directories(dir);
     const std::filesystem::path cam_file = dir / "cameras.txt";
     const pid_t child = ::fork();
@@ -86,17 +131,24 @@ struct Frames {
       cams.push_back(c);
       rgb_png.push_back((dir / (std::to_string(i) + "_rgb.png")).string());
       depth_png.push_back((dir / (std::to_string(i) + "_depth.png")).string());
-      rgb.push_back(cv::imread(rgb_png.back(), cv::IMREAD_COLOR));
-      depth.push_back(cv::imread(depth_png.back(), cv::IMREAD_UNCHANGED));
     }
-    det = vision::GestureDetector::load(app::default_detector_model());
   }
-  ~Frames() { std::filesystem::remove_all(dir); }
+  ~Frames() {
+    if (own_dir) std::filesystem::remove_all(dir);
+  }
 };
 
 Frames& frames() {
   static Frames f;
   return f;
+}
+
+// the median and 95th percentile of the per-frame times, as eval-detector reports them
+void report_per_frame(benchmark::State& state, std::vector<double>& ms) {
+  if (ms.empty()) return;
+  std::sort(ms.begin(), ms.end());
+  state.counters["frame_median_ms"] = ms[ms.size() / 2];
+  state.counters["frame_p95_ms"] = ms[static_cast<std::size_t>(0.95 * double(ms.size() - 1))];
 }
 
 double p95(const std::vector<double>& v) {
@@ -108,6 +160,8 @@ double p95(const std::vector<double>& v) {
 void BM_VisionDetectFreshFrames(benchmark::State& state) {
   Frames& f = frames();
   std::size_t i = 0;
+  std::vector<double> ms;
+  ms.reserve(1 << 16);
   for (auto _ : state) {
     // a fresh frame, read as eval-detector reads it, freed after detection
     const cv::Mat rgb = cv::imread(f.rgb_png[i], cv::IMREAD_COLOR);
@@ -116,9 +170,12 @@ void BM_VisionDetectFreshFrames(benchmark::State& state) {
     const vision::HandDetection d = f.det.detect(rgb, depth, f.cams[i]);
     const auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(d.confidence);
-    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    const double secs = std::chrono::duration<double>(t1 - t0).count();
+    state.SetIterationTime(secs);
+    if (ms.size() < ms.capacity()) ms.push_back(1e3 * secs);
     i = (i + 1) % f.rgb.size();
   }
+  report_per_frame(state, ms);
 }
 BENCHMARK(BM_VisionDetectFreshFrames)
     ->Unit(benchmark::kMillisecond)
@@ -128,11 +185,18 @@ BENCHMARK(BM_VisionDetectFreshFrames)
 void BM_VisionDetectSameFrames(benchmark::State& state) {
   Frames& f = frames();
   std::size_t i = 0;
+  std::vector<double> ms;
+  ms.reserve(1 << 16);
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     const vision::HandDetection d = f.det.detect(f.rgb[i], f.depth[i], f.cams[i]);
+    const auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(d.confidence);
+    if (ms.size() < ms.capacity())
+      ms.push_back(1e3 * std::chrono::duration<double>(t1 - t0).count());
     i = (i + 1) % f.rgb.size();
   }
+  report_per_frame(state, ms);
 }
 BENCHMARK(BM_VisionDetectSameFrames)->Unit(benchmark::kMillisecond)->ComputeStatistics("p95", p95);
 
