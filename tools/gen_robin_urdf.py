@@ -33,7 +33,33 @@ def f(x):
     return "0" if s in ("-0", "") or abs(x) < 1e-15 else s
 
 
-def link(name, mesh=None, xyz="0 0 0", rpy="0 0 0", mass=None, collision=True, scale=None):
+def cylinder(mass, r, length):
+    """A solid cylinder along z from the link origin: (com z, ixx = iyy, izz) about the com."""
+    return (length / 2.0, mass * (3 * r * r + length * length) / 12.0, mass * r * r / 2.0)
+
+
+def box(mass, x, y, z, com_z):
+    """A solid box centred at (0, 0, com_z): (com z, ixx, iyy, izz) about the com."""
+    return (com_z, mass * (y * y + z * z) / 12.0, mass * (x * x + z * z) / 12.0,
+            mass * (x * x + y * y) / 12.0)
+
+
+def inertial(mass, model):
+    """<inertial> from a model: ("cyl", r, length), ("box", x, y, z, com_z) or ("ball", r)."""
+    if model[0] == "cyl":
+        cz, ixy, izz = cylinder(mass, model[1], model[2])
+        ixx = iyy = ixy
+    elif model[0] == "box":
+        cz, ixx, iyy, izz = box(mass, *model[1:])
+    else:
+        cz, ixx = 0.0, 2.0 * mass * model[1] * model[1] / 5.0
+        iyy = izz = ixx
+    return ('    <inertial><origin xyz="0 0 %s"/><mass value="%s"/><inertia ixx="%s" ixy="0" '
+            'ixz="0" iyy="%s" iyz="0" izz="%s"/></inertial>' % (f(cz), f(mass), f(ixx), f(iyy), f(izz)))
+
+
+def link(name, mesh=None, xyz="0 0 0", rpy="0 0 0", mass=None, collision=True, scale=None,
+         model=("ball", 0.02)):
     out.append('  <link name="%s">' % name)
     if mesh:
         sc = ' scale="%s"' % scale if scale else ""
@@ -42,7 +68,7 @@ def link(name, mesh=None, xyz="0 0 0", rpy="0 0 0", mass=None, collision=True, s
         if collision:
             out.append('    <collision><origin xyz="%s" rpy="%s"/>%s</collision>' % (xyz, rpy, geo))
     if mass:
-        out.append('    <inertial><mass value="%s"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>' % f(mass))
+        out.append(inertial(mass, model))
     out.append("  </link>")
 
 
@@ -66,18 +92,21 @@ def arm(side, y_sign):
     # the arms stand out of the shoulders pointing forward and 45 deg down, towards the table
     joint(p + "arm_mount", "fixed", "torso", p + "lwr_base",
           xyz="0.05 %s 1.25" % f(0.25 * y_sign), rpy="0 %s 0" % f(135.0 * D))
-    link(p + "lwr_base", "lwr_base.glb", mass=2.0)
+    link(p + "lwr_base", "lwr_base.glb", mass=2.0, model=("cyl", 0.07, LWR_Z[0]))
     parent = p + "lwr_base"
     for i in range(7):
         child = p + "link%d" % (i + 1)
         joint(p + "a%d" % (i + 1), "revolute", parent, child, xyz="0 0 %s" % f(LWR_Z[i]),
               axis=LWR_AXIS[i], lower=-LWR_LIMIT[i] * D, upper=LWR_LIMIT[i] * D,
               velocity=LWR_SPEED[i] * D, effort=LWR_EFFORT[i])
-        link(child, "lwr_link%d.glb" % (i + 1), mass=2.0 if i < 6 else 0.3)
+        # a solid cylinder of the LWR's 70 mm radius up to the next joint
+        length = LWR_Z[i + 1] if i < 6 else 0.03
+        link(child, "lwr_link%d.glb" % (i + 1), mass=2.0 if i < 6 else 0.3,
+             model=("cyl", 0.07 if i < 6 else 0.04, length))
         parent = child
     # the SDH-2 sits on the flange
     joint(p + "sdh_mount", "fixed", p + "link7", p + "sdh_palm")
-    link(p + "sdh_palm", "sdh_palm.glb", mass=1.0)
+    link(p + "sdh_palm", "sdh_palm.glb", mass=1.0, model=("cyl", 0.05, SDH_BASE_Z))
     # the grasp frame, about 0.15 m from the wrist
     joint(p + "grasp_frame", "fixed", p + "sdh_palm", p + "grasp", xyz="0 0 0.15")
     link(p + "grasp")
@@ -100,14 +129,14 @@ def arm(side, y_sign):
                   xyz="%s %s %s" % (f(x), f(y), f(SDH_BASE_Z)), rpy="0 0 %s" % f(yaw),
                   axis=axis, lower=0, upper=90 * D, velocity=SDH_SPEED * D, effort=5,
                   mimic=mimic)
-        link(base, mass=0.05)
+        link(base, mass=0.05, model=("ball", 0.012))
         joint(fp + "proximal_joint", "revolute", base, fp + "proximal", axis="0 1 0",
               lower=-90 * D, upper=90 * D, velocity=SDH_SPEED * D, effort=5)
-        link(fp + "proximal", "sdh_proximal.glb", mass=0.1)
+        link(fp + "proximal", "sdh_proximal.glb", mass=0.1, model=("cyl", 0.01, SDH_PROX))
         joint(fp + "distal_joint", "revolute", fp + "proximal", fp + "distal",
               xyz="0 0 %s" % f(SDH_PROX), axis="0 1 0", lower=-90 * D, upper=90 * D,
               velocity=SDH_SPEED * D, effort=5)
-        link(fp + "distal", "sdh_distal.glb", mass=0.08)
+        link(fp + "distal", "sdh_distal.glb", mass=0.08, model=("cyl", 0.01, SDH_DIST))
         joint(fp + "tip_frame", "fixed", fp + "distal", fp + "tip", xyz="0 0 %s" % f(SDH_DIST))
         link(fp + "tip")
 
@@ -116,7 +145,7 @@ def head():
     # the KIT head: neck lower pitch, roll, yaw, upper pitch (+-45 deg each); common eye tilt
     # (-30..45 deg) and independent eye pans (+-30 deg), 93 mm baseline
     joint("neck_mount", "fixed", "torso", "neck_base", xyz="0 0 1.3")
-    link("neck_base", "kit_neck.glb", mass=0.5)
+    link("neck_base", "kit_neck.glb", mass=0.5, model=("cyl", 0.04, 0.02))
     chain = [("neck_pitch_lower", "0 1 0", "0 0 0.02", "neck_link1"),
              ("neck_roll", "1 0 0", "0 0 0.04", "neck_link2"),
              ("neck_yaw", "0 0 1", "0 0 0.04", "neck_link3"),
@@ -125,15 +154,16 @@ def head():
     for name, axis, xyz, child in chain:
         joint(name, "revolute", parent, child, xyz=xyz, axis=axis, lower=-45 * D, upper=45 * D,
               velocity=100 * D, effort=10)
-        link(child, "kit_head.glb" if child == "head" else None, xyz="0 0 0.1", mass=0.5)
+        link(child, "kit_head.glb" if child == "head" else None, xyz="0 0 0.1", mass=0.5,
+             model=("box", 0.2, 0.2, 0.2, 0.1) if child == "head" else ("ball", 0.03))
         parent = child
     joint("eyes_tilt", "revolute", "head", "eyes", xyz="0.09 0 0.12", axis="0 1 0",
           lower=-30 * D, upper=45 * D, velocity=200 * D, effort=2)
-    link("eyes", mass=0.05)
+    link("eyes", mass=0.05, model=("ball", 0.02))
     for side, y in (("left", 0.0465), ("right", -0.0465)):
         joint(side + "_eye_pan", "revolute", "eyes", side + "_eye", xyz="0 %s 0" % f(y),
               axis="0 0 1", lower=-30 * D, upper=30 * D, velocity=200 * D, effort=1)
-        link(side + "_eye", "kit_eye.glb", mass=0.02, collision=False)
+        link(side + "_eye", "kit_eye.glb", mass=0.02, collision=False, model=("ball", 0.015))
         # the wide-angle camera: optical z forward, x right, y down (OpenCV convention)
         joint(side + "_eye_camera_frame", "fixed", side + "_eye", side + "_eye_camera",
               rpy="%s 0 %s" % (f(-math.pi / 2), f(-math.pi / 2)))
@@ -147,7 +177,8 @@ def main():
     out.append("     do not edit by hand. Limits are the hard ones; the usable ones are 10 deg")
     out.append("     inside (src/robot). Meshes are our own (tools/mesh_gen). -->")
     out.append('<robot name="robin">')
-    link("torso", "torso.glb", mass=50.0)
+    # the torso: a 0.35 x 0.5 x 1.3 m box standing on the floor
+    link("torso", "torso.glb", mass=50.0, model=("box", 0.35, 0.5, 1.3, 0.65))
     arm("left", 1)
     arm("right", -1)
     head()

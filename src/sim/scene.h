@@ -12,6 +12,11 @@ namespace sim {
 struct PhysicsSettings {
   double rate_hz = 240.0;  // simulation steps per second
   int solver_iterations = 50;
+  // the most a grasp holds before the leg slides in the hand (N, and N m about the grip):
+  // friction and the SDH-2's grip force, mu 0.5 x 3 fingers x ~27 N (robin-facts.md)
+  double grasp_hold_n = 40.0;
+  // a motor whose URDF joint has no effort gets this torque (N m)
+  double default_effort_nm = 250.0;
   double gravity = 9.81;  // m/s^2, along -z
 };
 

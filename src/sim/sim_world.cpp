@@ -157,8 +157,16 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
   for (int i = 0; i < n; ++i) {
     const robot::Joint& j = model_.joints()[order[i]];
     const int parent = mb_link_of_model_link_.at(j.parent_link);
-    const double mass = std::max(0.02, model_.geometry(j.child_link).mass);
-    const btVector3 inertia(btScalar(mass * 0.002), btScalar(mass * 0.002), btScalar(mass * 0.002));
+    // the URDF's inertia, taken about the link origin, where Bullet's link frame and so its
+    // centre of mass sit (the parallel axis theorem); the centre of mass itself stays on
+    // the joint's frame (see docs/physical.md)
+    const robot::LinkGeometry& g = model_.geometry(j.child_link);
+    const double mass = std::max(0.02, g.mass);
+    const Eigen::Vector3d c = g.X_LI.translation();
+    Eigen::Matrix3d I = g.X_LI.linear() * g.inertia * g.X_LI.linear().transpose();
+    I += g.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    const Eigen::Vector3d d = I.diagonal().cwiseMax(1e-6);
+    const btVector3 inertia(btScalar(d.x()), btScalar(d.y()), btScalar(d.z()));
     const btQuaternion rot = bt(Eigen::Quaterniond(j.X_PJ.linear())).inverse();
     const btVector3 offset = bt(Eigen::Vector3d(j.X_PJ.translation()));
     if (j.type == robot::Joint::Type::revolute)
@@ -226,7 +234,9 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
   for (int i = 0; i < n; ++i) {
     const robot::Joint& j = model_.joints()[order[i]];
     if (j.type != robot::Joint::Type::revolute) continue;
-    const double effort = 250.0;  // N m: the LWR 4+ joints hold the arm against gravity
+    // the joint's own effort from the URDF: 176 N m at the LWR's A1 and A2, 38 at A6 and
+    // A7, 5 at the SDH-2's fingers, 1 at the eye pans (issue 18)
+    const double effort = j.effort > 0.0 ? j.effort : scene_.physics.default_effort_nm;
     auto motor =
         std::make_unique<btMultiBodyJointMotor>(robot_, i, btScalar(0), btScalar(effort * dt));
     motors_[i] = impl_->keep(std::move(motor), impl_->motors);
@@ -406,6 +416,23 @@ void SimWorld::step() {
   robot_->forwardKinematics(sq, sm);
   ++steps_;
   count_contacts();
+  regrip_if_slipped();
+}
+
+void SimWorld::regrip_if_slipped() {
+  // friction holds at most grasp_hold_n: a row of the grasp at its limit means the leg slid
+  // in the fingers, and the grip holds it on where it now is (it does not spring back)
+  btMultiBodyFixedConstraint* g = impl_->grasp.get();
+  if (!g) return;
+  const btScalar limit = g->getMaxAppliedImpulse() * btScalar(0.999);
+  bool saturated = false;
+  for (int r = 0; r < g->getNumRows(); ++r)
+    if (std::abs(g->getAppliedImpulse(r)) >= limit) saturated = true;
+  if (!saturated) return;
+  X_LLeg_ = link_pose(held_link_).inverse() * leg_pose(held_leg_);
+  g->setPivotInA(bt(Eigen::Vector3d(X_LLeg_.translation())));
+  g->setFrameInA(btMatrix3x3(bt(Eigen::Quaterniond(X_LLeg_.linear()))));
+  ++grip_slips_;
 }
 
 void SimWorld::count_contacts() {
@@ -448,7 +475,8 @@ void SimWorld::attach_to_robot(int leg, int model_link) {
   impl_->grasp = std::make_unique<btMultiBodyFixedConstraint>(
       robot_, mbl, legs_[leg], bt(Eigen::Vector3d(X_LLeg_.translation())), btVector3(0, 0, 0),
       btMatrix3x3(bt(Eigen::Quaterniond(X_LLeg_.linear()))), btMatrix3x3::getIdentity());
-  impl_->grasp->setMaxAppliedImpulse(btScalar(20));
+  // held by friction and grip force, not welded: a leg jerked or pushed harder slips
+  impl_->grasp->setMaxAppliedImpulse(btScalar(scene_.physics.grasp_hold_n * dt()));
   impl_->world->addMultiBodyConstraint(impl_->grasp.get());
   // the held leg no longer collides with the hand holding it
   impl_->world->removeRigidBody(legs_[leg]);
@@ -464,6 +492,13 @@ void SimWorld::detach_from_robot() {
   impl_->world->removeRigidBody(legs_[held_leg_]);
   impl_->world->addRigidBody(legs_[held_leg_], kLeg, kAll);
   held_leg_ = held_link_ = -1;
+}
+
+double SimWorld::motor_max_torque(int dof) const {
+  for (size_t i = 0; i < motors_.size(); ++i)
+    if (motors_[i] && motor_dof_[i] == dof && model_.joints()[model_.joint_order()[i]].dof == dof)
+      return static_cast<double>(motors_[i]->getMaxAppliedImpulse()) * scene_.physics.rate_hz;
+  return 0.0;
 }
 
 bool SimWorld::touches(int leg, int model_link) const {

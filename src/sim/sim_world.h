@@ -52,6 +52,8 @@ class SimWorld {
   // one physics step; contacts of the robot with the table and the user are counted
   void step();
 
+  // the most torque the motor of model dof `dof` applies (N m; its URDF effort), 0 if none
+  double motor_max_torque(int dof) const;
   // joint motors: targets for every model dof (positions, velocities)
   void set_targets(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   const Eigen::VectorXd& targets() const { return target_q_; }
@@ -72,6 +74,8 @@ class SimWorld {
   int held_leg() const { return held_leg_; }
   // the leg's pose in the holding link's frame, while held
   Eigen::Isometry3d held_offset() const { return X_LLeg_; }
+  // steps in which the held leg slid in the grip (more than grasp_hold_n pulled at it)
+  int grip_slips() const { return grip_slips_; }
   // true when the leg touches the robot link (a contact point this step)
   bool touches(int leg, int model_link) const;
   // the user's assembly: fixes the leg standing in a table-top socket (static from now on)
@@ -122,6 +126,7 @@ class SimWorld {
   btRigidBody* add_static(const std::string& name, const std::string& mesh, btCollisionShape* shape,
                           const Eigen::Isometry3d& X, const Eigen::Vector3d& scale);
   void count_contacts();
+  void regrip_if_slipped();
   // the acting arm's links (left_lwr_base and below: the left arm and hand)
   bool acting_link(int model_link) const;
   void find_allowed_self_contacts();
@@ -155,6 +160,7 @@ class SimWorld {
   Eigen::Isometry3d X_LLeg_ = Eigen::Isometry3d::Identity();
   long steps_ = 0;
   int contacts_table_ = 0, contacts_user_ = 0;
+  int grip_slips_ = 0;
 };
 
 }  // namespace sim

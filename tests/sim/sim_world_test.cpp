@@ -54,3 +54,61 @@ TEST(SimWorld, HeadJointsFollowTheirTargets) {
 }
 
 }  // namespace
+
+namespace {
+
+// issue 18, item 3: motors capped at the URDF's effort per joint (it was 250 N m for all)
+TEST(SimWorld, EachMotorIsCappedAtItsJointsUrdfEffort) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  const auto& m = robin();
+  EXPECT_NEAR(w.motor_max_torque(m.dof_of("left_a1")), 176.0, 1e-4);
+  EXPECT_NEAR(w.motor_max_torque(m.dof_of("left_a4")), 100.0, 1e-4);
+  EXPECT_NEAR(w.motor_max_torque(m.dof_of("left_a6")), 38.0, 1e-4);
+  EXPECT_NEAR(w.motor_max_torque(m.dof_of("left_sdh_f1_proximal_joint")), 5.0, 1e-4);
+  EXPECT_NEAR(w.motor_max_torque(m.dof_of("left_eye_pan")), 1.0, 1e-4);
+  for (int d = 0; d < m.num_dofs(); ++d)
+    EXPECT_NEAR(w.motor_max_torque(d), m.dof(d).effort, 1e-4) << m.dof(d).name;
+}
+
+// issue 18, item 3: the grasp holds what friction and grip force hold (tens of newtons, it
+// was a 4.8 kN weld): a leg jerked hard slips in the hand, a gentle push does not
+TEST(SimWorld, AHeldLegSlipsWhenJerkedHarderThanTheGripHolds) {
+  for (double impulse : {0.02, 2.0}) {
+    sim::SceneSpec scene;
+    sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+    physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+    const int palm = robin().link("left_sdh_palm");
+    // put leg 0 in the hand where the grasp would hold it, lying level (as grasped from the
+    // rack), clear of the rack below, and hold it there
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = w.link_pose(robin().link("left_grasp")).translation();
+    X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+    w.place_leg(0, X);
+    w.attach_to_robot(0, palm);
+    const Eigen::Isometry3d held = w.held_offset();
+    for (int s = 0; s < 60; ++s) w.step();
+    const auto offset = [&]() -> Eigen::Vector3d {
+      const Eigen::Isometry3d X_PL = w.link_pose(palm).inverse() * w.leg_pose(0);
+      return X_PL.translation() - held.translation();
+    };
+    EXPECT_LT(offset().norm(), 0.005) << "the grasp holds the leg's weight";
+    // 2 N s in one 1/240 s step is 480 N, far past the grip's 40 N; 0.02 N s is 4.8 N
+    w.push_leg(0, Eigen::Vector3d(0, 0, impulse));
+    for (int s = 0; s < 30; ++s) w.step();
+    if (impulse > 1.0) {
+      EXPECT_GT(offset().norm(), 0.01) << "a jerk past the grip slips";
+      EXPECT_GT(w.grip_slips(), 0);
+      EXPECT_LT((w.held_offset().translation() -
+                 (w.link_pose(palm).inverse() * w.leg_pose(0)).translation())
+                    .norm(),
+                0.005)
+          << "and the grip holds it where it slid to";
+    } else {
+      EXPECT_LT(offset().norm(), 0.005) << "a gentle push does not";
+      EXPECT_EQ(w.grip_slips(), 0);
+    }
+  }
+}
+
+}  // namespace
