@@ -1,5 +1,6 @@
 add_library(pilsim_app
-  scenario.cpp json_reader.cpp knowledge_json.cpp factory.cpp outputs.cpp
+  scenario.cpp json_reader.cpp json_parse.cpp strict_parse.cpp knowledge_json.cpp factory.cpp
+  outputs.cpp interrupt.cpp
   sweep.cpp figure.cpp check.cpp cli.cpp render_cmd.cpp dataset_cmd.cpp)
 target_link_libraries(pilsim_app PUBLIC loop user task pil physical perception render vision
   nlohmann_json::nlohmann_json CLI11::CLI11 ${OpenCV_LIBS} Threads::Threads)

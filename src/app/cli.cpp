@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -14,10 +15,12 @@
 #include "app/dataset_cmd.h"
 #include "app/factory.h"
 #include "app/figure.h"
+#include "app/interrupt.h"
 #include "app/knowledge_json.h"
 #include "app/outputs.h"
 #include "app/render_cmd.h"
 #include "app/scenario.h"
+#include "app/strict_parse.h"
 #include "app/sweep.h"
 #include "app/view/demo.h"
 #include "app/view/viewer.h"
@@ -37,13 +40,40 @@ std::string default_scenario() {
 }
 
 // the learnt associations an episode starts from: `file` if given, else the scenario's
-// `learnt` field; nullptr when neither names one
+// `learnt` field; nullptr when neither names one. Errors name what pointed at the file.
 const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
                                  pil::Knowledge& storage) {
   const std::string path = file.empty() ? sc.learnt_file : file;
   if (path.empty()) return nullptr;
-  storage = load_knowledge(path);
+  try {
+    storage = load_knowledge(path);
+  } catch (const InputError& e) {
+    throw InputError((file.empty() ? sc.file + ": /learnt" : std::string("--learnt")) + ": " +
+                     e.what());
+  }
   return &storage;
+}
+
+// a seed as the scenario file takes it: 0 to 2^64 - 1, digits only
+const CLI::Validator kSeed(
+    [](std::string& s) {
+      return strict_u64(s) ? std::string()
+                           : "expected a non-negative integer up to 18446744073709551615, got '" +
+                                 s.substr(0, 40) + "'";
+    },
+    "SEED");
+
+// a finite decimal number in [lo, hi] (CLI::Range lets NaN through)
+CLI::Validator number_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& s) {
+        const auto v = strict_double(s);
+        if (v && *v >= lo && *v <= hi) return std::string();
+        std::ostringstream m;
+        m << "expected a number in [" << lo << ", " << hi << "], got '" << s.substr(0, 40) << "'";
+        return m.str();
+      },
+      "NUMBER");
 }
 
 struct RunArgs {
@@ -57,18 +87,8 @@ struct SweepArgs {
   std::string scenario, out = "out/sweep", methods, rates;
   int reps = 0, jobs = 0;
   std::uint64_t seed = 0;
-  bool seed_set = false, quiet = false;
+  bool seed_set = false, quiet = false, methods_set = false, rates_set = false;
 };
-
-// "a,b,c" -> {"a","b","c"}
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 // "WxH" -> width, height; throws InputError
 void parse_size(const std::string& s, int& w, int& h) {
@@ -92,11 +112,9 @@ int cmd_run(const RunArgs& a) {
   const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
   EpisodeSpec spec = default_spec(sc);
   if (!a.method.empty()) {
-    if (!pil::is_known_method(a.method))
-      throw InputError(
-          "--method: expected pil2, pil1, reactive, oracle, irl1[@alpha] or "
-          "irl2[@alpha], got '" +
-          a.method + "'");
+    if (!canonical_method(a.method))
+      throw InputError(std::string("--method: expected ") + kMethodForms + ", got '" +
+                       a.method.substr(0, 40) + "'");
     spec.method = a.method;
   }
   if (a.seed_set) spec.seed = a.seed;
@@ -113,6 +131,8 @@ int cmd_run(const RunArgs& a) {
   if (a.dump_state) spec.dump_state = &state;
   if (!a.dump_images.empty() && spec.world != "physical")
     throw InputError("--dump-images: images come from the physical world (--world physical)");
+  if (!a.dump_images.empty()) check_out_dir(a.dump_images, "--dump-images");
+  check_out_dir(a.out, "--out");
   spec.dump_images = a.dump_images;
   const EpisodeRun run = run_episode(sc, spec);
   std::ostringstream trace;
@@ -143,22 +163,23 @@ int cmd_sweep(const SweepArgs& a) {
   sc.world = "symbolic";
   sc.perception = "oracle";
   SweepOptions opt;
-  opt.methods = a.methods.empty() ? sc.sweep.methods : split(a.methods);
+  opt.methods = a.methods_set ? split_list(a.methods, "--methods") : sc.sweep.methods;
   for (const auto& m : opt.methods)
-    if (!pil::is_known_method(m)) throw InputError("--methods: unknown method '" + m + "'");
-  if (a.rates.empty()) {
+    if (!canonical_method(m))
+      throw InputError(std::string("--methods: expected ") + kMethodForms + ", got '" +
+                       m.substr(0, 40) + "'");
+  if (!a.rates_set) {
     opt.rates = sc.sweep.rates;
   } else {
-    for (const auto& r : split(a.rates)) {
-      char* end = nullptr;
-      const double d = std::strtod(r.c_str(), &end);
-      if (!end || *end != '\0' || !(d >= 0.0 && d <= 1.0))
-        throw InputError("--rates: expected detection rates in [0, 1], got '" + r + "'");
-      opt.rates.push_back(d);
+    for (const auto& r : split_list(a.rates, "--rates")) {
+      const auto d = strict_double(r);
+      if (!d || !(*d >= 0.0 && *d <= 1.0))
+        throw InputError("--rates: expected detection rates in [0, 1], got '" + r.substr(0, 40) +
+                         "'");
+      opt.rates.push_back(*d);
     }
   }
-  if (opt.methods.empty() || opt.rates.empty())
-    throw InputError("sweep: expected at least one method and one rate");
+  check_out_dir(a.out, "--out");
   opt.reps = a.reps > 0 ? a.reps : sc.sweep.reps;
   opt.jobs =
       a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -174,10 +195,21 @@ int cmd_sweep(const SweepArgs& a) {
   const SweepResult r = run_sweep(sc, opt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  write_files(a.out,
-              {{"results.csv", results_csv(r)}, {"summary.json", summary_json(r).dump(2) + "\n"}});
-  const std::string fig = (fs::path(a.out) / "figure4.png").string();
-  if (!write_figure4(fig, r.summary)) throw std::runtime_error(fig + ": cannot write the figure");
+  const std::string csv = results_csv(r), summary = summary_json(r).dump(2) + "\n";
+  auto text = [](const std::string& content) {
+    return [&content](const std::string& path) {
+      std::ofstream out(path, std::ios::binary);
+      out << content;
+      out.close();
+      return static_cast<bool>(out);
+    };
+  };
+  // all three or none: the figure is drawn to a temporary name with the others
+  write_outputs(a.out, {{"results.csv", text(csv)},
+                        {"summary.json", text(summary)},
+                        {"figure4.png", [&](const std::string& path) {
+                           return write_figure4(path, r.summary);
+                         }}});
 
   if (!a.quiet) {
     std::printf("%-10s %5s  %18s  %18s  %6s\n", "method", "d", "gestures (mean sd)",
@@ -194,8 +226,10 @@ int cmd_sweep(const SweepArgs& a) {
   return 0;
 }
 
+// every file is checked and reported, whatever an earlier one did; the status is 2 if a file
+// was bad input, else 3 if one met an internal error, else 1 if an expectation missed
 int cmd_check(const std::vector<std::string>& files) {
-  int status = 0;
+  bool bad = false, broken = false, missed = false;
   for (const auto& f : files) {
     try {
       const Scenario sc = load_scenario(f);
@@ -207,13 +241,16 @@ int cmd_check(const std::vector<std::string>& files) {
       std::cout << "check " << f << ": " << (c.missed ? "MISSED " : "passed ")
                 << (c.checked - c.missed) << "/" << c.checked << "\n"
                 << c.report;
-      if (c.missed && status == 0) status = 1;
+      missed = missed || c.missed;
     } catch (const InputError& e) {
       std::cerr << "pilsim check: " << e.what() << "\n";
-      status = 2;
+      bad = true;
+    } catch (const std::exception& e) {
+      std::cerr << "pilsim check: " << f << ": error: " << e.what() << "\n";
+      broken = true;
     }
   }
-  return status;
+  return bad ? 2 : broken ? 3 : missed ? 1 : 0;
 }
 
 }  // namespace
@@ -233,10 +270,10 @@ int main(int argc, char** argv) {
   run->add_option("--out", ra.out, "output folder")->capture_default_str();
   run->add_option("--method", ra.method,
                   "pil2, pil1, reactive, oracle, irl1[@alpha], irl2[@alpha]");
-  run->add_option("--seed", ra.seed, "episode seed")->each([&](const std::string&) {
+  run->add_option("--seed", ra.seed, "episode seed")->check(kSeed)->each([&](const std::string&) {
     ra.seed_set = true;
   });
-  run->add_option("--detection-rate", ra.rate, "detection rate d")->check(CLI::Range(0.0, 1.0));
+  run->add_option("--detection-rate", ra.rate, "detection rate d")->check(number_in(0.0, 1.0));
   run->add_option("--world", ra.world, "symbolic or physical")
       ->check(CLI::IsMember({"symbolic", "physical"}));
   run->add_option("--perception", ra.perception, "oracle or camera")
@@ -256,13 +293,15 @@ int main(int argc, char** argv) {
                     "scenario file (default assets/scenes/table_assembly.json)");
   sweep->add_option("--out", sa.out, "output folder")->capture_default_str();
   sweep->add_option("--methods", sa.methods,
-                    "comma-separated methods (default: all of figure 4 and oracle)");
-  sweep->add_option("--rates", sa.rates, "comma-separated detection rates (default 0.6,0.8,1.0)");
+                    "comma-separated methods (default: all of figure 4 and oracle)")
+      ->each([&](const std::string&) { sa.methods_set = true; });
+  sweep->add_option("--rates", sa.rates, "comma-separated detection rates (default 0.6,0.8,1.0)")
+      ->each([&](const std::string&) { sa.rates_set = true; });
   sweep->add_option("--reps", sa.reps, "repetitions per method and rate (default 20)")
       ->check(CLI::Range(1, 100000));
   sweep->add_option("--jobs", sa.jobs, "parallel jobs (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  sweep->add_option("--seed", sa.seed, "base seed")->each([&](const std::string&) {
+  sweep->add_option("--seed", sa.seed, "base seed")->check(kSeed)->each([&](const std::string&) {
     sa.seed_set = true;
   });
   sweep->add_flag("--quiet,-q", sa.quiet, "print nothing");
@@ -289,7 +328,7 @@ int main(int argc, char** argv) {
                          "scenario file (default assets/scenes/table_assembly.json)");
   dataset_sc->add_option("--out", dsa.out, "output folder (new or empty)")->required();
   dataset_sc->add_option("--n", dsa.n, "samples")->capture_default_str()->check(CLI::Range(1, 1000000));
-  dataset_sc->add_option("--seed", dsa.seed, "seed")->capture_default_str();
+  dataset_sc->add_option("--seed", dsa.seed, "seed")->capture_default_str()->check(kSeed);
   dataset_sc->add_option("--split", dsa.split, "users and lighting: train, held_out or any")
       ->capture_default_str()
       ->check(CLI::IsMember({"train", "held_out", "any"}));
@@ -310,7 +349,7 @@ int main(int argc, char** argv) {
                       "model file (default assets/models/gesture_detector.yml)");
   eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
   eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.6)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_in(0.0, 1.0));
   eval_sc->add_flag("--quiet,-q", eva.quiet, "print nothing");
 
   view::ViewArgs va;
@@ -322,6 +361,7 @@ int main(int argc, char** argv) {
                       "scenario file (default assets/scenes/table_assembly.json)");
   view_sc->add_option("--method", va.method, "the method (default: the scenario's)");
   view_sc->add_option("--seed", view_seed, "episode seed (default: the scenario's)")
+      ->check(kSeed)
       ->each([&](const std::string&) { va.seed = view_seed; });
   view_sc->add_option("--size", view_size, "window size WxH (default 1280x800)");
   view_sc->add_option("--frames", va.frames, "run N frames, then close (scripted; 0: until closed)")
@@ -332,7 +372,7 @@ int main(int argc, char** argv) {
   view_sc->add_option("--steps", va.max_steps, "stop the episode after N trace rows (0: all)")
       ->check(CLI::Range(0, 100000));
   view_sc->add_option("--speed", va.speed, "pauses per 0.8 s (default 1)")
-      ->check(CLI::Range(0.125, 16.0));
+      ->check(number_in(0.125, 16.0));
   view_sc->add_flag("--paused", va.paused, "start paused");
   view_sc->add_flag("--person", va.person, "you play the user: the robot waits for your keys");
   view_sc->add_flag("--alternate-face", va.alternate_face,
@@ -353,6 +393,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   demo_sc->add_option("--method", da.method, "the method (default: the scenario's)");
   demo_sc->add_option("--seed", demo_seed, "episode seed (default: the scenario's)")
+      ->check(kSeed)
       ->each([&](const std::string&) { da.seed = demo_seed; });
   demo_sc->add_option("--steps", da.steps, "trace rows to show (0: the whole episode)")
       ->capture_default_str()
@@ -365,6 +406,22 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"oracle", "camera"}));
   demo_sc->add_flag("--quiet,-q", da.quiet, "print nothing");
 
+  // a first word that is no option and no subcommand is named (CLI11 says only that a
+  // subcommand is required)
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "pilsim: unknown subcommand '" << std::string(argv[1]).substr(0, 40)
+                << "' (expected one of " << names << "; see pilsim --help)\n";
+      return 2;
+    }
+  }
+  install_interrupt_handlers();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -140,14 +140,19 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   std::unique_ptr<vision::GestureDetector> detector;
   std::unique_ptr<perception::CameraPerception> camera;
   if (spec.perception == "camera") {
+    // errors name the scenario field that named the model, if one did
+    const std::string model = detector_model(sc);
+    const std::string field = sc.camera.model.empty() ? "" : sc.file + ": /camera/model: ";
+    if (std::filesystem::is_directory(model))
+      throw InputError(field + model + ": is a folder, expected a model file");
     try {
       vision::DetectorOptions o;
       o.confidence_threshold = sc.camera.threshold;
       o.table_height = phys->sim->scene().table_height;
-      detector = std::make_unique<vision::GestureDetector>(
-          vision::GestureDetector::load(detector_model(sc), o));
+      detector =
+          std::make_unique<vision::GestureDetector>(vision::GestureDetector::load(model, o));
     } catch (const vision::ModelError& e) {
-      throw InputError(e.what());
+      throw InputError(field + e.what());
     }
     perception::CameraPerceptionOptions co;
     co.K = intrinsics(sc);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -225,8 +226,13 @@ bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows)
     }
     draw_legend(img, {legend_x, kTop}, legend_w, methods);
 
-    // the file
-    return cv::imwrite(path, img);
+    // the file, PNG whatever the name ends with (the outputs are written to temporary names)
+    std::vector<unsigned char> png;
+    if (!cv::imencode(".png", img, png)) return false;
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+    out.close();
+    return static_cast<bool>(out);
   } catch (const std::exception&) {
     return false;
   }

@@ -2,6 +2,7 @@
 // error, and every error names the file, the JSON path and the expected form.
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -26,6 +27,11 @@ class JsonReader {
   double number(const char* key, double fallback);
   double probability(const char* key, double fallback);
   double non_negative(const char* key, double fallback);
+  // a number in [min, max]; `expected` names the form in the message
+  double ranged(const char* key, double fallback, double min, double max,
+                const std::string& expected);
+  // a duration in [0, kMaxSeconds] seconds
+  double seconds(const char* key, double fallback);
   int integer(const char* key, int fallback, int min, int max);
   bool boolean(const char* key, bool fallback);
   std::string string(const char* key, const std::string& fallback);
@@ -34,7 +40,7 @@ class JsonReader {
   bool has(const char* key) const { return j_.contains(key); }
   // a sub-object (empty object if absent)
   JsonReader object(const char* key);
-  // the raw value (marked as read)
+  // the raw value (marked as read); null when absent (test has() to tell null from absent)
   const nlohmann::json& raw(const char* key);
 
   // throws InputError naming the first field that was never read
@@ -51,10 +57,27 @@ class JsonReader {
   const nlohmann::json& j_;
   std::string file_, path_;
   std::set<std::string> read_;
-  static const nlohmann::json kEmpty;
+  static const nlohmann::json kEmpty, kNull;
 };
 
-// parses a file into JSON; throws InputError naming the file and the parse position
-nlohmann::json load_json_file(const std::string& file);
+// the longest duration a scenario may give (one hour), so that sums over an episode stay finite
+inline constexpr double kMaxSeconds = 3600.0;
+// the deepest nesting of objects and arrays a JSON input may have
+inline constexpr int kMaxJsonDepth = 64;
+// the largest scenario file, and the largest learnt.json
+inline constexpr std::uintmax_t kMaxScenarioBytes = 4u << 20;
+inline constexpr std::uintmax_t kMaxLearntBytes = 64u << 20;
+
+// a short, single-line excerpt of a value for messages: long strings cut, nesting shown to a
+// few levels, at most about `max` characters (a bad value is never printed back whole)
+std::string excerpt(const nlohmann::json& v, std::size_t max = 80);
+
+// parses a file into JSON (json_parse.cpp); throws InputError naming the file and the parse
+// position or JSON path: a folder, a special file, a file over max_bytes, invalid JSON or
+// UTF-8, nesting deeper than kMaxJsonDepth, a duplicate key, a number out of a double's range
+nlohmann::json load_json_file(const std::string& file,
+                              std::uintmax_t max_bytes = kMaxScenarioBytes);
+// the same for text already read (file names the source in messages)
+nlohmann::json parse_json_text(const std::string& text, const std::string& file);
 
 }  // namespace app

@@ -10,12 +10,12 @@ int index_in(const std::vector<std::string>& names, const nlohmann::json& v,
   if (v.is_string())
     for (size_t i = 0; i < names.size(); ++i)
       if (names[i] == v.get<std::string>()) return static_cast<int>(i);
-  throw InputError(file + ": " + path + ": expected a name of the vocabulary, got " + v.dump());
+  throw InputError(file + ": " + path + ": expected a name of the vocabulary, got " + excerpt(v));
 }
 
 std::int64_t count_in(const nlohmann::json& v, const std::string& file, const std::string& path) {
   if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
-    throw InputError(file + ": " + path + ": expected a count >= 0, got " + v.dump());
+    throw InputError(file + ": " + path + ": expected a count >= 0, got " + excerpt(v));
   return v.get<std::int64_t>();
 }
 
@@ -65,7 +65,7 @@ pil::Knowledge knowledge_from_json(const nlohmann::json& j, const std::string& f
   k.hand_states = r.strings("hand_states", {});
   auto cells = [&](const char* key, auto each) {
     const nlohmann::json& arr = r.raw(key);
-    if (arr.is_object() && arr.empty()) return;
+    if (!r.has(key)) return;
     if (!arr.is_array()) r.fail(key, "an array");
     for (size_t i = 0; i < arr.size(); ++i) {
       const std::string path = "/" + std::string(key) + "/" + std::to_string(i);
@@ -101,7 +101,7 @@ pil::Knowledge knowledge_from_json(const nlohmann::json& j, const std::string& f
 }
 
 pil::Knowledge load_knowledge(const std::string& file) {
-  return knowledge_from_json(load_json_file(file), file);
+  return knowledge_from_json(load_json_file(file, kMaxLearntBytes), file);
 }
 
 }  // namespace app

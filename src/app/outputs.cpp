@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "app/interrupt.h"
+
 namespace app {
 
 double metric_value(const loop::EpisodeResult& r, const std::string& name) {
@@ -60,7 +62,21 @@ nlohmann::json metrics_json(const Scenario& sc, const EpisodeSpec& spec,
 
 void write_files(const std::string& dir,
                  const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::pair<std::string, FileWriter>> writers;
+  for (const auto& [name, content] : files)
+    writers.emplace_back(name, [&content = content](const std::string& path) {
+      std::ofstream out(path, std::ios::binary);
+      out << content;
+      out.close();
+      return static_cast<bool>(out);
+    });
+  write_outputs(dir, writers);
+}
+
+void write_outputs(const std::string& dir,
+                   const std::vector<std::pair<std::string, FileWriter>>& files) {
   namespace fs = std::filesystem;
+  const Commit commit;  // a signal now waits until the temporary files are gone or renamed
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the folder (" + ec.message() + ")");
@@ -68,17 +84,18 @@ void write_files(const std::string& dir,
   auto cleanup = [&] {
     for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ec);
   };
-  for (const auto& [name, content] : files) {
+  for (const auto& [name, write] : files) {
     const fs::path final_path = fs::path(dir) / name;
     const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.close();
     staged.emplace_back(tmp, final_path);
-    if (!out) {
+    if (!write(tmp.string())) {
       cleanup();
       throw std::runtime_error(tmp.string() + ": cannot write");
     }
+  }
+  if (interrupt_signal()) {
+    cleanup();
+    stop_if_interrupted("no output written");
   }
   for (const auto& [tmp, final_path] : staged) {
     fs::rename(tmp, final_path, ec);
@@ -87,6 +104,7 @@ void write_files(const std::string& dir,
       throw std::runtime_error(final_path.string() + ": cannot write (" + ec.message() + ")");
     }
   }
+  stop_if_interrupted("after the outputs were written in full");
 }
 
 std::string summary_text(const Scenario& sc, const EpisodeSpec& spec,

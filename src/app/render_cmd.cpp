@@ -5,6 +5,7 @@
 
 #include "app/factory.h"
 #include "app/outputs.h"
+#include "app/strict_parse.h"
 #include "perception/scene_view.h"
 #include "render/context.h"
 #include "render/image_io.h"
@@ -41,6 +42,7 @@ int cmd_render(const RenderArgs& a, const std::string& default_scenario) {
   for (const auto& c : a.cameras)
     if (c != "head" && c != "overview")
       throw InputError("--camera: expected head or overview, got '" + c + "'");
+  check_out_dir(a.out, "--out");
   auto phys = make_physical(sc, nullptr);
   auto context = render::HeadlessContext::create();
   if (!a.quiet) std::cerr << "pilsim render: " << context->description() << "\n";

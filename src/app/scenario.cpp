@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "app/strict_parse.h"
 #include "pil/policy.h"
 #include "plan/arm_planner.h"
 
@@ -47,7 +48,7 @@ std::string joined(const std::vector<std::string>& names) {
 // occupied, actions: [{name, gaze, move, hand}], initial_action }
 task::TaskVocabulary parse_vocabulary(JsonReader& top) {
   const nlohmann::json& raw = top.raw("vocabulary");
-  if (raw.is_null() || (raw.is_object() && raw.empty())) return task::TaskVocabulary::paper();
+  if (!top.has("vocabulary")) return task::TaskVocabulary::paper();
   if (raw.is_string()) {
     if (raw == "paper") return task::TaskVocabulary::paper();
     if (raw == "merged") return task::TaskVocabulary::merged();
@@ -134,7 +135,7 @@ user::UserProfile parse_user(JsonReader r, const task::TaskVocabulary& tv) {
   p.trust = r.probability("trust", p.trust);
   p.busy_prob = r.probability("busy_prob", p.busy_prob);
   p.busy_after_delivery = r.integer("busy_after_delivery", p.busy_after_delivery, 0, 100);
-  p.busy_s = r.non_negative("busy_s", p.busy_s);
+  p.busy_s = r.seconds("busy_s", p.busy_s);
   if (r.has("handover_offset_m")) {
     const std::vector<double> o = r.numbers("handover_offset_m", {});
     if (o.size() != 3 || std::any_of(o.begin(), o.end(), [](double x) {
@@ -161,8 +162,8 @@ user::DetectorModel parse_detector(JsonReader r) {
   d.threshold = r.number("threshold", d.threshold);
   if (!(d.threshold > 0.0 && d.threshold < 1.0)) r.fail("threshold", "a number in (0, 1)");
   const auto t = r.numbers("time_s", {d.time_min_s, d.time_max_s});
-  if (t.size() != 2 || t[0] < 0.0 || t[1] < t[0])
-    r.fail("time_s", "[min, max] seconds with 0 <= min <= max");
+  if (t.size() != 2 || t[0] < 0.0 || t[1] < t[0] || t[1] > kMaxSeconds)
+    r.fail("time_s", "[min, max] seconds with 0 <= min <= max <= 3600");
   d.time_min_s = t[0];
   d.time_max_s = t[1];
   r.finish();
@@ -199,13 +200,15 @@ Expect parse_expect(JsonReader r, const pil::Vocabulary& v) {
       if (b.has("max")) bound.max = b.number("max", 0);
       b.finish();
       if (!bound.min && !bound.max) b.fail_here("{\"min\": x} and/or {\"max\": y}");
+      if (bound.min && bound.max && *bound.min > *bound.max)
+        b.fail("min", "a bound at most max (" + excerpt(*bound.max) + ")");
       e.metrics.push_back(bound);
     }
     m.finish();
   }
   auto list = [&](const char* key, auto each) {
     const nlohmann::json& arr = r.raw(key);
-    if (arr.is_object() && arr.empty()) return;
+    if (!r.has(key)) return;
     if (!arr.is_array()) r.fail(key, "an array of objects");
     for (size_t i = 0; i < arr.size(); ++i) {
       JsonReader item(arr[i], r.file(), r.path_of(key) + "/" + std::to_string(i));
@@ -269,13 +272,12 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.name = r.string("name", std::filesystem::path(file).stem().string());
   sc.description = r.string("description", "");
   const nlohmann::json& seed = r.raw("seed");
-  if (!(seed.is_object() && seed.empty())) {
+  if (r.has("seed")) {
     if (!seed.is_number_unsigned()) r.fail("seed", "a non-negative integer");
     sc.seed = seed.get<std::uint64_t>();
   }
   sc.method = r.string("method", sc.method);
-  if (!pil::is_known_method(sc.method))
-    r.fail("method", "pil2, pil1, reactive, oracle, irl1[@alpha] or irl2[@alpha]");
+  if (!canonical_method(sc.method)) r.fail("method", kMethodForms);
   sc.world = r.string("world", sc.world);
   if (sc.world != "symbolic" && sc.world != "physical") r.fail("world", "symbolic or physical");
   sc.perception = r.string("perception", sc.perception);
@@ -293,16 +295,15 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.detector = parse_detector(r.object("detector"));
 
   JsonReader tm = r.object("timing");
-  sc.timing.gaze_s = tm.non_negative("gaze_s", sc.timing.gaze_s);
-  sc.timing.hand_s = tm.non_negative("hand_s", sc.timing.hand_s);
-  sc.timing.arm_s = tm.non_negative("arm_s", sc.timing.arm_s);
-  sc.timing.plan_s = tm.non_negative("plan_s", sc.timing.plan_s);
+  sc.timing.gaze_s = tm.seconds("gaze_s", sc.timing.gaze_s);
+  sc.timing.hand_s = tm.seconds("hand_s", sc.timing.hand_s);
+  sc.timing.arm_s = tm.seconds("arm_s", sc.timing.arm_s);
+  sc.timing.plan_s = tm.seconds("plan_s", sc.timing.plan_s);
   tm.finish();
 
   JsonReader pr = r.object("protocol");
-  sc.protocol.ready_window_s = pr.non_negative("ready_window_s", sc.protocol.ready_window_s);
-  sc.protocol.feedback_window_s =
-      pr.non_negative("feedback_window_s", sc.protocol.feedback_window_s);
+  sc.protocol.ready_window_s = pr.seconds("ready_window_s", sc.protocol.ready_window_s);
+  sc.protocol.feedback_window_s = pr.seconds("feedback_window_s", sc.protocol.feedback_window_s);
   // default: on with the camera perception (it has to see the thumb), off otherwise
   sc.face_for_feedback = pr.has("face_for_feedback")
                           ? std::optional<bool>(pr.boolean("face_for_feedback", false))
@@ -348,10 +349,11 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
 
   JsonReader sw = r.object("sweep");
   sc.sweep.methods = sw.strings("methods", pil::paper_methods());
+  if (sc.sweep.methods.empty()) sw.fail("methods", std::string("at least one of ") + kMethodForms);
   for (const auto& m : sc.sweep.methods)
-    if (!pil::is_known_method(m))
-      sw.fail("methods", "method names (pil2, pil1, reactive, oracle, irl1[@a], irl2[@a])");
+    if (!canonical_method(m)) sw.fail("methods", std::string("method names: ") + kMethodForms);
   sc.sweep.rates = sw.numbers("rates", sc.sweep.rates);
+  if (sc.sweep.rates.empty()) sw.fail("rates", "at least one detection rate in [0, 1]");
   for (double d : sc.sweep.rates)
     if (!(d >= 0.0 && d <= 1.0)) sw.fail("rates", "detection rates in [0, 1]");
   sc.sweep.reps = sw.integer("reps", sc.sweep.reps, 1, 100000);

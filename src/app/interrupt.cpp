@@ -1,0 +1,51 @@
+#include "app/interrupt.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+
+namespace app {
+namespace {
+
+std::atomic<int> g_signal{0};
+std::atomic<int> g_commits{0};
+
+// async-signal-safe: write(2) and _exit(2) only
+[[noreturn]] void stop(int sig, const char* what) {
+  const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
+  const char* parts[] = {"\npilsim: interrupted by ", name, "; stopped, ", what, "\n"};
+  for (const char* p : parts) {
+    ssize_t n = write(STDERR_FILENO, p, std::strlen(p));
+    (void)n;
+  }
+  _exit(128 + sig);
+}
+
+void on_signal(int sig) {
+  g_signal.store(sig);
+  if (g_commits.load() == 0) stop(sig, "no output written");
+}
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+int interrupt_signal() { return g_signal.load(); }
+
+Commit::Commit() { g_commits.fetch_add(1); }
+Commit::~Commit() { g_commits.fetch_sub(1); }
+
+void stop_if_interrupted(const char* what_was_written) {
+  if (const int sig = g_signal.load()) stop(sig, what_was_written);
+}
+
+}  // namespace app

@@ -1,0 +1,27 @@
+// SIGINT and SIGTERM: the program stops at once, says so on standard error and exits with
+// 128 + the signal (130, 143). No output file is half-written: outputs are written only inside
+// a Commit, which defers the signal until every file of the set is complete, or removes the
+// temporary files when the signal came before the renames.
+#pragma once
+
+namespace app {
+
+// installs the handlers (once, at the start of main)
+void install_interrupt_handlers();
+
+// the signal received so far (0: none)
+int interrupt_signal();
+
+// while alive, a SIGINT or SIGTERM is only recorded; stop_if_interrupted() then ends the run
+class Commit {
+ public:
+  Commit();
+  ~Commit();
+  Commit(const Commit&) = delete;
+  Commit& operator=(const Commit&) = delete;
+};
+
+// exits with 128 + signal, saying so, if a signal came (call with no temporary file left)
+void stop_if_interrupted(const char* what_was_written);
+
+}  // namespace app
