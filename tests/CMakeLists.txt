@@ -38,6 +38,14 @@ foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
   set_tests_properties(cli.${case} PROPERTIES LABELS cli)
 endforeach()
 
+# bad input never crashes, never half-runs (issue 13): the broken-scenario corpus of
+# tests/data/bad_scenarios/, generated and special files, strict command lines, --out, signals
+foreach(case corpus generated command_line check_every_file out_checked_first interrupted)
+  add_test(NAME bad_input.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh
+           ${case} $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(bad_input.${case} PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()
+
 # the physical world in Bullet (Release only: each test simulates tens of seconds)
 add_executable(test_physical physical/physical_world_test.cpp)
 target_link_libraries(test_physical PRIVATE pilsim_app physical GTest::gtest GTest::gtest_main)

@@ -103,12 +103,14 @@ std::string detector_model(const Scenario& sc) {
 
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   if (spec.world != "symbolic" && spec.world != "physical")
-    throw InputError("world '" + spec.world + "': expected symbolic or physical");
+    throw InputError(sc.file + ": world '" + spec.world + "': expected symbolic or physical");
   if (spec.perception != "oracle" && spec.perception != "camera")
-    throw InputError("perception '" + spec.perception + "': expected oracle or camera");
+    throw InputError(sc.file + ": perception '" + spec.perception +
+                     "': expected oracle or camera");
   if (spec.perception == "camera" && spec.world != "physical")
-    throw InputError(
-        "perception camera: the head camera sees the physical world (--world physical)");
+    throw InputError(sc.file +
+                     ": perception camera: the head camera sees the physical world (--world "
+                     "physical)");
 
   // every random choice of the episode comes from its seed, one stream per part
   std::unique_ptr<task::SymbolicWorld> symbolic;

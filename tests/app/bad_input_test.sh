@@ -1,0 +1,168 @@
+#!/usr/bin/env bash
+# Bad input never crashes, never half-runs (issue 13). Usage: bad_input_test.sh CASE PILSIM
+# Every case asserts exit status 2 (or 130/143 for a signal), a message naming the file and
+# the field, and that nothing is written into --out.
+set -u
+case_name=$1
+pilsim=$2
+corpus=tests/data/bad_scenarios
+scene=assets/scenes/table_assembly.json
+sym=(--world symbolic --perception oracle)
+tmp=$(mktemp -d)
+trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# expect_bad NAME FRAGMENT CMD...: exit 2, stderr names NAME and holds FRAGMENT, is short,
+# and $tmp/o was not created
+expect_bad() {
+  local name=$1 frag=$2
+  shift 2
+  rm -rf "$tmp/o"
+  timeout 60 "$@" > "$tmp/stdout" 2> "$tmp/err"
+  local rc=$?
+  [ $rc -eq 2 ] || fail "$* -> exit $rc, expected 2: $(head -c 600 "$tmp/err")"
+  grep -qF -- "$name" "$tmp/err" || fail "$* -> the message does not name $name: $(head -c 600 "$tmp/err")"
+  grep -qF -- "$frag" "$tmp/err" || fail "$* -> the message lacks '$frag': $(head -c 600 "$tmp/err")"
+  [ "$(wc -c < "$tmp/err")" -lt 2000 ] || fail "$* -> $(wc -c < "$tmp/err") bytes on stderr"
+  [ ! -e "$tmp/o" ] || fail "$* -> wrote $tmp/o"
+}
+
+case "$case_name" in
+corpus)
+  # every file of the corpus is listed with what its message must say, and the reverse
+  listed=$(grep -v '^#' "$corpus/EXPECTED.tsv" | cut -f1 | sort)
+  present=$(cd "$corpus" && ls *.json | sort)
+  [ "$listed" = "$present" ] || fail "EXPECTED.tsv and the corpus differ: $(diff <(echo "$listed") <(echo "$present"))"
+  n=0
+  files=()
+  while IFS=$'\t' read -r file frag; do
+    case "$file" in '#'*|'') continue ;; esac
+    f="$corpus/$file"
+    files+=("$f")
+    expect_bad "$f" "$frag" "$pilsim" run "$f" --out "$tmp/o"
+    # the sweep (symbolic world, oracle: no camera) for the kinds it reads differently
+    case "$file" in
+      number_*|dup_*|nesting_*|enc_*|range_sweep_*|type_rates_*|type_methods_*|type_reps_*|ref_learnt_*|name_sweep_*)
+        expect_bad "$f" "$frag" "$pilsim" sweep "$f" --reps 1 --jobs 1 --out "$tmp/o" ;;
+    esac
+    n=$((n + 1))
+  done < "$corpus/EXPECTED.tsv"
+  # one check of them all: each reported on its own line, none stops the others
+  "$pilsim" check "${files[@]}" > "$tmp/stdout" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "check of the corpus: exit $rc, expected 2"
+  while IFS=$'\t' read -r file frag; do
+    case "$file" in '#'*|'') continue ;; esac
+    grep -F "pilsim check: $corpus/$file: " "$tmp/err" | grep -qF -- "$frag" \
+      || fail "check does not report $file with '$frag'"
+  done < "$corpus/EXPECTED.tsv"
+  [ "$(wc -l < "$tmp/err")" -eq "$n" ] || fail "check printed $(wc -l < "$tmp/err") lines for $n files"
+  [ "$n" -ge 100 ] || fail "only $n corpus files"
+  echo "$n corpus files rejected by run and check (and some by sweep)"
+  ;;
+generated)
+  # too large or too special to commit: made here
+  python3 -c "print('[' * 100000 + ']' * 100000)" > "$tmp/deep.json"
+  expect_bad deep.json "expected at most 64 levels" "$pilsim" run "$tmp/deep.json" --out "$tmp/o"
+  python3 -c "print('{\"a\": ' * 100000 + '1' + '}' * 100000)" > "$tmp/deep_objects.json"
+  expect_bad deep_objects.json "expected at most 64 levels" "$pilsim" check "$tmp/deep_objects.json"
+  python3 -c "print('{\"name\": ' + '[1, ' * 50000 + '1' + ']' * 50000 + '}')" > "$tmp/deep_lists.json"
+  expect_bad deep_lists.json "expected at most 64 levels" "$pilsim" run "$tmp/deep_lists.json" --out "$tmp/o"
+  # 50 MB: refused by its size, quickly and without printing it back
+  python3 -c "import sys; sys.stdout.write('{\"seed\": \"' + 'x' * 50000000 + '\"}')" > "$tmp/huge.json"
+  start=$(date +%s)
+  expect_bad huge.json "bytes, expected a JSON file of at most" "$pilsim" run "$tmp/huge.json" --out "$tmp/o"
+  [ $(($(date +%s) - start)) -le 5 ] || fail "50 MB took $(($(date +%s) - start)) s"
+  # 3 MB of a wrongly typed value: taken in, quoted as a short excerpt
+  python3 -c "import sys; sys.stdout.write('{\"seed\": \"' + 'x' * 3000000 + '\"}')" > "$tmp/long.json"
+  expect_bad long.json "(a string of 3000000 bytes)" "$pilsim" run "$tmp/long.json" --out "$tmp/o"
+  # special files: a folder, a device, a pipe
+  mkdir "$tmp/folder.json"
+  expect_bad folder.json "is a folder, expected a JSON file" "$pilsim" run "$tmp/folder.json" --out "$tmp/o"
+  expect_bad /dev/null "is not a regular file" "$pilsim" run /dev/null --out "$tmp/o"
+  expect_bad /dev/zero "is not a regular file" "$pilsim" check /dev/zero
+  mkfifo "$tmp/pipe.json"
+  expect_bad pipe.json "is not a regular file" "$pilsim" run "$tmp/pipe.json" --out "$tmp/o"
+  expect_bad missing.json "no such file" "$pilsim" run "$tmp/missing.json" --out "$tmp/o"
+  if [ "$(id -u)" -ne 0 ]; then  # root reads anything
+    printf '{}' > "$tmp/locked.json"
+    chmod 000 "$tmp/locked.json"
+    expect_bad locked.json "cannot open" "$pilsim" run "$tmp/locked.json" --out "$tmp/o"
+  fi
+  ;;
+command_line)
+  expect_bad "--seed" "expected a non-negative integer" "$pilsim" run "$scene" "${sym[@]}" --seed -1 --out "$tmp/o"
+  expect_bad "--seed" "expected a non-negative integer" "$pilsim" run "$scene" "${sym[@]}" --seed 99999999999999999999 --out "$tmp/o"
+  expect_bad "--seed" "expected a non-negative integer" "$pilsim" run "$scene" "${sym[@]}" --seed " 1" --out "$tmp/o"
+  expect_bad "--seed" "expected a non-negative integer" "$pilsim" sweep "$scene" --seed -5 --out "$tmp/o"
+  expect_bad "--seed" "expected a non-negative integer" "$pilsim" view "$scene" --seed 1x
+  expect_bad "--detection-rate" "expected a number in [0, 1]" "$pilsim" run "$scene" "${sym[@]}" --detection-rate nan --out "$tmp/o"
+  expect_bad "--detection-rate" "expected a number in [0, 1]" "$pilsim" run "$scene" "${sym[@]}" --detection-rate inf --out "$tmp/o"
+  expect_bad "--detection-rate" "expected a number in [0, 1]" "$pilsim" run "$scene" "${sym[@]}" --detection-rate 0.5x --out "$tmp/o"
+  expect_bad "--rates" "without empty items" "$pilsim" sweep "$scene" --rates "" --out "$tmp/o"
+  expect_bad "--rates" "without empty items" "$pilsim" sweep "$scene" --rates "0.6,,1" --out "$tmp/o"
+  expect_bad "--rates" "expected detection rates in [0, 1]" "$pilsim" sweep "$scene" --rates "0.6,nan" --out "$tmp/o"
+  expect_bad "--rates" "expected detection rates in [0, 1]" "$pilsim" sweep "$scene" --rates " 0.6" --out "$tmp/o"
+  expect_bad "--methods" "without empty items" "$pilsim" sweep "$scene" --methods "" --out "$tmp/o"
+  expect_bad "--methods" "expected pil2" "$pilsim" sweep "$scene" --methods "pil2,irl1@ 0.5" --out "$tmp/o"
+  expect_bad "--method" "got 'irl1@ 0.5'" "$pilsim" run "$scene" "${sym[@]}" --method "irl1@ 0.5" --out "$tmp/o"
+  expect_bad "--method" "expected pil2" "$pilsim" run "$scene" "${sym[@]}" --method "irl1@0.5 " --out "$tmp/o"
+  expect_bad "frobnicate" "unknown subcommand 'frobnicate'" "$pilsim" frobnicate
+  # the canonical forms still run
+  "$pilsim" run "$scene" "${sym[@]}" --method irl1@0.5 --seed 18446744073709551615 \
+    --detection-rate 0.8 --out "$tmp/ok" -q || fail "a canonical command line failed"
+  grep -q '"method": "irl1@0.5"' "$tmp/ok/metrics.json" || fail "method not recorded"
+  grep -q '"seed": 18446744073709551615' "$tmp/ok/metrics.json" || fail "seed not recorded"
+  ;;
+check_every_file)
+  # a bad file among good ones: every file is checked and reported, the status is 2
+  printf '{"seed": 1e400}' > "$tmp/a_overflow.json"
+  printf '{"seed": 1, "seed": 2}' > "$tmp/c_duplicate.json"
+  cat > "$tmp/b_good.json" <<'JSON'
+{"expect": {"all_legs_delivered": true}}
+JSON
+  "$pilsim" check "$tmp/a_overflow.json" "$tmp/b_good.json" "$tmp/c_duplicate.json" \
+    > "$tmp/stdout" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] || fail "exit $rc, expected 2"
+  grep -q "check $tmp/b_good.json: passed 1/1" "$tmp/stdout" || fail "good file not checked: $(cat "$tmp/stdout")"
+  grep -q "a_overflow.json: /seed: expected a number within a double's range" "$tmp/err" || fail "$(cat "$tmp/err")"
+  grep -q "c_duplicate.json: /seed: duplicate key" "$tmp/err" || fail "$(cat "$tmp/err")"
+  ;;
+out_checked_first)
+  # --out is checked before the episode runs: the default scenario (the physical world with
+  # the camera, about 20 s) stops at once
+  touch "$tmp/file"
+  start=$(date +%s)
+  expect_bad "--out" "exists and is not a folder" "$pilsim" run "$scene" --out "$tmp/file"
+  expect_bad "--out" "is not a folder" "$pilsim" run "$scene" --out "$tmp/file/sub"
+  expect_bad "--out" "exists and is not a folder" "$pilsim" sweep "$scene" --out "$tmp/file"
+  expect_bad "--out" "cannot create the folder" "$pilsim" run "$scene" --out /proc/pilsim-nope
+  expect_bad "--dump-images" "exists and is not a folder" "$pilsim" run "$scene" --dump-images "$tmp/file" --out "$tmp/o"
+  [ $(($(date +%s) - start)) -le 10 ] || fail "the checks took $(($(date +%s) - start)) s: work ran first"
+  if [ "$(id -u)" -ne 0 ]; then
+    mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
+    expect_bad "--out" "cannot create the folder" "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/ro/o"
+  fi
+  ;;
+interrupted)
+  # SIGTERM during a long sweep, SIGINT during a physical run: the status says which, the
+  # message says so, and no output (nor a temporary file) is left
+  "$pilsim" sweep "$scene" --reps 100000 --jobs 2 --out "$tmp/sweep" -q 2> "$tmp/err" &
+  pid=$!
+  sleep 1
+  kill -TERM $pid
+  wait $pid; rc=$?
+  [ $rc -eq 143 ] || fail "sweep after SIGTERM: exit $rc, expected 143"
+  grep -q "interrupted by SIGTERM; stopped, no output written" "$tmp/err" || fail "$(cat "$tmp/err")"
+  [ ! -e "$tmp/sweep" ] || fail "sweep left $(ls -A "$tmp/sweep")"
+  env -u DISPLAY "$pilsim" run "$scene" --world physical --perception oracle --out "$tmp/run" -q 2> "$tmp/err" &
+  pid=$!
+  sleep 2
+  kill -INT $pid
+  wait $pid; rc=$?
+  [ $rc -eq 130 ] || fail "run after SIGINT: exit $rc, expected 130"
+  grep -q "interrupted by SIGINT" "$tmp/err" || fail "$(cat "$tmp/err")"
+  [ ! -e "$tmp/run" ] || fail "run left $(ls -A "$tmp/run")"
+  ;;
+*) fail "unknown case $case_name" ;;
+esac
+echo "1 passed, 0 failed"
