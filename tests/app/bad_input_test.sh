@@ -146,22 +146,21 @@ out_checked_first)
 interrupted)
   # SIGTERM during a long sweep, SIGINT during a physical run: the status says which, the
   # message says so, and no output (nor a temporary file) is left
-  "$pilsim" sweep "$scene" --reps 100000 --jobs 2 --out "$tmp/sweep" -q 2> "$tmp/err" &
-  pid=$!
-  sleep 1
-  kill -TERM $pid
-  wait $pid; rc=$?
-  [ $rc -eq 143 ] || fail "sweep after SIGTERM: exit $rc, expected 143"
-  grep -q "interrupted by SIGTERM; stopped, no output written" "$tmp/err" || fail "$(cat "$tmp/err")"
-  [ ! -e "$tmp/sweep" ] || fail "sweep left $(ls -A "$tmp/sweep")"
-  env -u DISPLAY "$pilsim" run "$scene" --world physical --perception oracle --out "$tmp/run" -q 2> "$tmp/err" &
-  pid=$!
-  sleep 2
-  kill -INT $pid
-  wait $pid; rc=$?
-  [ $rc -eq 130 ] || fail "run after SIGINT: exit $rc, expected 130"
-  grep -q "interrupted by SIGINT" "$tmp/err" || fail "$(cat "$tmp/err")"
-  [ ! -e "$tmp/run" ] || fail "run left $(ls -A "$tmp/run")"
+  # interrupt SIGNAL AFTER_S STATUS OUTDIR CMD...
+  interrupt() {
+    local sig=$1 after=$2 want=$3 out=$4
+    shift 4
+    "$@" --out "$out" -q 2> "$tmp/err" &
+    local pid=$!
+    sleep "$after"
+    kill -"$sig" $pid
+    wait $pid; local rc=$?
+    [ $rc -eq "$want" ] || fail "$* after SIG$sig: exit $rc, expected $want"
+    grep -q "interrupted by SIG$sig; stopped, no output written" "$tmp/err" || fail "$(cat "$tmp/err")"
+    [ ! -e "$out" ] || fail "$* left $(ls -A "$out")"
+  }
+  interrupt TERM 1 143 "$tmp/sweep" "$pilsim" sweep "$scene" --reps 100000 --jobs 2
+  interrupt INT 2 130 "$tmp/run" env -u DISPLAY "$pilsim" run "$scene" --world physical --perception oracle
   ;;
 *) fail "unknown case $case_name" ;;
 esac
