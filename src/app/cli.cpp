@@ -124,6 +124,7 @@ int cmd_run(const RunArgs& a) {
 
   pil::Knowledge start;
   spec.start = start_from(sc, a.learnt, start);
+  if (!a.learnt.empty()) spec.start_name = "--learnt: " + a.learnt;
 
   std::ostringstream state;
   if (a.dump_state && spec.world != "physical")

@@ -180,7 +180,9 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     try {
       policy->load(*spec.start);
     } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("learnt associations: ") + e.what());
+      throw InputError((spec.start_name.empty() ? sc.file + ": /learnt: " + sc.learnt_file
+                                                : spec.start_name) +
+                       ": learnt associations: " + e.what());
     }
   }
 

@@ -26,6 +26,8 @@ struct EpisodeSpec {
   std::string world = "symbolic";
   std::string perception = "oracle";
   const pil::Knowledge* start = nullptr;  // learnt associations to begin with
+  // where `start` came from, for messages ("" = the scenario's `learnt` field)
+  std::string start_name;
   std::ostream* dump_state = nullptr;     // physical world: a JSON line per action and gaze
   std::string dump_images;                // physical world: head and overview PNGs per step
 };

@@ -152,6 +152,13 @@ interrupted)
     shift 4
     "$@" --out "$out" -q 2> "$tmp/err" &
     local pid=$!
+    # wait until pilsim catches SIGINT and SIGTERM (bits 2 and 15 of SigCgt), then let it work
+    for _ in $(seq 100); do
+      local cgt
+      cgt=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null)
+      [ -n "$cgt" ] && (( (16#$cgt & 0x4002) == 0x4002 )) && break
+      sleep 0.1
+    done
     sleep "$after"
     kill -"$sig" $pid
     wait $pid; local rc=$?
