@@ -40,8 +40,10 @@ foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
 endforeach()
 
 # bad input never crashes, never half-runs (issue 13): the broken-scenario corpus of
-# tests/data/bad_scenarios/, generated and special files, strict command lines, --out, signals
-foreach(case corpus generated command_line check_every_file out_checked_first interrupted)
+# tests/data/bad_scenarios/, generated and special files, strict command lines, --out, signals,
+# and the inputs of tests/data/fuzz_regressions/ (tools/fuzz.sh)
+foreach(case corpus generated command_line check_every_file out_checked_first interrupted
+        fuzz_regressions)
   add_test(NAME bad_input.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh
            ${case} $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(bad_input.${case} PROPERTIES LABELS cli TIMEOUT 600)

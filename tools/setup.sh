@@ -14,6 +14,7 @@ pkgs=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libopengl-dev libgles-dev libglx-mesa0
   libglfw3-dev libimgui-dev
   xvfb xauth python3
+  clang libclang-rt-14-dev
 )
 
 missing=()

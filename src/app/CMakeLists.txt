@@ -1,9 +1,14 @@
+# reading what a user wrote (scenario files, learnt.json, strict values): a library of its
+# own, so that the fuzz targets (tests/fuzz/) link it without the worlds and the renderer
+add_library(pilsim_input
+  scenario.cpp json_reader.cpp json_parse.cpp strict_parse.cpp knowledge_json.cpp)
+target_link_libraries(pilsim_input PUBLIC loop user task pil plan nlohmann_json::nlohmann_json)
+
 add_library(pilsim_app
-  scenario.cpp json_reader.cpp json_parse.cpp strict_parse.cpp knowledge_json.cpp factory.cpp
-  outputs.cpp interrupt.cpp
+  factory.cpp outputs.cpp interrupt.cpp
   sweep.cpp figure.cpp check.cpp cli.cpp render_cmd.cpp dataset_cmd.cpp)
-target_link_libraries(pilsim_app PUBLIC loop user task pil physical perception render vision
-  nlohmann_json::nlohmann_json CLI11::CLI11 ${OpenCV_LIBS} Threads::Threads)
+target_link_libraries(pilsim_app PUBLIC pilsim_input loop user task pil physical perception
+  render vision nlohmann_json::nlohmann_json CLI11::CLI11 ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(pilsim_app SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(pilsim_app PUBLIC PILSIM_SOURCE_DIR="${PILSIM_SOURCE_DIR}")
 

@@ -169,6 +169,25 @@ interrupted)
   interrupt TERM 1 143 "$tmp/sweep" "$pilsim" sweep "$scene" --reps 100000 --jobs 2
   interrupt INT 2 130 "$tmp/run" env -u DISPLAY "$pilsim" run "$scene" --world physical --perception oracle
   ;;
+fuzz_regressions)
+  # every input the fuzzer (tools/fuzz.sh) once crashed on, through pilsim itself: status 0,
+  # 1 or 2, never a signal or an internal error
+  n=0
+  for f in tests/data/fuzz_regressions/scenario/*; do
+    timeout 60 "$pilsim" check "$f" > /dev/null 2> "$tmp/err"; rc=$?
+    [ $rc -le 2 ] || fail "check $f: exit $rc: $(head -c 600 "$tmp/err")"
+    n=$((n + 1))
+  done
+  for f in tests/data/fuzz_regressions/learnt/*; do
+    timeout 60 "$pilsim" run "$scene" "${sym[@]}" --learnt "$f" --out "$tmp/o" -q 2> "$tmp/err"; rc=$?
+    [ $rc -le 2 ] || fail "run --learnt $f: exit $rc: $(head -c 600 "$tmp/err")"
+    [ $rc -eq 0 ] || [ ! -e "$tmp/o" ] || fail "run --learnt $f: exit $rc and wrote $tmp/o"
+    rm -rf "$tmp/o"
+    n=$((n + 1))
+  done
+  [ "$n" -ge 2 ] || fail "only $n regression inputs"
+  echo "$n fuzz regression inputs replayed"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "1 passed, 0 failed"
