@@ -114,3 +114,10 @@ if(XVFB_RUN)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(view.cli PROPERTIES LABELS view TIMEOUT 300)
 endif()
+
+# the soak (issue 13): 1000 symbolic and 6 physical episodes in one process, resident memory
+# flat (label soak; PILSIM_SOAK_SYMBOLIC and PILSIM_SOAK_PHYSICAL set the counts)
+add_executable(test_soak app/soak_test.cpp)
+target_link_libraries(test_soak PRIVATE pilsim_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_soak PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_soak PROPERTIES LABELS soak TIMEOUT 900 DISCOVERY_TIMEOUT 60)

@@ -178,6 +178,15 @@ double y_top(const std::vector<SummaryRow>& rows, double SummaryRow::*mean, doub
 
 }  // namespace
 
+bool write_png_as(const cv::Mat& image, const std::string& path) {
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", image, png)) return false;
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  out.close();
+  return static_cast<bool>(out);
+}
+
 bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows) {
   if (rows.empty()) return false;
   try {
@@ -226,13 +235,7 @@ bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows)
     }
     draw_legend(img, {legend_x, kTop}, legend_w, methods);
 
-    // the file, PNG whatever the name ends with (the outputs are written to temporary names)
-    std::vector<unsigned char> png;
-    if (!cv::imencode(".png", img, png)) return false;
-    std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    out.close();
-    return static_cast<bool>(out);
+    return write_png_as(img, path);
   } catch (const std::exception&) {
     return false;
   }

@@ -1,6 +1,7 @@
 // figure4.png: the paper's figure 4 from a sweep's summary, drawn with OpenCV.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,9 @@ struct SummaryRow {
 // Methods keep the order of their first appearance in `rows`. Returns false (and writes
 // nothing) when the image cannot be written.
 bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows);
+
+// writes `image` as PNG to `path`, whatever the name ends with (outputs are written to
+// temporary names first); false when it cannot
+bool write_png_as(const cv::Mat& image, const std::string& path);
 
 }  // namespace app

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/factory.h"
+#include "app/figure.h"
 #include "app/outputs.h"
 #include "app/strict_parse.h"
 #include "perception/scene_view.h"
@@ -37,6 +38,14 @@ void ImageDumper::dump_frame(const render::Frame& frame, const std::string& stem
   render::write_frame(frame, (fs::path(dir_) / stem).string());
 }
 
+namespace {
+
+FileWriter png_writer(cv::Mat image) {
+  return [image = std::move(image)](const std::string& path) { return write_png_as(image, path); };
+}
+
+}  // namespace
+
 int cmd_render(const RenderArgs& a, const std::string& default_scenario) {
   const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
   for (const auto& c : a.cameras)
@@ -56,9 +65,15 @@ int cmd_render(const RenderArgs& a, const std::string& default_scenario) {
         c == "head" ? perception::head_camera(*phys->sim, K) : perception::overview_camera(K);
     frames.emplace_back(c, renderer.render(bodies, cam));
   }
-  fs::create_directories(a.out);
+  // all the PNGs together, to temporary names first (outputs.h)
+  std::vector<std::pair<std::string, FileWriter>> files;
   for (const auto& [c, f] : frames) {
-    render::write_frame(f, (fs::path(a.out) / c).string());
+    files.emplace_back(c + "_rgb.png", png_writer(f.rgb));
+    files.emplace_back(c + "_depth.png", png_writer(render::depth_to_mm16(f.depth)));
+    files.emplace_back(c + "_ids.png", png_writer(render::ids_to_colour(f.ids)));
+  }
+  write_outputs(a.out, files);
+  for (const auto& [c, f] : frames) {
     if (!a.quiet)
       std::cout << "  wrote " << (fs::path(a.out) / c).string()
                 << "_{rgb,depth,ids}.png (" << f.rgb.cols << "x" << f.rgb.rows << ")\n";
