@@ -145,8 +145,6 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     // errors name the scenario field that named the model, if one did
     const std::string model = detector_model(sc);
     const std::string field = sc.camera.model.empty() ? "" : sc.file + ": /camera/model: ";
-    if (std::filesystem::is_directory(model))
-      throw InputError(field + model + ": is a folder, expected a model file");
     try {
       vision::DetectorOptions o;
       o.confidence_threshold = sc.camera.threshold;

@@ -461,6 +461,8 @@ void GestureDetector::save(const std::string& file) const {
 }
 
 GestureDetector GestureDetector::load(const std::string& file, DetectorOptions options) {
+  if (std::filesystem::is_directory(file))
+    throw ModelError(file + ": is a folder, expected a model file");
   if (!std::filesystem::is_regular_file(file)) throw ModelError(file + ": no such model file");
   GestureDetector d(options);
   try {
