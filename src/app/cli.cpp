@@ -54,6 +54,16 @@ const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
   return &storage;
 }
 
+// a message as printed: at most 1000 bytes, whatever a value or a name in it holds (the
+// readers quote excerpts; this also bounds names that lower layers quote whole)
+std::string bounded(const char* what) {
+  std::string s(what);
+  if (s.size() <= 1000) return s;
+  std::size_t cut = 1000;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+  return s.substr(0, cut) + "... (" + std::to_string(s.size()) + " bytes, cut)";
+}
+
 // a seed as the scenario file takes it: 0 to 2^64 - 1, digits only
 const CLI::Validator kSeed(
     [](std::string& s) {
@@ -244,10 +254,10 @@ int cmd_check(const std::vector<std::string>& files) {
                 << c.report;
       missed = missed || c.missed;
     } catch (const InputError& e) {
-      std::cerr << "pilsim check: " << e.what() << "\n";
+      std::cerr << "pilsim check: " << bounded(e.what()) << "\n";
       bad = true;
     } catch (const std::exception& e) {
-      std::cerr << "pilsim check: " << f << ": error: " << e.what() << "\n";
+      std::cerr << "pilsim check: " << f << ": error: " << bounded(e.what()) << "\n";
       broken = true;
     }
   }
@@ -444,13 +454,14 @@ int main(int argc, char** argv) {
     }
     if (*demo_sc) {
       if (!demo_size.empty()) parse_size(demo_size, da.width, da.height);
+      check_out_dir(da.out, "--out");
       return view::cmd_demo(da, default_scenario());
     }
   } catch (const InputError& e) {
-    std::cerr << "pilsim: " << e.what() << "\n";
+    std::cerr << "pilsim: " << bounded(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "pilsim: error: " << e.what() << "\n";
+    std::cerr << "pilsim: error: " << bounded(e.what()) << "\n";
     return 3;
   }
   return 0;

@@ -75,6 +75,9 @@ generated)
   # 3 MB of a wrongly typed value: taken in, quoted as a short excerpt
   python3 -c "import sys; sys.stdout.write('{\"seed\": \"' + 'x' * 3000000 + '\"}')" > "$tmp/long.json"
   expect_bad long.json "(a string of 3000000 bytes)" "$pilsim" run "$tmp/long.json" --out "$tmp/o"
+  # a name of 1.5 MB given twice: the vocabulary quotes it, the message is cut
+  python3 -c "n = 'g' * 1500000; print('{\"vocabulary\": {\"gestures\": [\"%s\", \"%s\"], \"actions\": [{\"name\": \"object\", \"gaze\": \"object\"}]}}' % (n, n))" > "$tmp/names.json"
+  expect_bad names.json "bytes, cut)" "$pilsim" run "$tmp/names.json" --out "$tmp/o"
   # special files: a folder, a device, a pipe
   mkdir "$tmp/folder.json"
   expect_bad folder.json "is a folder, expected a JSON file" "$pilsim" run "$tmp/folder.json" --out "$tmp/o"
