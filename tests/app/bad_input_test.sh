@@ -169,7 +169,7 @@ interrupted)
     grep -q "interrupted by SIG$sig; stopped, no output written" "$tmp/err" || fail "$(cat "$tmp/err")"
     [ ! -e "$out" ] || fail "$* left $(ls -A "$out")"
   }
-  interrupt TERM 1 143 "$tmp/sweep" "$pilsim" sweep "$scene" --reps 100000 --jobs 2
+  interrupt TERM 1 143 "$tmp/sweep" "$pilsim" sweep "$scene" --reps 20000 --jobs 2
   interrupt INT 2 130 "$tmp/run" env -u DISPLAY "$pilsim" run "$scene" --world physical --perception oracle
   ;;
 fuzz_regressions)
