@@ -27,7 +27,7 @@ gtest_discover_tests(test_hand PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 pilsim_unit_test(test_user user/virtual_user_test.cpp user/noisy_oracle_test.cpp)
 pilsim_unit_test(test_loop loop/episode_test.cpp)
 pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/sweep_test.cpp
-  app/study_test.cpp)
+  app/study_test.cpp app/json_input_test.cpp)
 
 # the program as a user runs it
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh)
@@ -37,6 +37,16 @@ foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
   add_test(NAME cli.${case} COMMAND bash ${CLI_TEST} ${case} $<TARGET_FILE:pilsim>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# bad input never crashes, never half-runs (issue 13): the broken-scenario corpus of
+# tests/data/bad_scenarios/, generated and special files, strict command lines, --out, signals,
+# and the inputs of tests/data/fuzz_regressions/ (tools/fuzz.sh)
+foreach(case corpus generated command_line check_every_file out_checked_first interrupted
+        fuzz_regressions)
+  add_test(NAME bad_input.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh
+           ${case} $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(bad_input.${case} PROPERTIES LABELS cli TIMEOUT 600)
 endforeach()
 
 # the physical world in Bullet (Release only: each test simulates tens of seconds)
@@ -104,3 +114,10 @@ if(XVFB_RUN)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(view.cli PROPERTIES LABELS view TIMEOUT 300)
 endif()
+
+# the soak (issue 13): 1000 symbolic and 6 physical episodes in one process, resident memory
+# flat (label soak; PILSIM_SOAK_SYMBOLIC and PILSIM_SOAK_PHYSICAL set the counts)
+add_executable(test_soak app/soak_test.cpp)
+target_link_libraries(test_soak PRIVATE pilsim_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_soak PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_soak PROPERTIES LABELS soak TIMEOUT 900 DISCOVERY_TIMEOUT 60)

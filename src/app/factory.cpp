@@ -106,12 +106,14 @@ std::string detector_model(const Scenario& sc) {
 
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   if (spec.world != "symbolic" && spec.world != "physical")
-    throw InputError("world '" + spec.world + "': expected symbolic or physical");
+    throw InputError(sc.file + ": world '" + spec.world + "': expected symbolic or physical");
   if (spec.perception != "oracle" && spec.perception != "camera")
-    throw InputError("perception '" + spec.perception + "': expected oracle or camera");
+    throw InputError(sc.file + ": perception '" + spec.perception +
+                     "': expected oracle or camera");
   if (spec.perception == "camera" && spec.world != "physical")
-    throw InputError(
-        "perception camera: the head camera sees the physical world (--world physical)");
+    throw InputError(sc.file +
+                     ": perception camera: the head camera sees the physical world (--world "
+                     "physical)");
 
   // every random choice of the episode comes from its seed, one stream per part
   std::unique_ptr<task::SymbolicWorld> symbolic;
@@ -143,14 +145,17 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   std::unique_ptr<vision::GestureDetector> detector;
   std::unique_ptr<perception::CameraPerception> camera;
   if (spec.perception == "camera") {
+    // errors name the scenario field that named the model, if one did
+    const std::string model = detector_model(sc);
+    const std::string field = sc.camera.model.empty() ? "" : sc.file + ": /camera/model: ";
     try {
       vision::DetectorOptions o;
       o.confidence_threshold = sc.camera.threshold;
       o.table_height = phys->sim->scene().table_height;
-      detector = std::make_unique<vision::GestureDetector>(
-          vision::GestureDetector::load(detector_model(sc), o));
+      detector =
+          std::make_unique<vision::GestureDetector>(vision::GestureDetector::load(model, o));
     } catch (const vision::ModelError& e) {
-      throw InputError(e.what());
+      throw InputError(field + e.what());
     }
     perception::CameraPerceptionOptions co;
     co.K = intrinsics(sc);
@@ -176,7 +181,9 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     try {
       policy->load(*spec.start);
     } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("learnt associations: ") + e.what());
+      throw InputError((spec.start_name.empty() ? sc.file + ": /learnt: " + sc.learnt_file
+                                                : spec.start_name) +
+                       ": learnt associations: " + e.what());
     }
   }
 

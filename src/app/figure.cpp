@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -177,6 +178,15 @@ double y_top(const std::vector<SummaryRow>& rows, double SummaryRow::*mean, doub
 
 }  // namespace
 
+bool write_png_as(const cv::Mat& image, const std::string& path) {
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", image, png)) return false;
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  out.close();
+  return static_cast<bool>(out);
+}
+
 bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows) {
   if (rows.empty()) return false;
   try {
@@ -225,8 +235,7 @@ bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows)
     }
     draw_legend(img, {legend_x, kTop}, legend_w, methods);
 
-    // the file
-    return cv::imwrite(path, img);
+    return write_png_as(img, path);
   } catch (const std::exception&) {
     return false;
   }
