@@ -13,7 +13,10 @@
 #include "app/check.h"
 #include "app/dataset_cmd.h"
 #include "app/factory.h"
+#include "app/charts.h"
 #include "app/figure.h"
+#include "app/learning.h"
+#include "app/stats.h"
 #include "app/knowledge_json.h"
 #include "app/outputs.h"
 #include "app/render_cmd.h"
@@ -128,13 +131,14 @@ int cmd_run(const RunArgs& a) {
   std::vector<std::pair<std::string, std::string>> files{
       {"trace.tsv", trace.str()},
       {"metrics.json", metrics.dump(2) + "\n"},
-      {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"}};
+      {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"},
+      {"learning.csv", learning_csv(learning_curve(run.result.trace))}};
   if (a.dump_state) files.push_back({"state.jsonl", state.str()});
   write_files(a.out, files);
   if (!a.quiet) {
     std::cout << summary_text(sc, spec, run.result);
     std::cout << "  wrote " << (fs::path(a.out) / "trace.tsv").string() << ", metrics.json, "
-              << "learnt.json\n";
+              << "learnt.json, learning.csv\n";
   }
   return 0;
 }
@@ -200,10 +204,23 @@ int cmd_sweep(const SweepArgs& a) {
   const SweepResult r = run_sweep(sc, opt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  write_files(a.out,
-              {{"results.csv", results_csv(r)}, {"summary.json", summary_json(r).dump(2) + "\n"}});
+  // paired differences on the shared seeds and the mean learning curves (issue 19)
+  const std::vector<Comparison> cmp = compare(r);
+  nlohmann::json summary = summary_json(r);
+  add_comparisons(summary, cmp);
+  const std::vector<MeanLeg> curves = mean_curves(r);
+  write_files(a.out, {{"results.csv", results_csv(r)},
+                      {"summary.json", summary.dump(2) + "\n"},
+                      {"comparison.md", comparison_md(r, cmp)},
+                      {"learning.csv", mean_curves_csv(curves)}});
   const std::string fig = (fs::path(a.out) / "figure4.png").string();
   if (!write_figure4(fig, r.summary)) throw std::runtime_error(fig + ": cannot write the figure");
+  const std::string lfig = (fs::path(a.out) / "learning.png").string();
+  if (!curves.empty() && !write_learning_png(lfig, curves))
+    throw std::runtime_error(lfig + ": cannot write the figure");
+  const std::string bars = (fs::path(a.out) / "figure4_bars.png").string();
+  if (opt.rates.size() == 1 && !write_figure4_bars(bars, r.summary))
+    throw std::runtime_error(bars + ": cannot write the figure");
 
   if (!a.quiet) {
     std::printf("%-10s %5s  %18s  %18s  %6s\n", "method", "d", "gestures (mean sd)",
@@ -214,8 +231,9 @@ int cmd_sweep(const SweepArgs& a) {
                   row.actions_sd, row.completed, row.episodes);
     std::printf(
         "%zu episodes in %.2f s with %d jobs; wrote %s/{results.csv,summary.json,"
-        "figure4.png}\n",
-        r.episodes.size(), wall, opt.jobs, a.out.c_str());
+        "comparison.md,learning.csv,figure4.png,learning.png%s}\n",
+        r.episodes.size(), wall, opt.jobs, a.out.c_str(),
+        opt.rates.size() == 1 ? ",figure4_bars.png" : "");
   }
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "app/figure.h"
 
+#include "app/plot.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,29 +13,7 @@
 #include <vector>
 
 namespace app {
-namespace {
-
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-constexpr int kLeft = 95, kTop = 60, kPlotW = 470, kPlotH = 440, kGap = 115, kBottom = 100;
-constexpr int kLegendGap = 30, kMargin = 20, kOffsetPx = 4, kCap = 4;
-const cv::Scalar kBlack(0, 0, 0), kWhite(255, 255, 255), kGrid(228, 228, 228);
-const cv::Scalar kFrame(120, 120, 120);
-
-// a fixed palette (bgr) of well separated colours, tableau-like
-const cv::Scalar kPalette[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
-                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {34, 189, 188},
-                               {207, 190, 23},  {0, 0, 0}};
-constexpr int kPaletteSize = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
-
-// the plot area of one panel and the data ranges it maps
-struct Axes {
-  cv::Rect box;
-  double x_lo = 0.0, x_hi = 1.0, y_hi = 1.0;
-  cv::Point to_px(double x, double y, int dx) const {
-    const double fx = (x - x_lo) / (x_hi - x_lo), fy = std::clamp(y / y_hi, 0.0, 1.0);
-    return {box.x + cvRound(fx * box.width) + dx, box.y + box.height - cvRound(fy * box.height)};
-  }
-};
+namespace plot {
 
 // a 1, 2 or 5 x 10^k step that splits span into about target parts
 double nice_step(double span, int target) {
@@ -56,7 +36,7 @@ std::string format_tick(double v, double step) {
 // text whose baseline starts at org shifted by -align * its width (0 left, 0.5 centre, 1 right);
 // returns that width
 int put_text(cv::Mat& img, const std::string& text, cv::Point org, double align, double scale,
-             int thickness = 1) {
+             int thickness) {
   int base = 0;
   const cv::Size sz = cv::getTextSize(text, kFont, scale, thickness, &base);
   const cv::Point p(org.x - cvRound(align * sz.width), org.y);
@@ -79,7 +59,7 @@ void put_vertical(cv::Mat& img, const std::string& text, cv::Point c, double sca
 
 // grid, frame, ticks, tick labels, axis labels and title of one panel
 void draw_axes(cv::Mat& img, const Axes& ax, double x_step, double y_step, const std::string& title,
-               const std::string& y_label) {
+               const std::string& y_label, const std::string& x_label) {
   const cv::Rect& b = ax.box;
   const int bottom = b.y + b.height;
   // horizontal grid lines and y ticks
@@ -103,10 +83,48 @@ void draw_axes(cv::Mat& img, const Axes& ax, double x_step, double y_step, const
   cv::rectangle(img, b, kFrame, 1, cv::LINE_AA);
   cv::line(img, {b.x, b.y}, {b.x, bottom}, kBlack, 1, cv::LINE_AA);
   cv::line(img, {b.x, bottom}, {b.x + b.width, bottom}, kBlack, 1, cv::LINE_AA);
-  put_text(img, "detection rate d", {b.x + b.width / 2, bottom + 55}, 0.5, 0.65);
+  put_text(img, x_label, {b.x + b.width / 2, bottom + 55}, 0.5, 0.65);
   put_vertical(img, y_label, {b.x - label_w - 30, b.y + b.height / 2}, 0.65);
   put_text(img, title, {b.x + b.width / 2, b.y - 20}, 0.5, 0.75, 2);
 }
+
+// the legend box: a swatch (line and marker) and the name of each method
+void draw_legend(cv::Mat& img, cv::Point origin, int width,
+                 const std::vector<std::string>& methods) {
+  constexpr int kRow = 28, kPad = 12, kSwatch = 34;
+  const int height = 2 * kPad + 24 + kRow * static_cast<int>(methods.size());
+  cv::rectangle(img, {origin.x, origin.y, width, height}, kFrame, 1, cv::LINE_AA);
+  put_text(img, "method", {origin.x + kPad, origin.y + kPad + 14}, 0.0, 0.6, 2);
+  for (size_t m = 0; m < methods.size(); ++m) {
+    const cv::Scalar& colour = kPalette[m % kPaletteSize];
+    const int y = origin.y + kPad + 24 + kRow * static_cast<int>(m) + kRow / 2;
+    const int x = origin.x + kPad;
+    cv::line(img, {x, y}, {x + kSwatch, y}, colour, 2, cv::LINE_AA);
+    cv::circle(img, {x + kSwatch / 2, y}, 5, colour, cv::FILLED, cv::LINE_AA);
+    put_text(img, methods[m], {x + kSwatch + 10, y + 5}, 0.0, 0.55);
+  }
+}
+
+double nice_range(double top, double* step) {
+  if (!(top > 0.0) || !std::isfinite(top)) top = 1.0;
+  *step = nice_step(top * 1.05, 6);
+  return std::ceil(top * 1.05 / *step) * *step;
+}
+
+double y_top(const std::vector<SummaryRow>& rows, double SummaryRow::*mean, double SummaryRow::*sd,
+             double* step) {
+  double top = 0.0;
+  for (const auto& r : rows) {
+    const double s = std::isfinite(r.*sd) ? std::abs(r.*sd) : 0.0;
+    if (std::isfinite(r.*mean)) top = std::max(top, r.*mean + s);
+  }
+  return nice_range(top, step);
+}
+
+}  // namespace plot
+
+namespace {
+using namespace plot;
 
 // one line per method with circle markers at the means and +-1 sd error bars
 void draw_series(cv::Mat& img, const Axes& ax, const std::vector<std::string>& methods,
@@ -145,36 +163,6 @@ void draw_series(cv::Mat& img, const Axes& ax, const std::vector<std::string>& m
   }
 }
 
-// the legend box: a swatch (line and marker) and the name of each method
-void draw_legend(cv::Mat& img, cv::Point origin, int width,
-                 const std::vector<std::string>& methods) {
-  constexpr int kRow = 28, kPad = 12, kSwatch = 34;
-  const int height = 2 * kPad + 24 + kRow * static_cast<int>(methods.size());
-  cv::rectangle(img, {origin.x, origin.y, width, height}, kFrame, 1, cv::LINE_AA);
-  put_text(img, "method", {origin.x + kPad, origin.y + kPad + 14}, 0.0, 0.6, 2);
-  for (size_t m = 0; m < methods.size(); ++m) {
-    const cv::Scalar& colour = kPalette[m % kPaletteSize];
-    const int y = origin.y + kPad + 24 + kRow * static_cast<int>(m) + kRow / 2;
-    const int x = origin.x + kPad;
-    cv::line(img, {x, y}, {x + kSwatch, y}, colour, 2, cv::LINE_AA);
-    cv::circle(img, {x + kSwatch / 2, y}, 5, colour, cv::FILLED, cv::LINE_AA);
-    put_text(img, methods[m], {x + kSwatch + 10, y + 5}, 0.0, 0.55);
-  }
-}
-
-// the y range of a panel: 0 to a nice value a bit above the largest mean + sd
-double y_top(const std::vector<SummaryRow>& rows, double SummaryRow::*mean, double SummaryRow::*sd,
-             double* step) {
-  double top = 0.0;
-  for (const auto& r : rows) {
-    const double s = std::isfinite(r.*sd) ? std::abs(r.*sd) : 0.0;
-    if (std::isfinite(r.*mean)) top = std::max(top, r.*mean + s);
-  }
-  if (!(top > 0.0) || !std::isfinite(top)) top = 1.0;
-  *step = nice_step(top * 1.05, 6);
-  return std::ceil(top * 1.05 / *step) * *step;
-}
-
 }  // namespace
 
 bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows) {
@@ -209,19 +197,15 @@ bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows)
     cv::Mat img(height, legend_x + legend_w + kMargin, CV_8UC3, kWhite);
 
     // the two panels
-    const char* titles[] = {"Hand gestures", "Robot actions"};
-    const char* labels[] = {"# hand gestures", "# robot actions"};
-    double SummaryRow::*means[] = {&SummaryRow::gestures_mean, &SummaryRow::actions_mean};
-    double SummaryRow::*sds[] = {&SummaryRow::gestures_sd, &SummaryRow::actions_sd};
     for (int p = 0; p < 2; ++p) {
       Axes ax;
       ax.box = cv::Rect(kLeft + p * (kPlotW + kGap), kTop, kPlotW, kPlotH);
       ax.x_lo = x_lo;
       ax.x_hi = x_hi;
       double y_step = 1.0;
-      ax.y_hi = y_top(rows, means[p], sds[p], &y_step);
-      draw_axes(img, ax, x_step, y_step, titles[p], labels[p]);
-      draw_series(img, ax, methods, rows, means[p], sds[p]);
+      ax.y_hi = y_top(rows, kPanelMeans[p], kPanelSds[p], &y_step);
+      draw_axes(img, ax, x_step, y_step, kPanelTitles[p], kPanelLabels[p], "detection rate d");
+      draw_series(img, ax, methods, rows, kPanelMeans[p], kPanelSds[p]);
     }
     draw_legend(img, {legend_x, kTop}, legend_w, methods);
 

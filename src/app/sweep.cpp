@@ -75,7 +75,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
   for (const auto& m : opt.methods)
     for (double d : opt.rates)
       for (int rep = 0; rep < opt.reps; ++rep)
-        out.episodes.push_back({m, d, rep, rep_seed(opt.seed, rep), {}, 0, false});
+        out.episodes.push_back({m, d, rep, rep_seed(opt.seed, rep), {}, 0, false, {}});
 
   run_parallel(out.episodes.size(), opt.jobs, opt.progress, [&](std::size_t i) {
     SweepEpisode& e = out.episodes[i];
@@ -88,6 +88,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
     e.counters = run.result.counters;
     e.steps = static_cast<int>(run.result.trace.size());
     e.completed = run.result.completed;
+    e.legs = learning_curve(run.result.trace);
   });
 
   // summary per (method, rate), in input order

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/figure.h"
+#include "app/learning.h"
 #include "app/scenario.h"
 #include "loop/episode.h"
 #include "pil/knowledge.h"
@@ -34,6 +35,7 @@ struct SweepEpisode {
   loop::Counters counters;
   int steps = 0;
   bool completed = false;
+  std::vector<LegCounts> legs;  // the episode's learning curve (learning.h), in its own slot
 };
 
 struct SweepResult {

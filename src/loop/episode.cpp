@@ -194,6 +194,7 @@ EpisodeResult Episode::run() {
       row.gaze = v.gaze_of(prop.action);
       row.module = prop.module;
       row.source = source;
+      row.went_on = source == Source::predicted;  // before a confirming gesture makes it shown
       row.meant_gesture = want.sign.id;
 
       // the gaze announces the action (section 2.1); the user answers or stays silent

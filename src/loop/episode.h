@@ -50,6 +50,7 @@ struct TraceRow {
   std::optional<int> predicted;  // g_{t+1}, after an executed action
   pil::Module module = pil::Module::association;
   Source source = Source::shown;
+  bool went_on = false;     // the step went on from module 3's prediction (predictions_used)
   int meant_gesture = -1;   // the gesture the user meant (differs when misdetected)
   int shown_feedback = -1;  // -1 silence, 0 thumb_up, 1 thumb_down (as shown)
   std::string note;         // the action's effect, when executed

@@ -14,7 +14,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 case "$case_name" in
 run_writes_outputs)
   "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/o" > "$tmp/stdout" || fail "run exited $?"
-  for f in trace.tsv metrics.json learnt.json; do [ -s "$tmp/o/$f" ] || fail "no $f"; done
+  for f in trace.tsv metrics.json learnt.json learning.csv; do [ -s "$tmp/o/$f" ] || fail "no $f"; done
+  [ "$(wc -l < "$tmp/o/learning.csv")" -eq 13 ] || fail "learning.csv: not a header and 12 legs"
   head -1 "$tmp/o/trace.tsv" | grep -q $'^t\tg_t\ta_t\th_t\te_next\tf_next\ta_next\tg_next\tmodule' \
     || fail "trace header: $(head -1 "$tmp/o/trace.tsv")"
   for k in gestures instruction_gestures feedback_gestures robot_actions manipulations \
@@ -174,10 +175,21 @@ sweep_jobs_independent)
   cmp "$tmp/j1/results.csv" "$tmp/j2/results.csv" || fail "results differ with --jobs"
   cmp "$tmp/j1/summary.json" "$tmp/j2/summary.json" || fail "summary differs with --jobs"
   [ "$(wc -l < "$tmp/j1/results.csv")" -eq $((8 * 3 * 3 + 1)) ] || fail "row count"
+  for f in learning.csv comparison.md; do
+    cmp "$tmp/j1/$f" "$tmp/j2/$f" || fail "$f differs with --jobs"
+  done
+  [ -e "$tmp/j1/figure4_bars.png" ] && fail "figure4_bars.png with three rates"
+  # one rate: the bar chart too
+  "$pilsim" sweep "$scene" --reps 2 --rates 0.8 --out "$tmp/one" -q || fail "one rate"
+  [ -s "$tmp/one/figure4_bars.png" ] || fail "no figure4_bars.png with one rate"
   ;;
 sweep_paper_findings)
   "$pilsim" sweep "$scene" --out "$tmp/s" > "$tmp/stdout" || fail "sweep exited $?"
-  for f in results.csv summary.json figure4.png; do [ -s "$tmp/s/$f" ] || fail "no $f"; done
+  for f in results.csv summary.json figure4.png comparison.md learning.csv learning.png; do
+    [ -s "$tmp/s/$f" ] || fail "no $f"
+  done
+  grep -q '"gestures_diff_ci95"' "$tmp/s/summary.json" || fail "summary lacks gestures_diff_ci95"
+  grep -q '"vs": "reactive"' "$tmp/s/summary.json" || fail "summary not against reactive"
   file "$tmp/s/figure4.png" 2>/dev/null | grep -qi png || head -c 8 "$tmp/s/figure4.png" | grep -q PNG \
     || fail "figure4.png is not a PNG"
   [ "$(wc -l < "$tmp/s/results.csv")" -eq $((8 * 3 * 20 + 1)) ] || fail "480 episodes expected"
