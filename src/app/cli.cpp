@@ -14,8 +14,11 @@
 #include "app/check.h"
 #include "app/dataset_cmd.h"
 #include "app/factory.h"
+#include "app/charts.h"
 #include "app/figure.h"
 #include "app/interrupt.h"
+#include "app/learning.h"
+#include "app/stats.h"
 #include "app/knowledge_json.h"
 #include "app/outputs.h"
 #include "app/render_cmd.h"
@@ -159,13 +162,14 @@ int cmd_run(const RunArgs& a) {
   std::vector<std::pair<std::string, std::string>> files{
       {"trace.tsv", trace.str()},
       {"metrics.json", metrics.dump(2) + "\n"},
-      {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"}};
+      {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"},
+      {"learning.csv", learning_csv(learning_curve(run.result.trace))}};
   if (a.dump_state) files.push_back({"state.jsonl", state.str()});
   write_files(a.out, files);
   if (!a.quiet) {
     std::cout << summary_text(sc, spec, run.result);
     std::cout << "  wrote " << (fs::path(a.out) / "trace.tsv").string() << ", metrics.json, "
-              << "learnt.json\n";
+              << "learnt.json, learning.csv\n";
   }
   return 0;
 }
@@ -232,7 +236,13 @@ int cmd_sweep(const SweepArgs& a) {
   const SweepResult r = run_sweep(sc, opt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const std::string csv = results_csv(r), summary = summary_json(r).dump(2) + "\n";
+  // paired differences on the shared seeds and the mean learning curves (issue 19)
+  const std::vector<Comparison> cmp = compare(r);
+  nlohmann::json summary_j = summary_json(r);
+  add_comparisons(summary_j, cmp);
+  const std::vector<MeanLeg> curves = mean_curves(r);
+  const std::string csv = results_csv(r), summary = summary_j.dump(2) + "\n",
+                    comparison = comparison_md(r, cmp), learning = mean_curves_csv(curves);
   auto text = [](const std::string& content) {
     return [&content](const std::string& path) {
       std::ofstream out(path, std::ios::binary);
@@ -241,12 +251,21 @@ int cmd_sweep(const SweepArgs& a) {
       return static_cast<bool>(out);
     };
   };
-  // all three or none: the figure is drawn to a temporary name with the others
-  write_outputs(a.out, {{"results.csv", text(csv)},
-                        {"summary.json", text(summary)},
-                        {"figure4.png", [&](const std::string& path) {
-                           return write_figure4(path, r.summary);
-                         }}});
+  // all or none: the figures are drawn to temporary names with the others
+  std::vector<std::pair<std::string, std::function<bool(const std::string&)>>> files{
+      {"results.csv", text(csv)},
+      {"summary.json", text(summary)},
+      {"comparison.md", text(comparison)},
+      {"learning.csv", text(learning)},
+      {"figure4.png", [&](const std::string& path) { return write_figure4(path, r.summary); }}};
+  if (!curves.empty())
+    files.push_back({"learning.png",
+                     [&](const std::string& path) { return write_learning_png(path, curves); }});
+  if (opt.rates.size() == 1)
+    files.push_back({"figure4_bars.png", [&](const std::string& path) {
+                       return write_figure4_bars(path, r.summary);
+                     }});
+  write_outputs(a.out, files);
 
   if (!a.quiet) {
     std::printf("%-10s %5s  %18s  %18s  %6s\n", "method", "d", "gestures (mean sd)",
@@ -257,8 +276,9 @@ int cmd_sweep(const SweepArgs& a) {
                   row.actions_sd, row.completed, row.episodes);
     std::printf(
         "%zu episodes in %.2f s with %d jobs; wrote %s/{results.csv,summary.json,"
-        "figure4.png}\n",
-        r.episodes.size(), wall, opt.jobs, a.out.c_str());
+        "comparison.md,learning.csv,figure4.png,learning.png%s}\n",
+        r.episodes.size(), wall, opt.jobs, a.out.c_str(),
+        opt.rates.size() == 1 ? ",figure4_bars.png" : "");
   }
   return 0;
 }
