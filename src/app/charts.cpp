@@ -80,7 +80,7 @@ bool write_learning_png(const std::string& path, const std::vector<MeanLeg>& cur
       }
     }
     draw_legend(img, {legend_x, kTop}, legend_w, methods);
-    return cv::imwrite(path, img);
+    return write_png_as(img, path);
   } catch (const std::exception&) {
     return false;
   }
@@ -126,7 +126,7 @@ bool write_figure4_bars(const std::string& path, const std::vector<SummaryRow>& 
         put_text(img, r.method, {ax.to_px(1 + i + 0.5, 0.0, 0).x, bottom + 22}, 0.5, 0.45);
       }
     }
-    return cv::imwrite(path, img);
+    return write_png_as(img, path);
   } catch (const std::exception&) {
     return false;
   }
