@@ -1,59 +1,14 @@
 #include "sim/sim_world.h"
 
-#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
-#include <BulletCollision/CollisionShapes/btBoxShape.h>
-#include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-#include <BulletCollision/CollisionShapes/btSphereShape.h>
-#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
-#include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <btBulletDynamicsCommon.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "sim/sim_world_impl.h"
+
 namespace sim {
 
-namespace {
-
-// collision groups
-constexpr int kRobot = 1 << 6, kStatic = 1 << 7, kLeg = 1 << 8, kUser = 1 << 9;
-constexpr int kAll = kRobot | kStatic | kLeg | kUser;
-// the assembly table: 0.8 m deep, this long along y
-constexpr double kTableLength = 1.4;
-
-btVector3 bt(const Eigen::Vector3d& v) {
-  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
-}
-Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-btQuaternion bt(const Eigen::Quaterniond& q) {
-  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
-}
-btTransform bt(const Eigen::Isometry3d& X) {
-  return btTransform(bt(Eigen::Quaterniond(X.linear())), bt(Eigen::Vector3d(X.translation())));
-}
-Eigen::Isometry3d eig(const btTransform& t) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const btQuaternion q = t.getRotation();
-  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  X.translation() = eig(t.getOrigin());
-  return X;
-}
-
-Eigen::Isometry3d translation(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
-
-}  // namespace
+using namespace detail;
 
 Eigen::Isometry3d SceneSpec::rack_pose(int k) const {
   Eigen::Isometry3d X =
@@ -83,34 +38,6 @@ Eigen::Vector3d SceneSpec::location(int j) const {
   return {l.x(), l.y(), table_height};
 }
 
-struct SimWorld::Impl {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btMotionState>> states;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  btCollisionShape* no_geometry = nullptr;  // links without geometry (see the constructor)
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
-  std::unique_ptr<btMultiBody> robot;
-  std::unique_ptr<btMultiBodyFixedConstraint> grasp;
-  std::unique_ptr<btFixedConstraint> carry;
-  std::vector<std::unique_ptr<btCollisionObject>> probes;  // per model link, for queries
-  std::unique_ptr<btCollisionObject> leg_probe;
-  std::unique_ptr<MeshLibrary> meshes;  // owns the hull shapes: lives as long as the world
-  Impl() {
-    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
-  }
-  template <class T>
-  T* keep(std::unique_ptr<T> p, std::vector<std::unique_ptr<T>>& into) {
-    T* raw = p.get();
-    into.push_back(std::move(p));
-    return raw;
-  }
-};
 
 SimWorld::SimWorld(const robot::RobotModel& model, const SceneSpec& scene,
                    const std::string& asset_root)
@@ -563,137 +490,6 @@ void SimWorld::carry_with_user_hand(int leg) {
   impl_->carry = std::make_unique<btFixedConstraint>(*user_hand_, *legs_[leg], X_HL,
                                                      btTransform::getIdentity());
   impl_->world->addConstraint(impl_->carry.get(), true);
-}
-
-void SimWorld::find_allowed_self_contacts() {
-  // the planner's self-collision check (issue 18): the acting arm may not hit the robot's
-  // other links, except those it touches anyway, as an allowed-collision matrix has it: its
-  // nearest ancestor with geometry, and any link it is in contact with at q = 0 (the
-  // shoulder's first link turns on the torso's flange)
-  struct Touch : btCollisionWorld::ContactResultCallback {
-    std::vector<const btCollisionObject*> found;
-    const btCollisionObject* probe = nullptr;
-    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
-                             const btCollisionObjectWrapper* b, int, int) override {
-      if (cp.getDistance() >= btScalar(-0.003)) return 0;
-      const btCollisionObject* o = b->getCollisionObject();
-      if (o == probe) o = a->getCollisionObject();
-      if (std::find(found.begin(), found.end(), o) == found.end()) found.push_back(o);
-      return 0;
-    }
-  };
-  self_allowed_.assign(model_.num_links(), {});
-  for (int l = 0; l < model_.num_links(); ++l)
-    if (link_colliders_[l] && !acting_link(l)) self_obstacles_.push_back(link_colliders_[l]);
-  for (int l = 0; l < model_.num_links(); ++l) {
-    if (!link_colliders_[l] || !acting_link(l)) continue;
-    int p = model_.parent(l);
-    while (p >= 0 && !link_colliders_[p]) p = model_.parent(p);
-    if (p >= 0) self_allowed_[l].push_back(link_colliders_[p]);
-    Touch t;
-    t.probe = link_colliders_[l];
-    t.m_collisionFilterGroup = kStatic;
-    t.m_collisionFilterMask = kRobot;
-    impl_->world->contactTest(link_colliders_[l], t);
-    for (const btCollisionObject* o : t.found)
-      if (std::find(self_obstacles_.begin(), self_obstacles_.end(), o) != self_obstacles_.end())
-        self_allowed_[l].push_back(o);
-  }
-}
-
-bool SimWorld::acting_link(int model_link) const {
-  // the left arm's base and everything below it
-  static const std::string kBase = "left_lwr_base";
-  for (int l = model_link; l >= 0; l = model_.parent(l))
-    if (model_.link_name(l) == kBase) return true;
-  return false;
-}
-
-std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
-                                                  const std::vector<int>& ignore) const {
-  struct Hit : btCollisionWorld::ContactResultCallback {
-    const btCollisionObject* found = nullptr;
-    std::vector<const btCollisionObject*> skip;
-    // robot links that collide with the probe: not the acting arm's own (those stand at
-    // their measured pose, not at q) and not those the probe's link may touch
-    const std::vector<const btCollisionObject*>* obstacles = nullptr;
-    const std::vector<const btCollisionObject*>* allowed = nullptr;
-    // leaves out what cannot count before the narrow phase: the acting arm's own colliders
-    // overlap their probes (GJK and EPA on every one made a check cost ~0.6 ms)
-    bool needsCollision(btBroadphaseProxy* proxy) const override {
-      if (!ContactResultCallback::needsCollision(proxy)) return false;
-      const auto* other = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-      if (other == probe) return true;
-      if (btMultiBodyLinkCollider::upcast(other) &&
-          (std::find(obstacles->begin(), obstacles->end(), other) == obstacles->end() ||
-           (allowed && std::find(allowed->begin(), allowed->end(), other) != allowed->end())))
-        return false;
-      for (auto* s : skip)
-        if (s == other) return false;
-      return true;
-    }
-    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
-                             const btCollisionObjectWrapper* b, int, int) override {
-      // touching is not hitting: resting contact stays within a few millimetres
-      if (cp.getDistance() >= btScalar(-0.003)) return 0;
-      const btCollisionObject* other = b->getCollisionObject();
-      if (other == probe) other = a->getCollisionObject();
-      if (btMultiBodyLinkCollider::upcast(other) &&
-          (std::find(obstacles->begin(), obstacles->end(), other) == obstacles->end() ||
-           (allowed && std::find(allowed->begin(), allowed->end(), other) != allowed->end())))
-        return 0;
-      for (auto* s : skip)
-        if (s == other) return 0;
-      if (!found) found = other;
-      return 0;
-    }
-    const btCollisionObject* probe = nullptr;
-  };
-  auto name_of = [&](const btCollisionObject* o) -> std::string {
-    for (const auto& s : statics_)
-      if (s.body == o) return s.name;
-    for (size_t i = 0; i < legs_.size(); ++i)
-      if (legs_[i] == o) return "leg " + std::to_string(i);
-    if (o == user_hand_) return "the user's hand";
-    for (int l = 0; l < model_.num_links(); ++l)
-      if (link_colliders_[l] == o) return "Robin's " + model_.link_name(l);
-    return "an object";
-  };
-  const std::vector<Eigen::Isometry3d> X_WL = model_.link_poses(q);
-  Hit hit;
-  // the query passes Bullet's group filter of every body it may hit (as a static body
-  // would), the right arm's links included; the acting arm's own links are skipped above
-  hit.m_collisionFilterGroup = kStatic;
-  hit.m_collisionFilterMask = kAll;
-  for (int leg : ignore) hit.skip.push_back(legs_.at(leg));
-  // the acting (left) arm must not hit Robin's torso, neck, head or right arm (issue 18)
-  hit.obstacles = &self_obstacles_;
-  if (held_leg_ >= 0) hit.skip.push_back(legs_[held_leg_]);
-  // the links of the acting arm and hand
-  size_t probe_index = 0;
-  for (int l = 0; l < model_.num_links(); ++l) {
-    if (!link_colliders_[l]) continue;
-    btCollisionObject* probe = impl_->probes[probe_index++].get();
-    // (the arm's base is fixed to the torso: q does not move it)
-    if (!acting_link(l) || model_.parent(l) == model_.root()) continue;
-    probe->setWorldTransform(bt(X_WL[l]));
-    hit.probe = probe;
-    hit.found = nullptr;
-    hit.allowed = &self_allowed_[l];
-    impl_->world->contactTest(probe, hit);
-    if (hit.found) return model_.link_name(l) + " would hit " + name_of(hit.found);
-  }
-  hit.allowed = nullptr;
-  // the held leg moves with the hand
-  if (held_leg_ >= 0) {
-    impl_->leg_probe->setWorldTransform(bt(X_WL[held_link_] * X_LLeg_));
-    hit.probe = impl_->leg_probe.get();
-    hit.found = nullptr;
-    hit.skip.push_back(user_hand_);  // handing over: the leg may rest on the palm
-    impl_->world->contactTest(impl_->leg_probe.get(), hit);
-    if (hit.found) return "the held leg would hit " + name_of(hit.found);
-  }
-  return std::nullopt;
 }
 
 std::vector<BodyPose> SimWorld::snapshot() const {

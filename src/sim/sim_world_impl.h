@@ -1,0 +1,94 @@
+// Internal to src/sim: the Bullet objects SimWorld owns and the conversions between Eigen and
+// Bullet, shared by sim_world.cpp (the world and its bodies) and collision_query.cpp (the
+// planner's collision queries). Not part of the layer's interface.
+#pragma once
+
+#include "sim/sim_world.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <memory>
+#include <vector>
+
+namespace sim {
+namespace detail {
+
+// collision groups
+constexpr int kRobot = 1 << 6, kStatic = 1 << 7, kLeg = 1 << 8, kUser = 1 << 9;
+constexpr int kAll = kRobot | kStatic | kLeg | kUser;
+// the assembly table: 0.8 m deep, this long along y
+constexpr double kTableLength = 1.4;
+
+inline btVector3 bt(const Eigen::Vector3d& v) {
+  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
+}
+inline Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+inline btQuaternion bt(const Eigen::Quaterniond& q) {
+  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+inline btTransform bt(const Eigen::Isometry3d& X) {
+  return btTransform(bt(Eigen::Quaterniond(X.linear())), bt(Eigen::Vector3d(X.translation())));
+}
+inline Eigen::Isometry3d eig(const btTransform& t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const btQuaternion q = t.getRotation();
+  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  X.translation() = eig(t.getOrigin());
+  return X;
+}
+
+inline Eigen::Isometry3d translation(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+}  // namespace detail
+
+struct SimWorld::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMotionState>> states;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  btCollisionShape* no_geometry = nullptr;  // links without geometry (see the constructor)
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::unique_ptr<btMultiBody> robot;
+  std::unique_ptr<btMultiBodyFixedConstraint> grasp;
+  std::unique_ptr<btFixedConstraint> carry;
+  std::vector<std::unique_ptr<btCollisionObject>> probes;  // per model link, for queries
+  std::unique_ptr<btCollisionObject> leg_probe;
+  std::unique_ptr<MeshLibrary> meshes;  // owns the hull shapes: lives as long as the world
+  Impl() {
+    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+  }
+  template <class T>
+  T* keep(std::unique_ptr<T> p, std::vector<std::unique_ptr<T>>& into) {
+    T* raw = p.get();
+    into.push_back(std::move(p));
+    return raw;
+  }
+};
+
+}  // namespace sim
