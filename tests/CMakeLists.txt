@@ -50,7 +50,7 @@ foreach(case corpus generated command_line check_every_file out_checked_first in
 endforeach()
 
 # the physical world in Bullet (Release only: each test simulates tens of seconds)
-add_executable(test_physical physical/physical_world_test.cpp)
+add_executable(test_physical physical/physical_world_test.cpp physical/outcome_test.cpp)
 target_link_libraries(test_physical PRIVATE pilsim_app physical GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_physical PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_physical PROPERTIES LABELS physical TIMEOUT 600 DISCOVERY_TIMEOUT 60)
@@ -71,9 +71,9 @@ add_test(NAME physical.dump_images_one_table COMMAND bash ${CLI_TEST} dump_image
 set_tests_properties(physical.dump_images_one_table PROPERTIES LABELS physical TIMEOUT 600)
 
 # the physical world end to end
-add_test(NAME physical.matches_symbolic COMMAND bash ${CLI_TEST} physical_matches_symbolic
+add_test(NAME physical.decides COMMAND bash ${CLI_TEST} physical_decides
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(physical.matches_symbolic PROPERTIES LABELS physical TIMEOUT 600)
+set_tests_properties(physical.decides PROPERTIES LABELS physical TIMEOUT 600)
 
 # every scenario under assets/scenes/ is checked (pilsim check)
 file(GLOB SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
@@ -84,7 +84,7 @@ foreach(scene ${SCENES})
 endforeach()
 
 # the renderer, headless (EGL device or Mesa surfaceless): DISPLAY is unset on purpose
-add_executable(test_render render/render_test.cpp)
+add_executable(test_render render/render_test.cpp render/outcome_images_test.cpp)
 target_link_libraries(test_render PRIVATE pilsim_app perception render physical GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_render PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PILSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

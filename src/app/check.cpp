@@ -1,5 +1,6 @@
 #include "app/check.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/outputs.h"
@@ -24,7 +25,8 @@ const loop::TraceRow* row_at(const loop::EpisodeResult& r, int step) {
 
 }  // namespace
 
-CheckOutcome evaluate(const Scenario& sc, const loop::EpisodeResult& r) {
+CheckOutcome evaluate(const Scenario& sc, const loop::EpisodeResult& r,
+                      const std::vector<std::pair<std::string, double>>& world) {
   CheckOutcome out;
   const pil::Vocabulary& v = sc.vocab.vocab();
   auto line = [&](bool ok, const std::string& what, const std::string& got) {
@@ -46,8 +48,25 @@ CheckOutcome evaluate(const Scenario& sc, const loop::EpisodeResult& r) {
          num(r.counters.legs_delivered) + "/" + num(r.counters.legs_total) + " delivered" +
              (r.stop_reason.empty() ? "" : " (" + r.stop_reason + ")"));
   }
+  if (sc.expect.all_legs_accounted) {
+    const bool want = *sc.expect.all_legs_accounted;
+    const auto& c = r.counters;
+    const bool all = c.legs_delivered + c.legs_lost == c.legs_total;
+    line(all == want, want ? "every leg accounted for (delivered + lost = total)"
+                           : "not every leg accounted for",
+         num(c.legs_delivered) + " delivered + " + num(c.legs_lost) + " lost of " +
+             num(c.legs_total) + (r.stop_reason.empty() ? "" : " (" + r.stop_reason + ")"));
+  }
   for (const auto& b : sc.expect.metrics) {
-    const double got = metric_value(r, b.metric);
+    const auto& wn = world_metric_names();
+    const bool of_world = std::find(wn.begin(), wn.end(), b.metric) != wn.end();
+    const auto w = std::find_if(world.begin(), world.end(),
+                                [&](const auto& kv) { return kv.first == b.metric; });
+    if (of_world && w == world.end()) {
+      line(false, b.metric, "no such metric: it comes from the physical world (--world physical)");
+      continue;
+    }
+    const double got = of_world ? w->second : metric_value(r, b.metric);
     const bool ok = (!b.min || got >= *b.min) && (!b.max || got <= *b.max);
     std::string what = b.metric;
     if (b.min && b.max)

@@ -294,7 +294,7 @@ int cmd_check(const std::vector<std::string>& files) {
       pil::Knowledge start;
       spec.start = start_from(sc, "", start);
       const EpisodeRun run = run_episode(sc, spec);
-      const CheckOutcome c = evaluate(sc, run.result);
+      const CheckOutcome c = evaluate(sc, run.result, run.world_metrics);
       std::cout << "check " << f << ": " << (c.missed ? "MISSED " : "passed ")
                 << (c.checked - c.missed) << "/" << c.checked << "\n"
                 << c.report;

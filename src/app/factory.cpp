@@ -53,6 +53,9 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     scene.legs = sc.layout.tables * sc.layout.legs_per_table;
     scene.physics.rate_hz = sc.physics.rate_hz;
     scene.physics.solver_iterations = sc.physics.solver_iterations;
+    scene.physics.grasp_hold_n *= sc.faults.grasp_strength_scale;
+    scene.physics.leg_friction_scale = sc.faults.friction_scale;
+    scene.obstacles = sc.obstacles;
     if (sc.layout.legs_per_table != 4)
       throw InputError(sc.file + ": /task/legs_per_table: the physical table tops have 4 sockets");
     if (scene.legs > 12)
@@ -76,6 +79,11 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     o.planner.seed = pil::Rng::derive(seed.value_or(sc.seed), "planner").next();
     o.user_margin_m = sc.physics.user_margin_m;
     o.asset_root = root;
+    o.faults.seed = pil::Rng::derive(seed.value_or(sc.seed), "faults").next();
+    o.faults.palm_away_prob = sc.faults.palm_away_prob;
+    o.faults.palm_away_m = sc.faults.palm_away_m;
+    o.faults.handover_error_m = sc.faults.handover_error_m;
+    o.faults.knock_over_prob = sc.faults.knock_over_prob;
     // where this user holds out its hand for a handover: its own spot near the scene's
     // nominal point (the scenario's, or drawn from the seed), a little off at each handover
     pil::Rng hr = pil::Rng::derive(seed.value_or(sc.seed), "handover");
@@ -235,6 +243,16 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     run.world_metrics.push_back(
         {"handover_palm_error_mean_m", h.palms_seen > 0 ? h.palm_error_sum_m / h.palms_seen : 0.0});
     run.world_metrics.push_back({"handover_palm_error_max_m", h.palm_error_max_m});
+    // what Bullet decided (issue 14)
+    const physical::OutcomeStats& f = phys->world->outcome_stats();
+    run.world_metrics.push_back({"handovers_failed", f.handovers_failed});
+    run.world_metrics.push_back({"placements_failed", f.placements_failed});
+    run.world_metrics.push_back({"legs_dropped", f.legs_dropped});
+    run.world_metrics.push_back({"legs_regrasped", f.legs_regrasped});
+    run.world_metrics.push_back({"legs_knocked", f.legs_knocked});
+    run.world_metrics.push_back({"palms_moved_away", f.palms_moved_away});
+    run.world_metrics.push_back({"grip_slips", phys->sim->grip_slips()});
+    run.world_metrics.push_back({"user_drops", phys->sim->user_drops()});
   }
   return run;
 }

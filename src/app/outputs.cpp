@@ -23,6 +23,7 @@ double metric_value(const loop::EpisodeResult& r, const std::string& name) {
   if (name == "rad") return c.rad();
   if (name == "legs_total") return c.legs_total;
   if (name == "legs_delivered") return c.legs_delivered;
+  if (name == "legs_lost") return c.legs_lost;
   if (name == "steps") return static_cast<double>(r.trace.size());
   if (name == "predictions_used") return c.predictions_used;
   if (name == "predictions_rejected") return c.predictions_rejected;
@@ -57,7 +58,6 @@ nlohmann::json metrics_json(const Scenario& sc, const EpisodeSpec& spec,
   j["wait_s"] = r.counters.wait_s;
   j["episode_s"] = r.counters.ie_s + r.counters.nt_s + r.counters.wait_s;
   j["invalid_uncorrected"] = r.counters.invalid_uncorrected;
-  j["legs_lost"] = r.counters.legs_lost;
   j["world_failures"] = r.counters.world_failures;
   return j;
 }

@@ -222,9 +222,12 @@ int action_index(JsonReader& r, const char* key, const pil::Vocabulary& v) {
 Expect parse_expect(JsonReader r, const pil::Vocabulary& v) {
   Expect e;
   if (r.has("all_legs_delivered")) e.all_legs_delivered = r.boolean("all_legs_delivered", true);
+  if (r.has("all_legs_accounted")) e.all_legs_accounted = r.boolean("all_legs_accounted", true);
   if (r.has("metrics")) {
     JsonReader m = r.object("metrics");
-    for (const auto& name : metric_names()) {
+    std::vector<std::string> names = metric_names();
+    names.insert(names.end(), world_metric_names().begin(), world_metric_names().end());
+    for (const auto& name : names) {
       if (!m.has(name.c_str())) {
         m.raw(name.c_str());
         continue;
@@ -298,8 +301,58 @@ const std::vector<std::string>& metric_names() {
                                              "misdetections",
                                              "discarded",
                                              "unseen_gestures",
-                                             "early_gestures"};
+                                             "early_gestures",
+                                             "legs_lost"};
   return k;
+}
+
+const std::vector<std::string>& world_metric_names() {
+  static const std::vector<std::string> k = {
+      "handovers_failed", "placements_failed",    "legs_dropped",        "legs_regrasped",
+      "legs_knocked",     "palms_moved_away",     "plan_searches",       "plan_failures",
+      "plan_queries",     "contacts_robot_table", "contacts_robot_user", "motions_blocked",
+      "grip_slips",       "user_drops"};
+  return k;
+}
+
+// the scene block: obstacles on the work surface of the physical scene
+static std::vector<sim::Obstacle> parse_obstacles(JsonReader sr) {
+  std::vector<sim::Obstacle> out;
+  const nlohmann::json& list = sr.raw("obstacles");
+  if (sr.has("obstacles")) {
+    if (!list.is_array()) sr.fail("obstacles", "a list of obstacles");
+    if (list.size() > 64) sr.fail("obstacles", "at most 64 obstacles");
+    for (size_t k = 0; k < list.size(); ++k) {
+      const std::string path = sr.path_of("obstacles") + "/" + std::to_string(k);
+      if (!list[k].is_object()) JsonReader(list[k], sr.file(), path).fail_here("an obstacle object");
+      JsonReader o(list[k], sr.file(), path);
+      sim::Obstacle ob;
+      ob.name = o.string("name", "obstacle" + std::to_string(k));
+      const std::string shape = o.string("shape", "box");
+      if (shape != "box" && shape != "cylinder") o.fail("shape", "box or cylinder");
+      ob.shape = shape == "box" ? sim::Obstacle::Shape::box : sim::Obstacle::Shape::cylinder;
+      auto vec = [&](const char* key, bool positive, double lo, double hi) {
+        if (!o.has(key)) o.fail(key, "[x, y, z] in metres (required)");
+        const std::vector<double> v = o.numbers(key, {});
+        if (v.size() != 3) o.fail(key, "[x, y, z] in metres");
+        for (double x : v)
+          if (!(x >= lo && x <= hi) || (positive && !(x > 0.0)))
+            o.fail(key, "[x, y, z] in metres, each within [" + std::to_string(lo).substr(0, 4) +
+                            ", " + std::to_string(hi).substr(0, 4) + "]" +
+                            (positive ? ", above 0" : ""));
+        return Eigen::Vector3d(v[0], v[1], v[2]);
+      };
+      ob.size = vec("size", true, 0.0, 2.0);
+      ob.position = vec("position", false, -3.0, 3.0);
+      ob.yaw_rad = o.ranged("yaw_deg", 0.0, -360.0, 360.0, "degrees in [-360, 360]") * M_PI / 180.0;
+      if (o.boolean("lying", false)) ob.axis = Eigen::Vector3d::UnitX();
+      ob.user = o.boolean("user", false);
+      o.finish();
+      out.push_back(ob);
+    }
+  }
+  sr.finish();
+  return out;
 }
 
 Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
@@ -368,6 +421,24 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   if (!(sc.physics.user_margin_m >= 0.0 && sc.physics.user_margin_m <= 0.1))
     ph.fail("user_margin_m", "a distance in [0, 0.1] m");
   ph.finish();
+
+  JsonReader fa = r.object("faults");
+  auto scale = [&](const char* key, double v) {
+    v = fa.number(key, v);
+    if (!(v > 0.0 && v <= 10.0)) fa.fail(key, "a scale in (0, 10]");
+    return v;
+  };
+  sc.faults.grasp_strength_scale = scale("grasp_strength_scale", sc.faults.grasp_strength_scale);
+  sc.faults.friction_scale = scale("friction_scale", sc.faults.friction_scale);
+  sc.faults.palm_away_prob = fa.probability("palm_away_prob", sc.faults.palm_away_prob);
+  sc.faults.palm_away_m =
+      fa.ranged("palm_away_m", sc.faults.palm_away_m, 0.0, 0.5, "a distance in [0, 0.5] m");
+  sc.faults.handover_error_m = fa.ranged("handover_error_m", sc.faults.handover_error_m, 0.0, 0.5,
+                                         "a distance in [0, 0.5] m");
+  sc.faults.knock_over_prob = fa.probability("knock_over_prob", sc.faults.knock_over_prob);
+  fa.finish();
+
+  sc.obstacles = parse_obstacles(r.object("scene"));
 
   JsonReader cam = r.object("camera");
   sc.camera.width = cam.integer("width", sc.camera.width, 16, 4096);

@@ -11,6 +11,7 @@
 
 #include "app/json_reader.h"
 #include "loop/episode.h"
+#include "sim/scene.h"
 #include "task/symbolic_world.h"
 #include "task/task_vocabulary.h"
 #include "user/noisy_oracle.h"
@@ -21,6 +22,8 @@ namespace app {
 // what `pilsim check` asserts about an episode
 struct Expect {
   std::optional<bool> all_legs_delivered;
+  // every leg delivered or lost (counted), none left unaccounted when the episode ended
+  std::optional<bool> all_legs_accounted;
   struct Bound {
     std::string metric;
     std::optional<double> min, max;
@@ -40,7 +43,7 @@ struct Expect {
   };
   std::vector<Row> rows;  // a_{t+1} (and f_{t+1}) at row `step`
   bool empty() const {
-    return !all_legs_delivered && metrics.empty() && learnt.empty() && predictions.empty() &&
+    return !all_legs_delivered && !all_legs_accounted && metrics.empty() && learnt.empty() && predictions.empty() &&
            rows.empty();
   }
 };
@@ -70,6 +73,17 @@ struct Scenario {
     double plan_time_s = 1.0;             // time budget of one planning query
     double user_margin_m = 0.03;  // the arm keeps this far from the user's body and hand
   } physics;
+  // faults on purpose in the physical world (docs/scenario.md "faults"), drawn from the seed
+  struct Faults {
+    double grasp_strength_scale = 1.0;  // times the grasp's hold (40 N)
+    double friction_scale = 1.0;        // times the legs' friction
+    double palm_away_prob = 0.0;        // the user's palm moves away as Robin lets go ...
+    double palm_away_m = 0.1;           // ... this far
+    double handover_error_m = 0.0;      // the palm Robin saw is off by up to this
+    double knock_over_prob = 0.0;       // a leg put out on the rack is knocked onto the table
+  } faults;
+  // more on the work surface of the physical scene (docs/scenario.md "scene")
+  std::vector<sim::Obstacle> obstacles;
   // the robot-head camera (robin-facts.md: the left eye's wide-angle camera) and the
   // overview camera: image size and horizontal field of view
   struct Camera {
@@ -112,5 +126,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file);
 
 // the metrics `expect.metrics` may bound (the numeric fields of metrics.json)
 const std::vector<std::string>& metric_names();
+// the physical world's metrics an expect block may bound (metrics.json; docs/metrics.md)
+const std::vector<std::string>& world_metric_names();
 
 }  // namespace app

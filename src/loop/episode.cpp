@@ -289,14 +289,21 @@ EpisodeResult Episode::run() {
 
       if (source == Source::predicted) policy_.begin_state(s);
       policy_.feedback(s, prop.action, true);  // eq. 3
+      const int lost_before = world_.task().legs_lost();
       const task::ActionOutcome out = world_.execute(prop.action);
       c.nt_s += out.duration_s;
       if (out.failed) {
-        // the world could not do it: the robot stops, looks at the user, waits
+        // the world could not do it: the robot stops, looks at the user, waits (its gaze
+        // tells the user); a failure that gave a leg up as lost is the end of that leg's
+        // trouble, not one more in a row
         ++c.world_failures;
         row.note = "failed: " + out.message;
         record(row);
-        if (++failures_in_a_row >= config_.max_world_failures) {
+        user_.observe_failed(prop.action, world_.task());
+        if (world_.task().legs_lost() > lost_before) failures_in_a_row = 0;
+        if (world_.task().done()) break;
+        if (world_.task().legs_lost() == lost_before &&
+            ++failures_in_a_row >= config_.max_world_failures) {
           result_.stop_reason = "the world could not carry out " +
                                 std::to_string(failures_in_a_row) +
                                 " actions in a row; the last, " + v.action(prop.action) + ": " +

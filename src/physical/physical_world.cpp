@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "physical/internal.h"
 #include "physical/user_clearance.h"
 #include "robot/inverse_kinematics.h"
 
@@ -14,63 +15,7 @@ namespace physical {
 using task::HandOp;
 using task::Move;
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// finger poses of the SDH-2 (rad): open wide, and closed as far as it goes
-constexpr double kOpenProximal = -0.3, kOpenDistal = 0.3;
-// the leg sits midway between finger 2 and fingers 1 and 3 when the hand is this far along
-// the palm's x from it (finger 2 is on the palm's -x side, 1 and 3 on its +x side)
-constexpr double kGraspShiftX = 0.0147;
-constexpr double kClosedProximal = 0.9, kClosedDistal = 0.8;
-// a stretch whose rest is blocked by a change of the scene is planned again at most so often
-constexpr int kMaxReplans = 3;
-// a leg or the user's hand that moved this far since a route was checked: check it again
-constexpr double kMovedM = 0.002, kMovedRad = 0.02;
-
-// adds the wall-clock time of its scope to a sum: the robot's planning time
-class WallTimer {
- public:
-  explicit WallTimer(double& sum) : sum_(sum), t0_(std::chrono::steady_clock::now()) {}
-  ~WallTimer() {
-    sum_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
-  WallTimer(const WallTimer&) = delete;
-  WallTimer& operator=(const WallTimer&) = delete;
-
- private:
-  double& sum_;
-  std::chrono::steady_clock::time_point t0_;
-};
-
-std::string rad(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", x);
-  return b;
-}
-
-Eigen::Isometry3d at(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
-}
-
-// palm down (z to -z of the world), the palm's y along `along` (horizontal)
-Eigen::Matrix3d palm_down(const Eigen::Vector3d& along) {
-  Eigen::Vector3d y(along.x(), along.y(), 0.0);
-  if (y.norm() < 1e-6) y = Eigen::Vector3d::UnitY();
-  y.normalize();
-  const Eigen::Vector3d z(0, 0, -1);
-  Eigen::Matrix3d R;
-  R.col(0) = y.cross(z);
-  R.col(1) = y;
-  R.col(2) = z;
-  return R;
-}
-
-}  // namespace
+using namespace detail;
 
 PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, PhysicalOptions o)
     : task_(std::move(task)),
@@ -82,7 +27,10 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
       palm_link_(sim.model().link("left_sdh_palm")),
       placement_(task_.legs_total(), {-1, -1}),
       on_rack_(task_.legs_total(), false),
-      stocked_(task_.legs_total(), false) {
+      stocked_(task_.legs_total(), false),
+      fell_(task_.legs_total(), false),
+      misses_(task_.legs_total(), 0),
+      fault_rng_(o.faults.seed) {
   for (int i = 0; i < task_.legs_total() && i < sim.scene().rack_slots; ++i)
     on_rack_[i] = stocked_[i] = true;
   const auto& m = sim.model();
@@ -107,7 +55,7 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
     vmax_[i] = l.velocity * options_.speed_scale;
     amax_[i] = l.velocity / options_.accel_time_s * options_.speed_scale;
   }
-  if (options_.user_margin_m > 0.0) {
+  {
     std::string root = options_.asset_root;
     if (root.empty())
       root = std::filesystem::exists("assets/robots/robin.urdf") ? "." : PILSIM_SOURCE_DIR;
@@ -147,6 +95,8 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
     if (auto v = clearance_->violation(m.link_poses(q), sim_.user_hand(), std::nullopt))
       throw std::invalid_argument("the rest pose is too close to the user: " + *v);
   sim_.reset_joints(q);
+  for (int i = 0; i < task_.legs_total(); ++i)
+    if (on_rack_[i]) maybe_knock(i);
   hold(0.5);
   dump("start");
 }
@@ -162,7 +112,7 @@ std::optional<std::string> PhysicalWorld::blocked_at(const Eigen::VectorXd& q,
   const std::vector<Eigen::Isometry3d> X_WL = sim_.model().link_poses(full);
   std::optional<Eigen::Isometry3d> leg;
   if (sim_.held_leg() >= 0) leg = X_WL[palm_link_] * sim_.held_offset();
-  return clearance_->violation(X_WL, sim_.user_hand(), leg);
+  return clearance_->violation(X_WL, believed_hand(), leg);
 }
 
 void PhysicalWorld::dump(const std::string& event) {
@@ -174,297 +124,18 @@ void PhysicalWorld::hold(double seconds) {
   for (long i = 0; i < n; ++i) sim_.step();
 }
 
-bool PhysicalWorld::solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& seed,
-                          const std::vector<int>& ignore, Eigen::VectorXd& q,
-                          std::string& why) const {
-  // a palm-down hand holds a leg as well turned half round about the vertical: try both
-  Eigen::Isometry3d turned = X_W;
-  turned.rotate(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
-  // several seeds in turn, until a solution leaves the arm free of collisions
-  robot::IkOptions o;
-  o.rest = home_;  // the rest pose: elbow and wrist bent (see the constructor)
-  o.accept = [&](const Eigen::VectorXd& qa) { return !blocked_at(qa, ignore); };
-  robot::IkResult r = robot::solve_ik(arm_, X_W, seed, o);
-  if (!r.reached) r = robot::solve_ik(arm_, turned, seed, o);
-  // when the arm's present configuration leads nowhere (a local minimum of the IK), from
-  // the arm's rest pose
-  if (!r.reached) r = robot::solve_ik(arm_, X_W, home_, o);
-  if (!r.reached) r = robot::solve_ik(arm_, turned, home_, o);
-  if (!r.reached) {
-    why = "the hand cannot reach the goal: " + r.message;
-    return false;
-  }
-  q = r.q;
-  return true;
-}
-
-plan::PlannerOptions PhysicalWorld::planner_options() const {
-  plan::PlannerOptions o = options_.planner;
-  // checked in Cartesian terms: the hand, and a held leg from its holding frame to its far
-  // end (held near its middle: half its length and its radius beyond its centre)
-  double tool = options_.hand_reach_m;
-  if (sim_.held_leg() >= 0)
-    tool = std::max(tool, sim_.held_offset().translation().norm() +
-                              sim_.scene().leg_length / 2 + sim_.scene().leg_radius);
-  o.reach_m = arm_.reach_bounds(tool);
-  o.check_step_m = options_.check_step_m;
-  // each query its own stream of the episode's planning seed
-  std::uint64_t z = options_.planner.seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(
-                                                  plan_stats_.queries + plan_stats_.rechecks + 1));
-  z = (z ^ (z >> 31)) * 0xBF58476D1CE4E5B9ull;
-  o.seed = z ^ (z >> 29);
-  return o;
-}
-
-bool PhysicalWorld::plan_path(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                              const std::vector<int>& ignore, std::vector<Eigen::VectorXd>& path,
-                              std::string& why) {
-  // the arm is valid where the Bullet world finds nothing in the way and the user is clear
-  plan::PlannerOptions o = planner_options();
-  std::string hit;
-  const plan::ArmPlanner planner(
-      usable_,
-      [&](const Eigen::VectorXd& q) {
-        auto h = blocked_at(q, ignore);
-        if (h) hit = *h;
-        return !h;
-      },
-      o);
-  const plan::PlanResult r = planner.plan(q0, q1);
-  ++plan_stats_.queries;
-  plan_stats_.searches += r.straight ? 0 : 1;
-  plan_stats_.planning_s += r.planning_s;
-  plan_stats_.query_s.push_back(r.planning_s);
-  if (!r.solved) {
-    ++plan_stats_.failures;
-    why = r.message + (hit.empty() ? "" : " (" + hit + ")");
-    return false;
-  }
-  path = r.path;
-  return true;
-}
-
-PhysicalWorld::SceneState PhysicalWorld::scene_state() const {
-  SceneState s;
-  for (int i = 0; i < sim_.num_legs(); ++i) s.legs.push_back(sim_.leg_pose(i));
-  s.hand = sim_.user_hand();
-  return s;
-}
-
-bool PhysicalWorld::moved(const SceneState& a, const SceneState& b,
-                          const std::vector<int>& ignore) const {
-  // a leg is a cylinder: turning about its own axis changes nothing (legs lying on the rack
-  // do so slowly), so only its centre and its axis count
-  auto differ = [](const Eigen::Isometry3d& x, const Eigen::Isometry3d& y, bool about_z) {
-    if ((x.translation() - y.translation()).norm() > kMovedM) return true;
-    if (about_z) return x.linear().col(2).dot(y.linear().col(2)) < std::cos(kMovedRad);
-    return Eigen::AngleAxisd(x.linear().transpose() * y.linear()).angle() > kMovedRad;
-  };
-  if (differ(a.hand, b.hand, false)) return true;
-  for (size_t i = 0; i < a.legs.size() && i < b.legs.size(); ++i)
-    if (static_cast<int>(i) != sim_.held_leg() &&
-        std::find(ignore.begin(), ignore.end(), static_cast<int>(i)) == ignore.end() &&
-        differ(a.legs[i], b.legs[i], true))
-      return true;
-  return false;
-}
-
-void PhysicalWorld::brake(const plan::TimedPath& p, double t) {
-  Eigen::VectorXd full = sim_.targets();
-  Eigen::VectorXd qd = Eigen::VectorXd::Zero(full.size());
-  const double T = p.braking_time(t);
-  const long n = std::lround(std::ceil(T / sim_.dt()));
-  for (long s = 1; s <= n; ++s) {
-    const plan::TrajectorySample r = p.braking(t, std::min(T, static_cast<double>(s) * sim_.dt()));
-    arm_.scatter(r.q, full);
-    arm_.scatter(r.qd, qd);
-    sim_.set_targets(full, qd);
-    if (options_.on_arm_step) options_.on_arm_step(r.q, r.qd);
-    sim_.step();
-  }
-  sim_.set_targets(full, Eigen::VectorXd::Zero(full.size()));
-  hold(0.1);
-}
-
-PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
-  Eigen::VectorXd full = sim_.targets();
-  const plan::TimedPath p(st.path, vmax_, amax_);
-  const long n = std::lround(std::ceil(p.duration() / sim_.dt() - 1e-9));
-  Eigen::VectorXd qd = Eigen::VectorXd::Zero(full.size());
-  double t = 0.0;
-  for (long s = 1; s <= n; ++s) {
-    // the scene moved since this stretch was checked: is the rest of it still free?
-    if (const SceneState now = options_.watch_scene ? scene_state() : st.seen;
-        moved(st.seen, now, st.ignore)) {
-      st.seen = now;
-      ++plan_stats_.rechecks;
-      bool free = true;
-      {
-        WallTimer timer(plan_wall_);
-        const plan::ArmPlanner checker(
-            usable_, [&](const Eigen::VectorXd& q) { return !blocked_at(q, st.ignore); },
-            planner_options());
-        free = checker.path_valid(p.remaining(t));
-      }
-      if (!free) {
-        brake(p, t);
-        return Tracked::changed;
-      }
-    }
-    t = std::min(p.duration(), static_cast<double>(s) * sim_.dt());
-    const plan::TrajectorySample r = p.sample(t);
-    arm_.scatter(r.q, full);
-    arm_.scatter(r.qd, qd);
-    sim_.set_targets(full, qd);
-    if (options_.on_arm_step) options_.on_arm_step(r.q, r.qd);
-    sim_.step();
-    // the motors track the reference: a joint far behind it means something holds the arm
-    const Eigen::VectorXd err = arm_.gather(sim_.joint_positions()) - r.q;
-    int worst = 0;
-    const double e = err.cwiseAbs().maxCoeff(&worst);
-    max_tracking_error_ = std::max(max_tracking_error_, e);
-    if (e > options_.tracking_limit_rad) {
-      // stop where the arm is and hold it there
-      const Eigen::VectorXd here = sim_.joint_positions();
-      arm_.scatter(arm_.gather(here), full);
-      sim_.set_targets(full, Eigen::VectorXd::Zero(full.size()));
-      hold(0.2);
-      ++plan_stats_.blocked;
-      const auto hit = sim_.collision_at(sim_.targets());
-      why = "blocked while moving: " + arm_.joint_name(worst) + " was " + rad(e) +
-            " rad off its path" + (hit ? " (" + *hit + ")" : "") + "; the arm stopped there";
-      return Tracked::blocked;
-    }
-    if (sim_.held_leg() >= 0) {
-      const Eigen::Isometry3d want = sim_.link_pose(palm_link_) * sim_.held_offset();
-      max_hold_error_ =
-          std::max(max_hold_error_,
-                   (want.translation() - sim_.leg_pose(sim_.held_leg()).translation()).norm());
-    }
-  }
-  sim_.set_targets(full, Eigen::VectorXd::Zero(full.size()));
-  return Tracked::done;
-}
-
-bool PhysicalWorld::follow(std::vector<Stretch>& route, std::string& why) {
-  for (Stretch& st : route) {
-    for (int replans = 0;; ++replans) {
-      const Tracked r = track(st, why);
-      if (r == Tracked::done) break;
-      if (r == Tracked::blocked) return false;
-      // the scene changed under the plan: the arm stopped on its path; plan again from there
-      if (replans == kMaxReplans) {
-        why = "the scene kept changing: " + std::to_string(kMaxReplans) +
-              " plans in a row were blocked; the arm stopped";
-        return false;
-      }
-      const Eigen::VectorXd here = arm_.gather(sim_.targets());
-      std::vector<Eigen::VectorXd> path;
-      std::string no;
-      ++plan_stats_.replans;
-      bool planned = false;
-      {
-        WallTimer timer(plan_wall_);
-        planned = plan_path(here, st.path.back(), st.ignore, path, no);
-      }
-      if (!planned) {
-        why = "the scene changed after planning and the arm stopped: " + no;
-        return false;
-      }
-      st.path = path;
-      st.seen = scene_state();
-    }
-    hold(0.1);
-  }
-  return true;
-}
-
-Eigen::Isometry3d PhysicalWorld::hand_pose_at(const Eigen::Vector3d& p) const {
-  const Eigen::Isometry3d now = sim_.model().link_poses(sim_.targets())[grasp_link_];
-  return at(p, palm_down(now.linear().col(1)));
-}
-
-Eigen::Isometry3d PhysicalWorld::grasp_pose(const Eigen::Isometry3d& X_WLeg) const {
-  // across the leg: the palm's y along the leg's axis, either way round; take the one
-  // closer to the hand's present heading
-  const Eigen::Vector3d axis = X_WLeg.linear().col(2);
-  const Eigen::Vector3d p = X_WLeg.translation() + Eigen::Vector3d(0, 0, options_.grasp_depth);
-  const Eigen::Isometry3d now = sim_.model().link_poses(sim_.targets())[grasp_link_];
-  const Eigen::Vector3d along = now.linear().col(1).dot(axis) >= 0 ? axis : Eigen::Vector3d(-axis);
-  const Eigen::Matrix3d R = palm_down(along);
-  return at(p + R.col(0) * kGraspShiftX, R);
-}
-
-bool PhysicalWorld::move_hand(const Eigen::Isometry3d& X_W, bool approach,
-                              const std::vector<int>& ignore, std::string& why) {
-  const Eigen::Vector3d up(0, 0, options_.approach_height);
-  // up from where the hand is, across above the goal, then down to it
-  Eigen::Isometry3d lift = sim_.model().link_poses(sim_.targets())[grasp_link_];
-  lift.translation() += up;
-  Eigen::Isometry3d above = X_W;
-  above.translation() += up;
-  std::vector<Eigen::Isometry3d> waypoints{lift, above};
-  if (!approach)
-    waypoints.back() = X_W;
-  else
-    waypoints.push_back(X_W);
-  // a hand already as high as where it goes next needs no lift (after a handover, the hand
-  // taken away is near the top of the arm's reach)
-  const bool lifted = lift.translation().z() - up.z() < waypoints[1].translation().z();
-  if (!lifted) waypoints.erase(waypoints.begin());
-  // every waypoint solved and every segment checked before the arm moves: a refused move
-  // leaves the arm where it is
-  std::vector<Stretch> route;
-  {
-    WallTimer timer(plan_wall_);
-    const SceneState seen = scene_state();
-    Eigen::VectorXd from = arm_.gather(sim_.targets());
-    for (size_t k = 0; k < waypoints.size(); ++k) {
-      Eigen::VectorXd q;
-      // the lift and the final descent may touch the leg the hand leaves or goes for
-      const std::vector<int> skip =
-          ((lifted && k == 0) || k + 1 == waypoints.size()) ? ignore : std::vector<int>{};
-      if (!solve(waypoints[k], from, skip, q, why)) return false;
-      std::vector<Eigen::VectorXd> path;
-      if (!plan_path(from, q, skip, path, why)) return false;
-      route.push_back({path, skip, seen});
-      from = q;
-    }
-  }
-  if (options_.after_planning) options_.after_planning();
-  return follow(route, why);
-}
-
-void PhysicalWorld::run_fingers(double proximal, double distal, bool stop_at_contact, int leg) {
-  // about 90 deg/s per finger joint, each finger stopping when it touches the leg
-  const auto& m = sim_.model();
-  Eigen::VectorXd q = sim_.targets();
-  const double rate = 90.0 * kPi / 180.0 * sim_.dt();
-  std::vector<bool> stopped(3, false);
-  for (int s = 0; s < 2000; ++s) {
-    bool moving = false;
-    for (int f = 0; f < 3; ++f) {
-      if (stopped[f]) continue;
-      if (stop_at_contact && leg >= 0) {
-        const std::string p = "left_sdh_f" + std::to_string(f + 1) + "_";
-        if (sim_.touches(leg, m.link(p + "distal")) || sim_.touches(leg, m.link(p + "proximal"))) {
-          stopped[f] = true;
-          continue;
-        }
-      }
-      auto toward = [&](int dof, double goal) {
-        const double d = std::clamp(goal - q[dof], -rate, rate);
-        q[dof] += d;
-        if (std::abs(d) > 1e-9) moving = true;
-      };
-      toward(finger_prox_[f], proximal);
-      toward(finger_dist_[f], distal);
-    }
-    sim_.set_targets(q, Eigen::VectorXd::Zero(q.size()));
-    sim_.step();
-    if (!moving) break;
-  }
-  hold(0.1);
+std::string PhysicalWorld::give_up_on(int leg, bool out_of_reach) {
+  // a leg is given up as lost when the fingers (or the reach for it) missed it kMaxTries
+  // times, and a leg that fell at once when no grasp of it can be reached where it lies
+  constexpr int kMaxTries = 2;
+  if (++misses_.at(leg) < kMaxTries && !(out_of_reach && fell_.at(leg))) return "";
+  task_.lose(leg);
+  fell_[leg] = false;
+  return "; leg " + std::to_string(leg) +
+         (out_of_reach ? " cannot be grasped where it lies"
+                       : " could not be grasped where it lies after " +
+                             std::to_string(kMaxTries) + " tries") +
+         ": lost";
 }
 
 void PhysicalWorld::restock() {
@@ -474,13 +145,22 @@ void PhysicalWorld::restock() {
     if (on_rack_[i] &&
         (task_.leg(i) == task::LegState::stack || task_.leg(i) == task::LegState::held))
       return;
+  // whoever brings the next legs clears the work surface of the legs given up as lost
+  // first, onto the floor behind Robin, so that they do not lie in the new legs' way
+  for (int i = 0; i < task_.legs_total(); ++i)
+    if (task_.leg(i) == task::LegState::lost && on_work_surface(sim_.leg_pose(i).translation())) {
+      Eigen::Isometry3d X = sim_.scene().leg_rest_pose(0);
+      X.translation() = Eigen::Vector3d(-0.6, 0.9 + 0.06 * i, sim_.scene().leg_radius);
+      sim_.place_leg(i, X);
+    }
   int slot = 0;
   for (int i = 0; i < task_.legs_total() && slot < slots; ++i)
     if (!on_rack_[i] && !stocked_[i] && task_.leg(i) == task::LegState::stack) {
       sim_.place_leg(i, sim_.scene().rack_pose(slot++));
       on_rack_[i] = stocked_[i] = true;
+      maybe_knock(i);
     }
-  if (slot > 0) hold(0.3);
+  if (slot > 0) hold(0.5);
 }
 
 task::ActionOutcome PhysicalWorld::execute(int action) {
@@ -506,16 +186,25 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   std::string why, handover_note;
   bool ok = true;
 
+  // the user holds its hand out only for a handover: when the robot goes elsewhere, it
+  // takes it back to rest
+  if ((e.move == Move::object || e.move == Move::location) &&
+      (sim_.user_hand().translation() - sim_.scene().user_hand_rest).norm() > 0.01) {
+    const double tu = sim_.time();
+    move_user_hand(sim_.scene().user_hand_rest, 0.4);
+    user_time_ += sim_.time() - tu;
+    handing_over_ = false;
+  }
   // the arm
   if (e.move == Move::object) {
     const int leg = task_.object_target();
     if (leg >= 0) {
-      const Eigen::Isometry3d X = grasp_pose(sim_.leg_pose(leg));
-      if (task_.held_leg() < 0 && !task_.hand_closed())
-        ok = move_hand(X, true, {leg}, why);
-      else {
+      if (task_.held_leg() < 0 && !task_.hand_closed()) {
+        ok = reach_leg(leg, why);
+        if (!ok) why += give_up_on(leg, why.find("cannot reach") != std::string::npos);
+      } else {
         // holding something: only above it
-        Eigen::Isometry3d above = X;
+        Eigen::Isometry3d above = grasp_poses(sim_.leg_pose(leg)).front();
         above.translation().z() += options_.approach_height;
         ok = move_hand(above, false, {}, why);
       }
@@ -537,7 +226,8 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     return out;
   }
 
-  // the hand
+  // the hand; what becomes of a leg it lets go is the simulation's to say
+  task::Release release;
   if (e.hand == HandOp::close && !task_.hand_closed()) {
     // the leg the hand is at, if any: the one just reached, or the one it stands at
     int leg = -1;
@@ -548,38 +238,30 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
                task_.place_id() >= 0 && task_.leg(task_.place_id()) == task::LegState::stack)
         leg = task_.place_id();
     }
-    run_fingers(kClosedProximal, kClosedDistal, true, leg);
-    if (leg >= 0) {
-      int touching = 0;
-      for (int f = 1; f <= 3; ++f) {
-        const std::string p = "left_sdh_f" + std::to_string(f) + "_";
-        touching += sim_.touches(leg, sim_.model().link(p + "distal")) ||
-                    sim_.touches(leg, sim_.model().link(p + "proximal"));
-      }
-      const double dist =
-          (sim_.leg_pose(leg).translation() -
-           sim_.model().link_poses(sim_.joint_positions())[grasp_link_].translation())
-              .norm();
-      if (touching >= 2 && dist < 0.08) {
-        sim_.attach_to_robot(leg, palm_link_);
-      } else {
-        run_fingers(kOpenProximal, kOpenDistal, false, -1);
-        out.failed = true;
-        out.message = "the fingers missed leg " + std::to_string(leg) + " (" +
-                      std::to_string(touching) + " touching, " + std::to_string(dist) + " m away)";
-        out.duration_s = nt();
-        dump("grasp missed");
-        return out;
-      }
+    if (!close_on(leg, why)) {
+      out.failed = true;
+      out.message = why + (leg >= 0 ? give_up_on(leg, false) : "");
+      task_.lose_place();  // the leg is not where the hand is: it must be reached again
+      out.duration_s = nt();
+      dump("grasp missed");
+      return out;
     }
   } else if (e.hand == HandOp::open && task_.hand_closed()) {
-    sim_.detach_from_robot();
-    run_fingers(kOpenProximal, kOpenDistal, false, -1);
+    const int leg = task_.held_leg();
+    const task::Place at_ = task_.place();
+    if (leg >= 0 && at_ == task::Place::human)
+      release = hand_over(leg);
+    else if (leg >= 0 && at_ == task::Place::location)
+      release = put_down(leg);
+    else {
+      sim_.detach_from_robot();
+      run_fingers(kOpenProximal, kOpenDistal, false, -1);
+    }
   }
 
   // the book of the task follows what happened
   const int held_before = task_.held_leg();
-  out.effect = task_.apply(action);
+  out.effect = task_.apply(action, release);
   if (out.effect.delivered) {
     // the robot takes its hand away before the user reaches for the leg
     Eigen::Isometry3d up = sim_.model().link_poses(sim_.targets())[grasp_link_];
@@ -606,167 +288,6 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   out.duration_s = nt();
   dump(task_.vocabulary().vocab().action(action) + ": " + out.effect.note);
   return out;
-}
-
-void PhysicalWorld::move_user_hand(const Eigen::Vector3d& to, double seconds) {
-  // a kinematic body moved step by step, so what it touches is pushed, not struck
-  const Eigen::Vector3d from = sim_.user_hand().translation();
-  const long n = std::max(1L, std::lround(seconds / sim_.dt()));
-  for (long s = 1; s <= n; ++s) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = from + (to - from) * (static_cast<double>(s) / static_cast<double>(n));
-    sim_.set_user_hand(X);
-    sim_.step();
-  }
-}
-
-void PhysicalWorld::user_assembles(int leg) {
-  const double t0 = sim_.time();
-  // the user takes the leg: from the palm, or picks it up where it was put down
-  hold(0.3);
-  const Eigen::Vector3d p = sim_.leg_pose(leg).translation();
-  // from the user's side, just above the leg, then down onto it, so the hand does not push
-  // the leg before it holds it; away again the same way
-  const Eigen::Vector3d side = p + Eigen::Vector3d(0.35, 0, 0.06);
-  if (task_.place() == task::Place::location) {
-    move_user_hand(side, 0.6);
-    move_user_hand(p + Eigen::Vector3d(0, 0, 0.06), 0.4);
-    move_user_hand(p + Eigen::Vector3d(0, 0, 0.035), 0.2);
-  }
-  Eigen::Isometry3d grip = sim_.user_hand();
-  sim_.carry_with_user_hand(leg);
-  move_user_hand(side, 0.4);
-  grip = sim_.user_hand();
-  // ... lifts it clear of everything and carries it over the current table top ...
-  const int table = inserted_ / 4, socket = inserted_ % 4;
-  const Eigen::Isometry3d goal = sim_.scene().socket_pose(socket);
-  const Eigen::Vector3d start = side;
-  const Eigen::Vector3d up(start.x(), start.y(), 1.45);
-  const Eigen::Vector3d over = goal.translation() + Eigen::Vector3d(0, 0, 0.5);
-  const Eigen::Vector3d path[][2] = {{start, up}, {up, over}};
-  for (const auto& seg : path) {
-    const long n = std::lround(0.4 / sim_.dt());
-    for (long s = 1; s <= n; ++s) {
-      Eigen::Isometry3d X = grip;
-      X.translation() =
-          seg[0] + (seg[1] - seg[0]) * (static_cast<double>(s) / static_cast<double>(n));
-      sim_.set_user_hand(X);
-      sim_.step();
-    }
-  }
-  // ... and stands it in the socket
-  sim_.insert_in_socket(leg, goal);
-  placement_[leg] = {table, socket};
-  ++inserted_;
-  move_user_hand(sim_.scene().user_hand_rest, 0.4);
-  user_time_ += sim_.time() - t0;
-  // a finished table is set aside with its legs, and the next top takes its place
-  if (inserted_ % 4 == 0)
-    for (int l = 0; l < static_cast<int>(placement_.size()); ++l)
-      if (placement_[l].first == table) sim_.insert_in_socket(l, placement_pose(l));
-}
-
-Eigen::Isometry3d PhysicalWorld::placement_pose(int leg) const {
-  const auto [table, socket] = placement_.at(leg);
-  Eigen::Isometry3d X = sim_.scene().socket_pose(socket);
-  const bool finished = (table + 1) * 4 <= inserted_;
-  // finished tables stand aside, 2 m to the robot's right, one after another
-  // finished tables stand aside on the floor, 1.5 m and more to Robin's right
-  if (finished)
-    X.translation() += Eigen::Vector3d(0, -1.5 - 0.7 * table, -sim_.scene().table_height);
-  return X;
-}
-
-std::string PhysicalWorld::check_legs() {
-  std::string notes;
-  const auto& sc = sim_.scene();
-  for (int i = 0; i < task_.legs_total(); ++i) {
-    const task::LegState st = task_.leg(i);
-    if (st == task::LegState::delivered || st == task::LegState::lost || !stocked_[i]) continue;
-    const Eigen::Vector3d p = sim_.leg_pose(i).translation();
-    if (st == task::LegState::held) {
-      // a held leg must stay where the hand holds it
-      const Eigen::Isometry3d want = sim_.link_pose(palm_link_) * sim_.held_offset();
-      if (sim_.held_leg() == i && (want.translation() - p).norm() <= options_.slip_tolerance)
-        continue;
-      sim_.detach_from_robot();
-      hold(1.0);
-      const Eigen::Vector3d q = sim_.leg_pose(i).translation();
-      if (q.z() > sc.table_height - 0.05) {
-        task_.slipped(i);
-        notes += "leg " + std::to_string(i) + " slipped from the hand onto the table";
-      } else {
-        task_.lose(i);
-        notes += "leg " + std::to_string(i) + " slipped and fell: lost";
-      }
-      continue;
-    }
-    // on the stack: still on the table, within reach?
-    const bool on_table = p.z() > sc.table_height - 0.05 &&
-                          std::abs(p.x() - sc.table_center.x()) < 0.45 &&
-                          std::abs(p.y() - sc.table_center.y()) < 0.75;
-    if (!on_table) {
-      task_.lose(i);
-      notes += (notes.empty() ? "" : "; ") + std::string("leg ") + std::to_string(i) +
-               " fell off the table: lost";
-    }
-  }
-  return notes;
-}
-
-Eigen::Vector3d PhysicalWorld::handover_point() const {
-  return seen_palm_.value_or(sim_.scene().user_palm_handover);
-}
-
-bool PhysicalWorld::reach_palm(std::string& why, std::string& note) {
-  const Eigen::Vector3d up(0, 0, options_.handover_height + options_.grasp_depth);
-  // where the user likes to take this leg; a hand already held out there (the handover
-  // before did not end in a release) stays where it is
-  const int k = handover_stats_.handovers++;
-  Eigen::Vector3d held =
-      options_.user_palm ? options_.user_palm(k) : sim_.scene().user_palm_handover;
-  const bool out = (sim_.user_hand().translation() - held).norm() < 0.1;
-  if (out) held = sim_.user_hand().translation();
-  // where the robot expects the palm: the one it saw last (it looks again below), or, when
-  // it has no eyes for it (the oracle perception), where the palm is
-  const Eigen::Vector3d expected = palm_eyes_ ? handover_point() : held;
-
-  // the arm brings the leg over the expected palm and waits there, as high as it reaches up
-  // to pre_handover_height: clear of the user's hand and of the head camera's line of sight
-  for (const double f : {1.0, 0.6, 0.3}) {
-    const Eigen::Vector3d wait =
-        expected + up + Eigen::Vector3d(0, 0, f * options_.pre_handover_height);
-    std::string ignored;
-    if (move_hand(hand_pose_at(wait), false, {}, ignored)) break;
-  }
-  // the user holds out the open hand, palm up, under the leg
-  if (!out) {
-    const double tu = sim_.time();
-    move_user_hand(held, 0.5);
-    user_time_ += sim_.time() - tu;
-  }
-  Eigen::Vector3d palm = held;
-  if (palm_eyes_) {
-    // the robot looks before it hands over: the head turns to the expected palm and the
-    // camera locates it; only what was seen goes into the handover pose
-    look_at(expected);
-    const std::optional<Eigen::Vector3d> seen = palm_eyes_(held, expected);
-    palm = expected;
-    if (seen && (*seen - expected).norm() <= options_.palm_search_m) {
-      palm = *seen;
-      seen_palm_ = palm;
-      ++handover_stats_.palms_seen;
-      const double err = (palm - held).norm();  // evaluation only
-      handover_stats_.palm_error_sum_m += err;
-      handover_stats_.palm_error_max_m = std::max(handover_stats_.palm_error_max_m, err);
-    } else {
-      ++handover_stats_.palms_missed;
-      note = seen ? "the palm was seen too far from where it was expected: handed over there"
-                  : "the palm was not seen: handed over where it was expected";
-    }
-  }
-  // and lowers the leg onto it
-  return move_hand(hand_pose_at(palm + up), false, {}, why);
 }
 
 double PhysicalWorld::look_at(const Eigen::Vector3d& target) {

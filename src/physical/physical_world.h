@@ -5,11 +5,16 @@
 // within the joints' speed and acceleration limits. The joint motors track that timed path;
 // a joint that falls too far behind means the arm is blocked: it stops where it is and the
 // action fails. When the scene moved after planning, the rest of the route is checked again
-// and planned anew from where the arm stopped. The user's hand takes legs from the palm or
-// from a location and stands them in the sockets of the current table top.
+// and planned anew from where the arm stopped. What happens to a leg the hand lets go is
+// Bullet's to decide (docs/physical.md): the user's hand closes on a leg that lies on its
+// palm within the fingers' reach, and a leg put down at a location counts as placed when it
+// comes to rest there; any other leg falls where the simulation puts it, and lies on the
+// table as a leg to fetch again, or is lost. The user stands delivered legs in the sockets of
+// the current table top.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -22,9 +27,30 @@
 #include "robot/chain.h"
 #include "robot/gaze.h"
 #include "sim/sim_world.h"
+#include "pil/rng.h"
 #include "task/world.h"
 
 namespace physical {
+
+// faults on purpose (the scenario's "faults" block, docs/scenario.md), each drawn from the
+// episode's seed; grasp strength and friction scales act on the simulation (sim::PhysicsSettings)
+struct FaultOptions {
+  std::uint64_t seed = 0;
+  double palm_away_prob = 0.0;  // the user's palm moves away as the robot lets go ...
+  double palm_away_m = 0.1;     // ... this far, in a direction of its own
+  double handover_error_m = 0.0;   // the palm the robot saw, off by up to this (m)
+  double knock_over_prob = 0.0;    // a leg put out on the rack is knocked off it onto the table
+};
+
+// what became of the legs the hand let go and the legs that fell (metrics.json)
+struct OutcomeStats {
+  int handovers_failed = 0;   // let go over the palm and not taken by the user
+  int placements_failed = 0;  // put down at a location and not at rest there
+  int legs_dropped = 0;       // legs that fell where they were not meant to lie (all causes)
+  int legs_regrasped = 0;     // of those, grasped again by the robot where they lay
+  int legs_knocked = 0;       // knocked off the rack (a fault)
+  int palms_moved_away = 0;   // handovers in which the user's palm moved away (a fault)
+};
 
 struct PhysicalOptions {
   double speed_scale = 0.5;        // share of the joints' speed limits used
@@ -61,6 +87,14 @@ struct PhysicalOptions {
   std::function<Eigen::Vector3d(int k)> user_palm;
   // a palm seen farther than this from where the robot expected it is not taken (m)
   double palm_search_m = 0.15;
+  // the user's hand closes on a leg that touches its palm with its axis within this of the
+  // palm's centre (m; the palm is 90 by 85 mm), and does so within take_window_s of the release
+  double user_reach_m = 0.05;
+  double take_window_s = 0.6;
+  // a leg put down at a location is placed when it comes to rest on the table with its centre
+  // within this of the location (m), lying or standing
+  double place_tolerance_m = 0.06;
+  FaultOptions faults;
   // before it hands over with its eyes on (set_palm_eyes), the arm with the leg waits this
   // high above where it expects the palm, out of the head camera's line of sight to it (m)
   double pre_handover_height = 0.12;
@@ -116,6 +150,12 @@ class PhysicalWorld final : public task::World {
   // handover point (where the palm gaze looks)
   Eigen::Vector3d handover_point() const;
   const HandoverStats& handover_stats() const { return handover_stats_; }
+  const OutcomeStats& outcome_stats() const { return outcome_stats_; }
+  // where the robot believes the user's hand is, for its margin: with eyes for the palm (the
+  // camera perception), the palm it saw during a handover (where it expected it when it saw
+  // none) and the scene's rest pose of the hand otherwise; without (the oracle perception,
+  // an ideal sensor), where the hand is
+  Eigen::Isometry3d believed_hand() const;
   task::ActionOutcome execute(int action) override;
   double gaze(int e) override;
 
@@ -178,15 +218,28 @@ class PhysicalWorld final : public task::World {
   // moves the grasp frame to X_W (via the approach pose above it when `approach`)
   bool move_hand(const Eigen::Isometry3d& X_W, bool approach, const std::vector<int>& ignore,
                  std::string& why);
-  // the hand pose that grasps a leg lying at X_WLeg (palm down, fingers across the leg)
-  Eigen::Isometry3d grasp_pose(const Eigen::Isometry3d& X_WLeg) const;
+  // the hand poses that grasp a leg at X_WLeg, best first: lying (on the rack or the table),
+  // palm down with the fingers across it, as deep as the table lets them; standing, palm down
+  // over its upper end
+  std::vector<Eigen::Isometry3d> grasp_poses(const Eigen::Isometry3d& X_WLeg) const;
+  // reaches for the leg: the first grasp pose the arm can get to
+  bool reach_leg(int leg, std::string& why);
+  // closes the fingers on the leg the hand is at (-1: none): false with the reason when they
+  // missed it
+  bool close_on(int leg, std::string& why);
+  // a leg that fell and could not be grasped again: given up as lost when out of reach,
+  // else after two misses; returns the note ("" while it is still tried)
+  std::string give_up_on(int leg, bool out_of_reach);
+  // could the arm grasp the leg where it lies (IK only)
+  bool reachable(int leg) const;
   // a hand pose at p (palm down), oriented as now about the vertical
   Eigen::Isometry3d hand_pose_at(const Eigen::Vector3d& p) const;
   // IK for the grasp frame at X_W: a collision-free arm (legs in `ignore` left out), the
   // hand as given or turned half round about the vertical
   bool solve(const Eigen::Isometry3d& X_W, const Eigen::VectorXd& seed,
              const std::vector<int>& ignore, Eigen::VectorXd& q, std::string& why) const;
-  void run_fingers(double proximal, double distal, bool stop_at_contact, int leg);
+  void run_fingers(double proximal, double distal, bool stop_at_contact, int leg,
+                   const std::function<void()>& each_step = {});
   void hold(double seconds);
   // the user's step: takes the delivered leg to the next free socket
   void user_assembles(int leg);
@@ -196,8 +249,24 @@ class PhysicalWorld final : public task::World {
   // the handover: the user holds out its hand, the robot locates the palm (with its eyes, or
   // knowing it) and brings the leg above it; false with the reason when the arm cannot
   bool reach_palm(std::string& why, std::string& note);
+  // the leg lies on the user's palm where the fingers can close on it
+  bool within_reach_of_palm(int leg) const;
+  // the hand lets the held leg go over the palm: the user takes it, or it falls
+  task::Release hand_over(int leg);
+  // the hand lets the held leg go at the location it was brought to: placed, or not
+  task::Release put_down(int leg);
+  // the leg fell: where it came to rest decides (on the table within reach: a leg again;
+  // on the floor or out of reach: lost); `why` starts the note
+  task::Release where_it_fell(int leg, const std::string& why);
+  // steps until the leg is at rest (or max_s passed); its pose
+  Eigen::Isometry3d settle(int leg, double max_s);
+  // the fault: the leg put out on the rack is knocked over
+  void maybe_knock(int leg);
   // slips and falls: updates the task, returns a note
   std::string check_legs();
+  // on the table or the rack on it
+  bool on_work_surface(const Eigen::Vector3d& p) const;
+
   // puts the next table's legs on the rack when no leg there is left to fetch
   void restock();
   void dump(const std::string& event);
@@ -219,6 +288,12 @@ class PhysicalWorld final : public task::World {
   PalmEyes palm_eyes_;
   Eigen::VectorXd home_;  // the left arm's rest pose (chain positions), an IK seed
   HandoverStats handover_stats_;
+  OutcomeStats outcome_stats_;
+  std::vector<bool> fell_;  // per leg: it fell and has not been grasped since
+  std::vector<int> misses_;  // per leg: failed tries to grasp it where it fell
+  pil::Rng fault_rng_;
+  bool handing_over_ = false;  // the user's hand is held out, the robot believes at:
+  Eigen::Vector3d palm_estimate_ = Eigen::Vector3d::Zero();
   double plan_wall_ = 0.0;  // wall-clock time spent planning, all actions so far
   double nt_plan_s_ = 0.0, nt_exec_s_ = 0.0;
   double max_tracking_error_ = 0.0;

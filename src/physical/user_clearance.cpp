@@ -5,9 +5,11 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <btBulletCollisionCommon.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "sim/mesh_library.h"
+#include "sim/sim_world.h"
 
 namespace physical {
 
@@ -96,14 +98,15 @@ UserClearance::~UserClearance() = default;
 std::optional<std::string> UserClearance::violation(
     const std::vector<Eigen::Isometry3d>& X_WL, const Eigen::Isometry3d& X_WHand,
     const std::optional<Eigen::Isometry3d>& X_WLeg) const {
-  if (!(margin_ > 0.0)) return std::nullopt;
+  // margin 0: touching only (half a millimetre)
+  const double margin = std::max(margin_, 0.0005);
   Impl& m = *impl_;
-  m.hand.setWorldTransform(bt(X_WHand));
+  m.hand.setWorldTransform(bt(X_WHand * sim::palm_mesh_in_hand()));
   auto close = [&](btCollisionObject& o, const std::string& what) -> std::optional<std::string> {
     for (auto* user : {&m.body, &m.hand}) {
       if (user == &m.hand && &o == &m.leg) continue;  // a leg handed over rests on the palm
-      if (m.gap(o, *user, margin_) < margin_)
-        return what + " would come within " + std::to_string(margin_).substr(0, 5) +
+      if (m.gap(o, *user, margin) < margin)
+        return what + " would come within " + std::to_string(margin).substr(0, 5) +
                " m of the user's " + (user == &m.body ? "body" : "hand");
     }
     return std::nullopt;
@@ -122,7 +125,7 @@ std::optional<std::string> UserClearance::violation(
 double UserClearance::distance(const std::vector<Eigen::Isometry3d>& X_WL,
                                const Eigen::Isometry3d& X_WHand, double up_to) const {
   Impl& m = *impl_;
-  m.hand.setWorldTransform(bt(X_WHand));
+  m.hand.setWorldTransform(bt(X_WHand * sim::palm_mesh_in_hand()));
   double d = up_to;
   for (auto& p : m.probes) {
     p.object->setWorldTransform(bt(X_WL[p.link] * p.X_LG));

@@ -155,6 +155,11 @@ PlanResult ArmPlanner::plan(const Eigen::VectorXd& start, const Eigen::VectorXd&
       r.planning_s = elapsed();
       return r;
     }
+  if (!valid_(start)) {
+    r.message = "the arm's present configuration is in collision";
+    r.planning_s = elapsed();
+    return r;
+  }
   if (!valid_(goal)) {
     r.message = "the goal configuration is in collision";
     r.planning_s = elapsed();

@@ -110,6 +110,8 @@ std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
   hit.m_collisionFilterGroup = kStatic;
   hit.m_collisionFilterMask = kAll;
   for (int leg : ignore) hit.skip.push_back(legs_.at(leg));
+  // the user's hand is where the robot believes it (physical/user_clearance.h), not here
+  hit.skip.push_back(user_hand_);
   // the acting (left) arm must not hit Robin's torso, neck, head or right arm (issue 18)
   hit.obstacles = &self_obstacles_;
   if (held_leg_ >= 0) hit.skip.push_back(legs_[held_leg_]);
@@ -133,7 +135,6 @@ std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
     impl_->leg_probe->setWorldTransform(bt(X_WL[held_link_] * X_LLeg_));
     hit.probe = impl_->leg_probe.get();
     hit.found = nullptr;
-    hit.skip.push_back(user_hand_);  // handing over: the leg may rest on the palm
     impl_->world->contactTest(impl_->leg_probe.get(), hit);
     if (hit.found) return "the held leg would hit " + name_of(hit.found);
   }

@@ -18,6 +18,23 @@ struct PhysicsSettings {
   // a motor whose URDF joint has no effort gets this torque (N m)
   double default_effort_nm = 250.0;
   double gravity = 9.81;  // m/s^2, along -z
+  // the user's hand holds a leg it closed on with at most this (N): a leg pulled harder
+  // (pushed into something while carried) falls from it
+  double user_grip_n = 30.0;
+  // the legs' friction (wood: 0.9), times this (a fault: a slippery or a sticky leg)
+  double leg_friction_scale = 1.0;
+};
+
+// something else on the work surface (a bin, a second table part, the user's other arm):
+// a static box or cylinder the robot knows of and plans around
+struct Obstacle {
+  std::string name;
+  enum class Shape { box, cylinder } shape = Shape::box;
+  Eigen::Vector3d size{0.1, 0.1, 0.1};  // box: x, y, z; cylinder: diameter, diameter, height
+  Eigen::Vector3d position{0, 0, 0};    // the centre (m, world)
+  double yaw_rad = 0.0;                 // turned about the vertical
+  Eigen::Vector3d axis{0, 0, 1};        // a cylinder's axis before the yaw (lying: 1 0 0)
+  bool user = false;                    // part of the user's body (a contact is with the user)
 };
 
 struct SceneSpec {
@@ -47,6 +64,8 @@ struct SceneSpec {
   Eigen::Vector3d user_palm_handover{0.85, 0.5, 0.86};
   Eigen::Vector3d user_face{1.5, 0.0, 1.55};
   Eigen::Vector3d user_body{1.55, 0.0, 0.0};
+  // more on the work surface: none in the default scene (cluttered_table.json has some)
+  std::vector<Obstacle> obstacles;
 
   // the pose of rack slot k (centre of the leg, axis along x)
   Eigen::Isometry3d rack_pose(int k) const;

@@ -242,6 +242,24 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
   add_static("user_body", "mannequin_torso.glb", box(0.3, 0.45, 1.5),
              translation(scene_.user_body.x(), scene_.user_body.y(), 0.75),
              Eigen::Vector3d::Ones());
+  // whatever else the scenario puts on the work surface
+  for (const Obstacle& o : scene_.obstacles) {
+    Eigen::Isometry3d X = translation(o.position.x(), o.position.y(), o.position.z());
+    X.rotate(Eigen::AngleAxisd(o.yaw_rad, Eigen::Vector3d::UnitZ()));
+    // a cylinder's shape and mesh run along z: turned onto its axis
+    X.rotate(Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.axis.normalized()));
+    btCollisionShape* shape =
+        o.shape == Obstacle::Shape::box
+            ? box(o.size.x(), o.size.y(), o.size.z())
+            : impl_->keep<btCollisionShape>(
+                  std::make_unique<btCylinderShapeZ>(btVector3(btScalar(o.size.x() / 2),
+                                                               btScalar(o.size.y() / 2),
+                                                               btScalar(o.size.z() / 2))),
+                  impl_->shapes);
+    add_static((o.user ? "user_obstacle:" : "obstacle:") + o.name,
+               o.shape == Obstacle::Shape::box ? "primitive:box" : "primitive:cylinder", shape, X,
+               o.size);
+  }
 
   // legs: dynamic, hull of the leg mesh (which runs from z = 0 to the leg's length)
   {
@@ -257,7 +275,7 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
     btRigidBody::btRigidBodyConstructionInfo info(
         btScalar(scene_.leg_mass), impl_->keep<btMotionState>(std::move(state), impl_->states),
         leg_shape_, inertia);
-    info.m_friction = btScalar(0.9);
+    info.m_friction = btScalar(0.9 * scene_.physics.leg_friction_scale);
     // wood on wood: a leg put down does not roll away
     info.m_rollingFriction = btScalar(0.02);
     info.m_spinningFriction = btScalar(0.02);
@@ -274,7 +292,8 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
   // the user's hand: kinematic, palm up at its rest pose
   {
     auto compound = std::make_unique<btCompoundShape>();
-    compound->addChildShape(btTransform::getIdentity(),
+    // the hand's frame is the palm's centre (the mesh's frame is at the wrist)
+    compound->addChildShape(bt(palm_mesh_in_hand()),
                             meshes.hull("assets/meshes/hand_palm.glb", Eigen::Vector3d::Ones()));
     btCollisionShape* s = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
     auto state = std::make_unique<btDefaultMotionState>(bt(translation(
@@ -344,6 +363,7 @@ void SimWorld::step() {
   ++steps_;
   count_contacts();
   regrip_if_slipped();
+  check_user_grip();
 }
 
 void SimWorld::regrip_if_slipped() {
@@ -379,8 +399,10 @@ void SimWorld::count_contacts() {
     const btCollisionObject* other = ra ? b : a;
     for (const auto& s : statics_) {
       if (s.body != other) continue;
-      if (s.name == "table" || s.name.rfind("rack", 0) == 0 || s.name == "table_top") table = true;
-      if (s.name == "user_body") user = true;
+      if (s.name == "table" || s.name.rfind("rack", 0) == 0 || s.name == "table_top" ||
+          s.name.rfind("obstacle:", 0) == 0)
+        table = true;
+      if (s.name == "user_body" || s.name.rfind("user_obstacle:", 0) == 0) user = true;
     }
     if (other == user_hand_) user = true;
   }
@@ -489,7 +511,31 @@ void SimWorld::carry_with_user_hand(int leg) {
       user_hand_->getWorldTransform().inverse() * legs_.at(leg)->getWorldTransform();
   impl_->carry = std::make_unique<btFixedConstraint>(*user_hand_, *legs_[leg], X_HL,
                                                      btTransform::getIdentity());
+  // held by the user's grip: pulled harder than it holds, the leg falls from the hand
+  impl_->carry->setBreakingImpulseThreshold(btScalar(scene_.physics.user_grip_n * dt()));
   impl_->world->addConstraint(impl_->carry.get(), true);
+}
+
+bool SimWorld::leg_touches_user_hand(int leg) const {
+  auto& d = impl_->dispatcher;
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    const bool pair = (pm->getBody0() == user_hand_ && pm->getBody1() == legs_.at(leg)) ||
+                      (pm->getBody1() == user_hand_ && pm->getBody0() == legs_.at(leg));
+    if (!pair) continue;
+    for (int k = 0; k < pm->getNumContacts(); ++k)
+      if (pm->getContactPoint(k).getDistance() < btScalar(0.002)) return true;
+  }
+  return false;
+}
+
+void SimWorld::check_user_grip() {
+  // a grip pulled beyond its strength gave way (Bullet disabled the constraint)
+  if (!impl_->carry || impl_->carry->isEnabled()) return;
+  impl_->world->removeConstraint(impl_->carry.get());
+  impl_->carry.reset();
+  carried_leg_ = -1;
+  ++user_drops_;
 }
 
 std::vector<BodyPose> SimWorld::snapshot() const {
@@ -524,7 +570,8 @@ std::vector<BodyPose> SimWorld::snapshot() const {
   if (user_hand_shape_)
     out.insert(out.end(), user_hand_shape_->begin(), user_hand_shape_->end());
   else
-    out.push_back({"user_hand", "hand_palm.glb", user_hand(), Eigen::Vector3d::Ones()});
+    out.push_back(
+        {"user_hand", "hand_palm.glb", user_hand() * palm_mesh_in_hand(), Eigen::Vector3d::Ones()});
   return out;
 }
 

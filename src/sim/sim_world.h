@@ -87,11 +87,18 @@ class SimWorld {
   // applies an impulse at the leg's centre (tests knock legs off)
   void push_leg(int leg, const Eigen::Vector3d& impulse);
 
-  // the user's hand (kinematic): moves it; a leg may be carried by it
+  // the user's hand (kinematic), its frame at the palm's centre (z: out of the palm, x: along
+  // the fingers); the palm's surface is kPalmHalfThickness above the frame
   void set_user_hand(const Eigen::Isometry3d& X_WH);
   Eigen::Isometry3d user_hand() const;
-  void carry_with_user_hand(int leg);  // -1: none
+  // the user's grip (from contact, up to physics.user_grip_n): carries the leg with the hand
+  // at their present relative pose; -1 lets go
+  void carry_with_user_hand(int leg);
   int carried_leg() const { return carried_leg_; }
+  // times a leg was pulled out of the user's grip (it fell)
+  int user_drops() const { return user_drops_; }
+  // true when the leg touches the user's hand (a contact point this step)
+  bool leg_touches_user_hand(int leg) const;
   // how the user's hand is drawn: these bodies (world poses, e.g. sim::hand_bodies() of a
   // posed gesture) in snapshot() instead of the single "user_hand" palm; nullopt: the palm
   // again. Drawing only: the kinematic hand's physics and pose (user_hand()) stay as they are.
@@ -99,9 +106,11 @@ class SimWorld {
   const std::optional<std::vector<BodyPose>>& user_hand_shape() const { return user_hand_shape_; }
 
   // the first thing the robot at configuration q would hit (the acting arm's and hand's
-  // links and the held leg against the table, racks, legs, the table top, the user and
-  // Robin's own torso, neck, head and right arm, a link's tree neighbour excepted), or
-  // nothing; legs in `ignore` are left out (the one about to be grasped)
+  // links and the held leg against the table, racks, legs, the table top, obstacles, the
+  // user's body and Robin's own torso, neck, head and right arm, a link's tree neighbour
+  // excepted), or nothing; legs in `ignore` are left out (the one about to be grasped). The
+  // user's hand is not among them: it moves, and the robot keeps its margin from the hand
+  // where it saw it last (physical::UserClearance), not where the simulation has it
   std::optional<std::string> collision_at(const Eigen::VectorXd& q,
                                           const std::vector<int>& ignore = {}) const;
 
@@ -127,6 +136,7 @@ class SimWorld {
                           const Eigen::Isometry3d& X, const Eigen::Vector3d& scale);
   void count_contacts();
   void regrip_if_slipped();
+  void check_user_grip();
   // the acting arm's links (left_lwr_base and below: the left arm and hand)
   bool acting_link(int model_link) const;
   void find_allowed_self_contacts();
@@ -161,6 +171,16 @@ class SimWorld {
   long steps_ = 0;
   int contacts_table_ = 0, contacts_user_ = 0;
   int grip_slips_ = 0;
+  int user_drops_ = 0;
 };
+
+// the user's palm: half its thickness (hand_palm.glb: 25 mm thick), and the mesh's frame (at
+// the wrist, fingers along +x, 90 mm to the knuckles) in the hand's frame (the palm's centre)
+constexpr double kPalmHalfThickness = 0.0125;
+inline Eigen::Isometry3d palm_mesh_in_hand() {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(-0.045, 0, 0);
+  return X;
+}
 
 }  // namespace sim

@@ -83,7 +83,7 @@ pil::ActionMask TableAssembly::allowed() const {
   return m;
 }
 
-Effect TableAssembly::apply(int action) {
+Effect TableAssembly::apply(int action, const Release& release) {
   const ActionEffect& e = vocab_.effect(action);
   Effect out;
 
@@ -126,13 +126,26 @@ Effect TableAssembly::apply(int action) {
     closed_ = false;
     if (held_ >= 0) {
       out.leg = held_;
-      if (place_ == Place::human || place_ == Place::location) {
+      using K = Release::Kind;
+      if (release.kind == K::on_table || release.kind == K::lost) {
+        // let go at the user or a location and not taken: it fell
+        out.dropped = true;
+        if (release.kind == K::lost) {
+          legs_[held_] = LegState::lost;
+          ++lost_;
+        } else {
+          legs_[held_] = LegState::stack;
+        }
+        out.note = release.note.empty() ? "dropped leg " + std::to_string(held_) : release.note;
+      } else if (release.kind == K::delivered || place_ == Place::human ||
+                 place_ == Place::location) {
         // into the palm, or put down where the user picks it up and attaches it
         legs_[held_] = LegState::delivered;
         ++delivered_;
         out.delivered = true;
         out.note = std::string("delivered leg ") + std::to_string(held_) +
                    (place_ == Place::human ? " into the palm" : " to a location");
+        if (!release.note.empty()) out.note += " (" + release.note + ")";
       } else {
         legs_[held_] = LegState::stack;
         out.returned = true;
@@ -151,6 +164,11 @@ void TableAssembly::slipped(int leg) {
   if (leg != held_) return;
   legs_[leg] = LegState::stack;
   held_ = -1;
+}
+
+void TableAssembly::lose_place() {
+  place_ = Place::home;
+  place_id_ = -1;
 }
 
 void TableAssembly::lose(int leg) {

@@ -34,8 +34,17 @@ struct Effect {
   bool grasped = false;    // a leg was taken from the stack
   bool delivered = false;  // a leg reached the user (into the palm or picked up)
   bool returned = false;   // a held leg was put back on the stack
+  bool dropped = false;    // a leg let go at the user or a location was not taken: it fell
   int leg = -1;            // the leg concerned
   std::string note;        // readable: "grasped leg 3", "delivered leg 3 to palm"
+};
+
+// what became of the leg the hand let go, as a physical world saw it happen; by_the_book:
+// the task's own rule (delivered at the user or a location, back on the stack elsewhere)
+struct Release {
+  enum class Kind { by_the_book, delivered, on_table, lost };
+  Kind kind = Kind::by_the_book;
+  std::string note;  // how, for the trace ("fell onto the table at (0.84, 0.47)")
 };
 
 class TableAssembly {
@@ -77,13 +86,18 @@ class TableAssembly {
   // with a closed, empty hand), those whose whole effect does not yet hold
   pil::ActionMask allowed() const;
 
-  // applies the action's effect at once
-  Effect apply(int action);
+  // applies the action's effect at once; a leg the hand lets go meets `release`: delivered,
+  // or not taken (a failed handover or placement: on the table within reach, a leg again,
+  // or lost)
+  Effect apply(int action, const Release& release = {});
 
   // world faults (a physical world reports them): the held leg slipped out of the hand and
   // lies within reach again (back on the stack), or a leg is lost (on the floor, out of reach)
   void slipped(int leg);
   void lose(int leg);
+  // the hand is no longer where the book had it (a grasp that missed pushed the leg away):
+  // the arm counts as at home, so that reaching for the leg means something again
+  void lose_place();
 
   // a readable one-line description ("hand open at leg 2, holding nothing, 3/12 delivered")
   std::string describe() const;

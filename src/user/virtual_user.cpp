@@ -191,6 +191,14 @@ std::optional<task::Sign> VirtualUser::feedback_for(int action, const Intent& wa
   return s;
 }
 
+void VirtualUser::observe_failed(int action, const task::TableAssembly& task) {
+  // (and the other way round: a palm the robot cannot reach)
+  const int held = task.held_leg();
+  if (held < 0) return;
+  if (vocab_.effect(action).move == Move::location) plans_[held] = Delivery::palm;
+  if (vocab_.effect(action).move == Move::human) plans_[held] = Delivery::location;
+}
+
 void VirtualUser::observe_executed(const task::Effect& effect) {
   if (effect.delivered) busy_windows_ += profile_.busy_after_delivery;
 }

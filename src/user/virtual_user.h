@@ -94,6 +94,10 @@ class VirtualUser {
 
   // the robot executed an action; `effect` is what it did
   void observe_executed(const task::Effect& effect);
+  // the robot could not carry out `action` (a world fault): a user whose leg could not be put
+  // down at a location (the spot is taken, out of reach) takes it into the palm instead, and
+  // one whose palm the robot could not reach has it put down at a location
+  void observe_failed(int action, const task::TableAssembly& task);
 
   Delivery plan_for(int leg);
   const UserProfile& profile() const { return profile_; }

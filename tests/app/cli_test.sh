@@ -69,19 +69,33 @@ run_camera_perception_fails_clearly)
   "$pilsim" run "$scene" "${sym[@]}" --dump-state --out "$tmp/o" 2> "$tmp/err"; rc=$?
   [ $rc -eq 2 ] || fail "--dump-state in the symbolic world: exit $rc"
   ;;
-physical_matches_symbolic)
-  # issue 3: with the oracle perception, the same scenario and seed give the same PIL trace
-  # in the symbolic and the physical world (only times differ); 12 legs, none lost
-  "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/s" -q || fail "symbolic"
+physical_decides)
+  # issue 14: the default physical run (oracle perception) still delivers 12/12 without a
+  # contact; its state dump replays byte for byte
   "$pilsim" run "$scene" --world physical --perception oracle --dump-state --out "$tmp/p" -q || fail "physical"
-  diff <(cut -f1-12 "$tmp/s/trace.tsv") <(cut -f1-12 "$tmp/p/trace.tsv") || fail "traces differ"
   grep -q '"legs_delivered": 12' "$tmp/p/metrics.json" || fail "not 12 delivered"
   grep -q '"legs_lost": 0' "$tmp/p/metrics.json" || fail "legs lost"
-  grep -q '"sim_time_s"' "$tmp/p/metrics.json" || fail "no sim_time_s"
+  grep -q '"contacts_robot_user": 0' "$tmp/p/metrics.json" || fail "robot-user contacts"
+  grep -q '"contacts_robot_table": 0' "$tmp/p/metrics.json" || fail "robot-table contacts"
+  grep -q '"handovers_failed": 0' "$tmp/p/metrics.json" || fail "a handover failed"
   [ "$(wc -l < "$tmp/p/state.jsonl")" -gt 100 ] || fail "state.jsonl too short"
-  # a second run with the seed: the same state dump, byte for byte
   "$pilsim" run "$scene" --world physical --perception oracle --dump-state --out "$tmp/p2" -q || fail "physical 2"
   cmp "$tmp/p/state.jsonl" "$tmp/p2/state.jsonl" || fail "state dumps differ"
+  # under faults on purpose the physics changes the outcome: the physical trace differs from
+  # the symbolic one, legs fall and are grasped again, and every leg is accounted for
+  faults=assets/scenes/handover_faults.json
+  "$pilsim" run "$faults" "${sym[@]}" --out "$tmp/fs" -q || fail "faults symbolic"
+  "$pilsim" run "$faults" --out "$tmp/fp" -q
+  rc=$?; [ $rc -le 1 ] || fail "faults physical exited $rc"
+  python3 - "$tmp/fp/metrics.json" <<'PY' || fail "faults metrics"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["legs_dropped"] >= 1, m
+assert m["legs_delivered"] + m["legs_lost"] == m["legs_total"], m
+PY
+  cmp -s <(cut -f1-12 "$tmp/fs/trace.tsv") <(cut -f1-12 "$tmp/fp/trace.tsv") \
+    && fail "the physical trace under faults equals the symbolic one"
+  grep -q "handover failed\|placement failed\|slipped" "$tmp/fp/trace.tsv" || fail "no fault in the trace notes"
   ;;
 render_writes_pngs)
   # issue 5: pilsim render writes RGB, 16-bit depth and id PNGs of the scenario's size

@@ -12,19 +12,15 @@
 #include "physical/user_clearance.h"
 #include "pil/policy.h"
 #include "robot/robot_model.h"
+#include "support.h"
 #include "user/noisy_oracle.h"
 #include "user/virtual_user.h"
 
 namespace {
 
-const robot::RobotModel& robin() {
-  static const robot::RobotModel m =
-      robot::RobotModel::load(std::string(PILSIM_SOURCE_DIR) + "/assets/robots/robin.urdf");
-  return m;
-}
-
-const task::TaskVocabulary kTV = task::TaskVocabulary::paper();
-int A(const char* n) { return kTV.vocab().find_action(n); }
+using physical_test::A;
+using physical_test::robin;
+const task::TaskVocabulary& kTV = physical_test::paper_vocabulary();
 
 struct Rig {
   sim::SceneSpec scene{};
