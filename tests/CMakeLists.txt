@@ -70,6 +70,10 @@ add_test(NAME physical.dump_images_one_table COMMAND bash ${CLI_TEST} dump_image
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(physical.dump_images_one_table PROPERTIES LABELS physical TIMEOUT 600)
 
+add_test(NAME cli.sweep_shards_merge COMMAND bash ${CLI_TEST} sweep_shards_merge
+         $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.sweep_shards_merge PROPERTIES LABELS cli TIMEOUT 600)
+
 # the physical world end to end
 add_test(NAME physical.decides COMMAND bash ${CLI_TEST} physical_decides
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -121,3 +125,8 @@ add_executable(test_soak app/soak_test.cpp)
 target_link_libraries(test_soak PRIVATE pilsim_app GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_soak PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_soak PROPERTIES LABELS soak TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+
+# a sharded sweep on a one-node Slurm on this machine (GNU parallel when a daemon cannot start)
+add_test(NAME cluster.slurm_sharded_sweep COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cluster/slurm_test.sh
+         $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm_sharded_sweep PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)

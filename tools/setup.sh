@@ -15,6 +15,7 @@ pkgs=(
   libglfw3-dev libimgui-dev
   xvfb xauth python3
   clang libclang-rt-14-dev
+  slurm-wlm munge parallel
 )
 
 missing=()

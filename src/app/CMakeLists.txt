@@ -5,7 +5,7 @@ add_library(pilsim_input
 target_link_libraries(pilsim_input PUBLIC loop user task pil plan nlohmann_json::nlohmann_json)
 
 add_library(pilsim_app
-  factory.cpp outputs.cpp interrupt.cpp
+  factory.cpp outputs.cpp interrupt.cpp sweep_cmd.cpp episode_files.cpp
   sweep.cpp study.cpp figure.cpp check.cpp learning.cpp stats.cpp charts.cpp cli.cpp
   render_cmd.cpp dataset_cmd.cpp)
 target_link_libraries(pilsim_app PUBLIC pilsim_input loop user task pil physical perception

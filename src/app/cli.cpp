@@ -26,6 +26,7 @@
 #include "app/strict_parse.h"
 #include "app/study.h"
 #include "app/sweep.h"
+#include "app/sweep_cmd.h"
 #include "app/view/demo.h"
 #include "app/view/viewer.h"
 #include "loop/trace.h"
@@ -35,28 +36,6 @@ namespace app {
 namespace {
 
 namespace fs = std::filesystem;
-
-// the default scenario, from the working folder or else from the source tree
-std::string default_scenario() {
-  const std::string rel = "assets/scenes/table_assembly.json";
-  if (fs::exists(rel)) return rel;
-  return (fs::path(PILSIM_SOURCE_DIR) / rel).string();
-}
-
-// the learnt associations an episode starts from: `file` if given, else the scenario's
-// `learnt` field; nullptr when neither names one. Errors name what pointed at the file.
-const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
-                                 pil::Knowledge& storage) {
-  const std::string path = file.empty() ? sc.learnt_file : file;
-  if (path.empty()) return nullptr;
-  try {
-    storage = load_knowledge(path);
-  } catch (const InputError& e) {
-    throw InputError((file.empty() ? sc.file + ": /learnt" : std::string("--learnt")) + ": " +
-                     e.what());
-  }
-  return &storage;
-}
 
 // a message as printed: at most 1000 bytes, whatever a value or a name in it holds (the
 // readers quote excerpts; this also bounds names that lower layers quote whole)
@@ -95,13 +74,6 @@ struct RunArgs {
   std::uint64_t seed = 0;
   double rate = -1.0;
   bool seed_set = false, quiet = false, dump_state = false;
-};
-
-struct SweepArgs {
-  std::string scenario, out = "out/sweep", methods, rates;
-  int reps = 0, jobs = 0;
-  std::uint64_t seed = 0;
-  bool seed_set = false, quiet = false, methods_set = false, rates_set = false;
 };
 
 // "WxH" -> width, height; throws InputError
@@ -170,115 +142,6 @@ int cmd_run(const RunArgs& a) {
     std::cout << summary_text(sc, spec, run.result);
     std::cout << "  wrote " << (fs::path(a.out) / "trace.tsv").string() << ", metrics.json, "
               << "learnt.json, learning.csv\n";
-  }
-  return 0;
-}
-
-// `pilsim sweep` on a scenario with a `study` block: the user study of section 4.3
-int cmd_study(const SweepArgs& a, const Scenario& sc) {
-  if (!a.methods.empty() || !a.rates.empty() || a.reps > 0)
-    throw InputError(sc.file + ": /study: the user study sets its own behaviours, rate and "
-                     "participants; --methods, --rates and --reps do not apply");
-  StudyOptions opt;
-  opt.jobs =
-      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  opt.seed = a.seed_set ? a.seed : sc.seed;
-  opt.progress = !a.quiet && isatty(STDERR_FILENO);
-  const StudyResult r = run_study(sc, opt);
-  write_files(a.out, {{"results.csv", study_csv(r)},
-                      {"summary.json", summary_json({{}, r.summary}).dump(2) + "\n"},
-                      {"table2.json", table2_json(r).dump(2) + "\n"},
-                      {"table2.md", table2_md(r)}});
-  if (!a.quiet) {
-    std::cout << table2_md(r);
-    std::printf("%zu assemblies of %d participants; wrote %s/{results.csv,summary.json,"
-                "table2.json,table2.md}\n",
-                r.assemblies.size(), sc.study->participants, a.out.c_str());
-  }
-  return 0;
-}
-
-int cmd_sweep(const SweepArgs& a) {
-  Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
-  sc.world = "symbolic";
-  sc.perception = "oracle";
-  if (sc.study) return cmd_study(a, sc);
-  SweepOptions opt;
-  opt.methods = a.methods_set ? split_list(a.methods, "--methods") : sc.sweep.methods;
-  for (const auto& m : opt.methods)
-    if (!canonical_method(m))
-      throw InputError(std::string("--methods: expected ") + kMethodForms + ", got '" +
-                       m.substr(0, 40) + "'");
-  if (!a.rates_set) {
-    opt.rates = sc.sweep.rates;
-  } else {
-    for (const auto& r : split_list(a.rates, "--rates")) {
-      const auto d = strict_double(r);
-      if (!d || !(*d >= 0.0 && *d <= 1.0))
-        throw InputError("--rates: expected detection rates in [0, 1], got '" + r.substr(0, 40) +
-                         "'");
-      opt.rates.push_back(*d);
-    }
-  }
-  check_out_dir(a.out, "--out");
-  opt.reps = a.reps > 0 ? a.reps : sc.sweep.reps;
-  opt.jobs =
-      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  opt.seed = a.seed_set ? a.seed : sc.seed;
-  opt.progress = !a.quiet && isatty(STDERR_FILENO);
-  // section 4.1's experiment: thousands of episodes, the symbolic world and the oracle at
-  // rate d, whatever world and perception the scenario's own runs use
-
-  pil::Knowledge start;
-  opt.start = start_from(sc, "", start);
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const SweepResult r = run_sweep(sc, opt);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  // paired differences on the shared seeds and the mean learning curves (issue 19)
-  const std::vector<Comparison> cmp = compare(r);
-  nlohmann::json summary_j = summary_json(r);
-  add_comparisons(summary_j, cmp);
-  const std::vector<MeanLeg> curves = mean_curves(r);
-  const std::string csv = results_csv(r), summary = summary_j.dump(2) + "\n",
-                    comparison = comparison_md(r, cmp), learning = mean_curves_csv(curves);
-  auto text = [](const std::string& content) {
-    return [&content](const std::string& path) {
-      std::ofstream out(path, std::ios::binary);
-      out << content;
-      out.close();
-      return static_cast<bool>(out);
-    };
-  };
-  // all or none: the figures are drawn to temporary names with the others
-  std::vector<std::pair<std::string, std::function<bool(const std::string&)>>> files{
-      {"results.csv", text(csv)},
-      {"summary.json", text(summary)},
-      {"comparison.md", text(comparison)},
-      {"learning.csv", text(learning)},
-      {"figure4.png", [&](const std::string& path) { return write_figure4(path, r.summary); }}};
-  if (!curves.empty())
-    files.push_back({"learning.png",
-                     [&](const std::string& path) { return write_learning_png(path, curves); }});
-  if (opt.rates.size() == 1)
-    files.push_back({"figure4_bars.png", [&](const std::string& path) {
-                       return write_figure4_bars(path, r.summary);
-                     }});
-  write_outputs(a.out, files);
-
-  if (!a.quiet) {
-    std::printf("%-10s %5s  %18s  %18s  %6s\n", "method", "d", "gestures (mean sd)",
-                "actions (mean sd)", "done");
-    for (const auto& row : r.summary)
-      std::printf("%-10s %5.2f  %10.1f %7.1f  %10.1f %7.1f  %3d/%d\n", row.method.c_str(),
-                  row.detection_rate, row.gestures_mean, row.gestures_sd, row.actions_mean,
-                  row.actions_sd, row.completed, row.episodes);
-    std::printf(
-        "%zu episodes in %.2f s with %d jobs; wrote %s/{results.csv,summary.json,"
-        "comparison.md,learning.csv,figure4.png,learning.png%s}\n",
-        r.episodes.size(), wall, opt.jobs, a.out.c_str(),
-        opt.rates.size() == 1 ? ",figure4_bars.png" : "");
   }
   return 0;
 }
@@ -361,7 +224,23 @@ int main(int argc, char** argv) {
   sweep->add_option("--seed", sa.seed, "base seed")->check(kSeed)->each([&](const std::string&) {
     sa.seed_set = true;
   });
+  sweep->add_option("--world", sa.world, "symbolic or physical")->capture_default_str();
+  sweep->add_option("--perception", sa.perception, "oracle or camera (physical world only)")
+      ->capture_default_str();
+  sweep->add_option("--shard", sa.shard,
+                    "K/N: run the K-th of N shares of the grid (pilsim merge combines them)");
+  sweep->add_flag("--resume", sa.resume,
+                  "skip the episodes whose files are already in OUT/episodes");
+  sweep->add_option("--status", sa.status,
+                    "report on a sweep's folder (done, running, failed, time left) and stop");
   sweep->add_flag("--quiet,-q", sa.quiet, "print nothing");
+
+  MergeArgs ma;
+  auto* merge = cli.add_subcommand(
+      "merge", "combine the shard folders of a sweep into results.csv, summary.json, figures");
+  merge->add_option("dirs", ma.dirs, "the shards' --out folders")->required();
+  merge->add_option("--out", ma.out, "output folder")->capture_default_str();
+  merge->add_flag("--quiet,-q", ma.quiet, "print nothing");
 
   std::vector<std::string> check_files;
   auto* check =
@@ -489,6 +368,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmd_run(ra);
     if (*sweep) return cmd_sweep(sa);
+    if (*merge) return cmd_merge(ma);
     if (*check) return cmd_check(check_files);
     if (*render_sc) return cmd_render(rna, default_scenario());
     if (*dataset_sc) return cmd_dataset(dsa, default_scenario());

@@ -1,5 +1,7 @@
 #include "app/factory.h"
 
+#include "app/knowledge_json.h"
+
 #include <cstdio>
 
 #include <filesystem>
@@ -21,6 +23,7 @@
 #include "user/virtual_user.h"
 
 namespace app {
+namespace fs = std::filesystem;
 
 EpisodeSpec default_spec(const Scenario& sc) {
   EpisodeSpec s;
@@ -44,7 +47,8 @@ std::string asset_root() {
 }
 
 std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, bool camera,
-                                        std::optional<std::uint64_t> seed) {
+                                        std::optional<std::uint64_t> seed,
+                                        bool modelled_planning_time) {
   auto p = std::make_unique<Physical>();
   const std::string root = asset_root();
   try {
@@ -79,6 +83,7 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     o.planner.seed = pil::Rng::derive(seed.value_or(sc.seed), "planner").next();
     o.user_margin_m = sc.physics.user_margin_m;
     o.asset_root = root;
+    if (modelled_planning_time) o.plan_check_cost_s = kPlanCheckCostS;
     o.faults.seed = pil::Rng::derive(seed.value_or(sc.seed), "faults").next();
     o.faults.palm_away_prob = sc.faults.palm_away_prob;
     o.faults.palm_away_m = sc.faults.palm_away_m;
@@ -132,7 +137,8 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
         std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
     world = symbolic.get();
   } else {
-    phys = make_physical(sc, spec.dump_state, spec.perception == "camera", spec.seed);
+    phys = make_physical(sc, spec.dump_state, spec.perception == "camera", spec.seed,
+                         spec.modelled_planning_time);
     world = phys->world.get();
   }
   user::DetectorModel det = sc.detector;
@@ -256,5 +262,28 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   }
   return run;
 }
+
+// the default scenario, from the working folder or else from the source tree
+std::string default_scenario() {
+  const std::string rel = "assets/scenes/table_assembly.json";
+  if (fs::exists(rel)) return rel;
+  return (fs::path(PILSIM_SOURCE_DIR) / rel).string();
+}
+
+// the learnt associations an episode starts from: `file` if given, else the scenario's
+// `learnt` field; nullptr when neither names one. Errors name what pointed at the file.
+const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
+                                 pil::Knowledge& storage) {
+  const std::string path = file.empty() ? sc.learnt_file : file;
+  if (path.empty()) return nullptr;
+  try {
+    storage = load_knowledge(path);
+  } catch (const InputError& e) {
+    throw InputError((file.empty() ? sc.file + ": /learnt" : std::string("--learnt")) + ": " +
+                     e.what());
+  }
+  return &storage;
+}
+
 
 }  // namespace app

@@ -30,7 +30,14 @@ struct EpisodeSpec {
   std::string start_name;
   std::ostream* dump_state = nullptr;     // physical world: a JSON line per action and gaze
   std::string dump_images;                // physical world: head and overview PNGs per step
+  // physical world: NT's planning part modelled from the checks made, not the wall clock
+  // (a sweep's episodes give the same bytes on any machine; physical.md "Durations")
+  bool modelled_planning_time = false;
 };
+
+// the modelled cost of one collision and margin check of the planner (seconds): the
+// benchmark BM_CollisionQueryAtRest's 29 us on the reference machine, rounded up
+inline constexpr double kPlanCheckCostS = 30e-6;
 
 struct EpisodeRun {
   loop::EpisodeResult result;
@@ -57,7 +64,8 @@ struct Physical {
 // user's handover habit is drawn from `seed` (default: the scenario's).
 std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump,
                                         bool camera = false,
-                                        std::optional<std::uint64_t> seed = std::nullopt);
+                                        std::optional<std::uint64_t> seed = std::nullopt,
+                                        bool modelled_planning_time = false);
 
 // the gesture detector's model file: the scenario's detector.model, else the shipped one
 std::string detector_model(const Scenario& sc);
@@ -68,5 +76,12 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec);
 // the seed of repetition `rep` of a sweep that starts from `base` (the same for every
 // method and rate, so methods meet the same users)
 std::uint64_t rep_seed(std::uint64_t base, int rep);
+
+// the default scenario, from the working folder or else from the source tree
+std::string default_scenario();
+// the learnt associations an episode starts from: `file` if given, else the scenario's
+// `learnt` field; nullptr when neither names one. Errors name what pointed at the file.
+const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
+                                 pil::Knowledge& storage);
 
 }  // namespace app

@@ -1,6 +1,9 @@
 #include "app/sweep.h"
 
 #include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -8,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/episode_files.h"
 #include "app/factory.h"
 
 namespace app {
@@ -42,7 +46,8 @@ void mean_sd(const std::vector<double>& v, double& mean, double& sd) {
 }
 
 void run_parallel(std::size_t n, int jobs, bool progress,
-                  const std::function<void(std::size_t)>& work_on) {
+                  const std::function<void(std::size_t)>& work_on, int progress_lines) {
+  const auto t0 = std::chrono::steady_clock::now();
   // workers take items by index; each writes only its own slot
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
@@ -60,6 +65,14 @@ void run_parallel(std::size_t n, int jobs, bool progress,
       if (progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
         draw_progress(k, static_cast<int>(n));
+      } else if (progress_lines > 0 && (k % progress_lines == 0 || k == static_cast<int>(n))) {
+        // in a batch job: a line now and then, with the time left at the pace so far
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr, "pilsim sweep: %d/%zu episodes, %.0f s, about %.0f s left\n", k, n, s,
+                     s / k * (static_cast<double>(n) - k));
+        std::fflush(stderr);
       }
     }
   };
@@ -71,36 +84,84 @@ void run_parallel(std::size_t n, int jobs, bool progress,
 }
 
 SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
+  SweepGrid grid;
+  grid.methods = opt.methods;
+  grid.rates = opt.rates;
+  grid.reps = opt.reps;
+  grid.seed = opt.seed;
+  const std::vector<SweepEpisode> cells = grid.cells();
   SweepResult out;
-  for (const auto& m : opt.methods)
-    for (double d : opt.rates)
-      for (int rep = 0; rep < opt.reps; ++rep)
-        out.episodes.push_back({m, d, rep, rep_seed(opt.seed, rep), {}, 0, false, {}});
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (static_cast<int>(i % static_cast<size_t>(opt.shard_n)) == opt.shard_k - 1)
+      out.episodes.push_back(cells[i]);
 
-  run_parallel(out.episodes.size(), opt.jobs, opt.progress, [&](std::size_t i) {
-    SweepEpisode& e = out.episodes[i];
-    EpisodeSpec spec = default_spec(sc);
-    spec.method = e.method;
-    spec.detection_rate = e.detection_rate;
-    spec.seed = e.seed;
-    spec.start = opt.start;
-    const EpisodeRun run = run_episode(sc, spec);
-    e.counters = run.result.counters;
-    e.steps = static_cast<int>(run.result.trace.size());
-    e.completed = run.result.completed;
-    e.legs = learning_curve(run.result.trace);
-  });
+  namespace fs = std::filesystem;
+  run_parallel(
+      out.episodes.size(), opt.jobs, opt.progress,
+      [&](std::size_t i) {
+        SweepEpisode& e = out.episodes[i];
+        if (!opt.episodes_dir.empty() && opt.resume)
+          if (auto done = read_episode_file(opt.episodes_dir, e)) {
+            e = *done;
+            return;
+          }
+        const fs::path file =
+            opt.episodes_dir.empty() ? fs::path() : fs::path(opt.episodes_dir) / episode_file_name(e);
+        if (!file.empty()) {
+          fs::create_directories(opt.episodes_dir);
+          fs::remove(file.string() + ".failed");
+          std::ofstream(file.string() + ".running").put('\n');
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+          EpisodeSpec spec = default_spec(sc);
+          spec.method = e.method;
+          spec.detection_rate = e.detection_rate;
+          spec.seed = e.seed;
+          spec.world = opt.world;
+          spec.perception = opt.perception;
+          spec.start = opt.start;
+          // NT's planning part from the checks made, not the wall clock: the same bytes on
+          // every machine, in every shard
+          spec.modelled_planning_time = true;
+          const EpisodeRun run = run_episode(sc, spec);
+          e.counters = run.result.counters;
+          e.steps = static_cast<int>(run.result.trace.size());
+          e.completed = run.result.completed;
+          e.legs = learning_curve(run.result.trace);
+          e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        } catch (const std::exception& ex) {
+          if (!file.empty()) {
+            fs::remove(file.string() + ".running");
+            std::ofstream(file.string() + ".failed") << ex.what() << '\n';
+          }
+          throw;
+        }
+        if (!file.empty()) {
+          write_episode_file(opt.episodes_dir, e);
+          fs::remove(file.string() + ".running");
+        }
+      },
+      opt.progress_lines);
 
+  if (opt.shard_n == 1) out.summary = summarize(out.episodes, opt.methods, opt.rates, opt.reps);
+  return out;
+}
+
+std::vector<SummaryRow> summarize(const std::vector<SweepEpisode>& episodes,
+                                  const std::vector<std::string>& methods,
+                                  const std::vector<double>& rates, int reps) {
   // summary per (method, rate), in input order
+  std::vector<SummaryRow> summary;
   size_t i = 0;
-  for (const auto& m : opt.methods)
-    for (double d : opt.rates) {
+  for (const auto& m : methods)
+    for (double d : rates) {
       SummaryRow row;
       row.method = m;
       row.detection_rate = d;
       std::vector<double> g, a, ie, nt, rad;
-      for (int rep = 0; rep < opt.reps; ++rep, ++i) {
-        const SweepEpisode& e = out.episodes[i];
+      for (int rep = 0; rep < reps; ++rep, ++i) {
+        const SweepEpisode& e = episodes.at(i);
         g.push_back(e.counters.gestures());
         a.push_back(e.counters.robot_actions());
         ie.push_back(e.counters.ie_s);
@@ -108,16 +169,16 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
         rad.push_back(e.counters.rad());
         row.completed += e.completed ? 1 : 0;
       }
-      row.episodes = opt.reps;
+      row.episodes = reps;
       double sd_unused;
       mean_sd(g, row.gestures_mean, row.gestures_sd);
       mean_sd(a, row.actions_mean, row.actions_sd);
       mean_sd(ie, row.ie_mean, sd_unused);
       mean_sd(nt, row.nt_mean, sd_unused);
       mean_sd(rad, row.rad_mean, sd_unused);
-      out.summary.push_back(row);
+      summary.push_back(row);
     }
-  return out;
+  return summary;
 }
 
 std::string counters_csv_columns() {
@@ -140,10 +201,12 @@ std::string counters_csv(const loop::Counters& c) {
 
 std::string results_csv(const SweepResult& r) {
   std::ostringstream s;
-  s << "method,detection_rate,rep,seed,completed,steps," << counters_csv_columns() << '\n';
+  s << "method,detection_rate,rep,seed,completed,steps," << counters_csv_columns()
+    << ",detection_rate_measured\n";
   for (const auto& e : r.episodes)
     s << e.method << ',' << fmt(e.detection_rate) << ',' << e.rep << ',' << e.seed << ','
-      << (e.completed ? 1 : 0) << ',' << e.steps << ',' << counters_csv(e.counters) << '\n';
+      << (e.completed ? 1 : 0) << ',' << e.steps << ',' << counters_csv(e.counters) << ','
+      << fmt(e.counters.detection_rate_measured()) << '\n';
   return s.str();
 }
 

@@ -23,7 +23,16 @@ struct SweepOptions {
   int reps = 20;
   int jobs = 1;
   std::uint64_t seed = 1;
+  // the world and perception of every episode (issue 17; section 4.1 is symbolic + oracle)
+  std::string world = "symbolic", perception = "oracle";
+  // shard K of N (1-based): the episodes i of the grid with i % N == K - 1
+  int shard_k = 1, shard_n = 1;
+  // when set, each episode's result is written there as its own file (episode_files.h),
+  // and with `resume` an episode whose file is there is read, not run again
+  std::string episodes_dir;
+  bool resume = false;
   bool progress = false;                  // draw a progress bar on stderr
+  int progress_lines = 0;                 // else, when > 0: one line per this many episodes
   const pil::Knowledge* start = nullptr;  // learnt associations every episode starts from
 };
 
@@ -36,6 +45,7 @@ struct SweepEpisode {
   int steps = 0;
   bool completed = false;
   std::vector<LegCounts> legs;  // the episode's learning curve (learning.h), in its own slot
+  double wall_s = 0.0;          // the wall-clock time it took (not in results.csv)
 };
 
 struct SweepResult {
@@ -43,12 +53,17 @@ struct SweepResult {
   std::vector<SummaryRow> summary;     // one row per (method, rate), in the same order
 };
 
+// runs the options' shard of the grid (all of it for 1/1); the summary only for the whole grid
 SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt);
+// the summary rows of a whole grid's episodes (method-major, then rate, then repetition)
+std::vector<SummaryRow> summarize(const std::vector<SweepEpisode>& episodes,
+                                  const std::vector<std::string>& methods,
+                                  const std::vector<double>& rates, int reps);
 
 // calls work_on(i) for every i < n on `jobs` threads (items taken in order, each call
 // writing only its own slot), with a progress bar on stderr; rethrows the first exception
 void run_parallel(std::size_t n, int jobs, bool progress,
-                  const std::function<void(std::size_t)>& work_on);
+                  const std::function<void(std::size_t)>& work_on, int progress_lines = 0);
 // the counters of one episode as CSV columns (the header, then the values)
 std::string counters_csv_columns();
 std::string counters_csv(const loop::Counters& c);

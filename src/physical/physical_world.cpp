@@ -105,6 +105,7 @@ PhysicalWorld::~PhysicalWorld() = default;
 
 std::optional<std::string> PhysicalWorld::blocked_at(const Eigen::VectorXd& q,
                                                      const std::vector<int>& ignore) const {
+  ++checks_;
   Eigen::VectorXd full = sim_.targets();
   arm_.scatter(q, full);
   if (auto hit = sim_.collision_at(full, ignore)) return hit;
@@ -176,8 +177,12 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
   // NT: the simulated time of the robot's motions (the user's moves left out) and the wall
   // time it spent planning them
   const double t0 = sim_.time(), user0 = user_time_, wall0 = plan_wall_;
+  const long checks0 = checks_;
   auto nt = [&] {
-    const double exec = sim_.time() - t0 - (user_time_ - user0), plan = plan_wall_ - wall0;
+    const double exec = sim_.time() - t0 - (user_time_ - user0);
+    const double plan = options_.plan_check_cost_s > 0.0
+                            ? static_cast<double>(checks_ - checks0) * options_.plan_check_cost_s
+                            : plan_wall_ - wall0;
     nt_exec_s_ += exec;
     nt_plan_s_ += plan;
     return exec + plan;

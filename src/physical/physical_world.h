@@ -98,6 +98,10 @@ struct PhysicalOptions {
   // before it hands over with its eyes on (set_palm_eyes), the arm with the leg waits this
   // high above where it expects the palm, out of the head camera's line of sight to it (m)
   double pre_handover_height = 0.12;
+  // NT's planning part: 0 = the wall-clock time the planning took (machine-dependent); > 0:
+  // a model of it, this many seconds per collision and margin check the planning made (so
+  // that a sweep gives the same bytes on every machine and in every shard)
+  double plan_check_cost_s = 0.0;
   // OMPL, for moves whose straight path is blocked; its seed is the episode's planning seed,
   // from which each query takes its own (so that the same episode plans the same paths)
   plan::PlannerOptions planner;
@@ -295,6 +299,7 @@ class PhysicalWorld final : public task::World {
   bool handing_over_ = false;  // the user's hand is held out, the robot believes at:
   Eigen::Vector3d palm_estimate_ = Eigen::Vector3d::Zero();
   double plan_wall_ = 0.0;  // wall-clock time spent planning, all actions so far
+  mutable long checks_ = 0;  // collision and margin checks made (blocked_at), all so far
   double nt_plan_s_ = 0.0, nt_exec_s_ = 0.0;
   double max_tracking_error_ = 0.0;
   Eigen::VectorXd vmax_, amax_;             // the arm's limits in use

@@ -97,6 +97,37 @@ PY
     && fail "the physical trace under faults equals the symbolic one"
   grep -q "handover failed\|placement failed\|slipped" "$tmp/fp/trace.tsv" || fail "no fault in the trace notes"
   ;;
+sweep_shards_merge)
+  # issue 17: three shards merged give the bytes of one sweep, in the symbolic and the
+  # physical world; --resume runs only what is missing; bad shards are refused
+  for world in symbolic physical; do
+    if [ $world = symbolic ]; then sc=$scene; grid=(--reps 3 --rates 0.6,1.0)
+    else printf '{"task": {"tables": 1}}' > "$tmp/one.json"; sc=$tmp/one.json
+         grid=(--world physical --methods pil2,reactive --rates 1.0 --reps 1); fi
+    "$pilsim" sweep "$sc" "${grid[@]}" --out "$tmp/$world/whole" -q || fail "$world sweep"
+    for k in 1 2 3; do
+      "$pilsim" sweep "$sc" "${grid[@]}" --shard $k/3 --out "$tmp/$world/s$k" -q || fail "$world shard $k"
+    done
+    "$pilsim" merge "$tmp/$world"/s{1,2,3} --out "$tmp/$world/merged" -q || fail "$world merge"
+    for f in results.csv summary.json comparison.md learning.csv figure4.png; do
+      cmp "$tmp/$world/whole/$f" "$tmp/$world/merged/$f" || fail "$world: merged $f differs"
+    done
+  done
+  # resume: one episode file gone, one episode run again, the same results
+  rm "$tmp/symbolic/whole/episodes/pil2_d0.600_r01.json"
+  "$pilsim" sweep "$scene" --reps 3 --rates 0.6,1.0 --out "$tmp/symbolic/whole" --resume -q || fail "resume"
+  [ -s "$tmp/symbolic/whole/episodes/pil2_d0.600_r01.json" ] || fail "resume did not run the missing one"
+  cmp "$tmp/symbolic/whole/results.csv" "$tmp/symbolic/merged/results.csv" || fail "resumed results differ"
+  "$pilsim" sweep "$scene" --reps 2 --out "$tmp/symbolic/whole" --resume -q 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] && grep -q "another grid" "$tmp/err" || fail "resume of another grid: $rc $(cat "$tmp/err")"
+  "$pilsim" sweep --status "$tmp/symbolic/s2" | grep -q "shard 2/3: 16 of 16 episodes done" || fail "status"
+  for bad in 0/3 4/3 a/b 3; do
+    "$pilsim" sweep "$scene" --shard $bad --out "$tmp/bad" -q 2> "$tmp/err"; rc=$?
+    [ $rc -eq 2 ] && grep -q -- "--shard: expected K/N" "$tmp/err" || fail "--shard $bad: $rc"
+  done
+  "$pilsim" merge "$tmp/symbolic/s1" "$tmp/symbolic/s1" --out "$tmp/bad" -q 2> "$tmp/err"
+  grep -q "given twice" "$tmp/err" || fail "a shard twice: $(cat "$tmp/err")"
+  ;;
 render_writes_pngs)
   # issue 5: pilsim render writes RGB, 16-bit depth and id PNGs of the scenario's size
   printf '{"camera": {"width": 320, "height": 200, "hfov_deg": 60}}' > "$tmp/cam.json"
