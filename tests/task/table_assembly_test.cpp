@@ -142,6 +142,41 @@ TEST(TableAssembly, DoneWhenEveryLegIsDelivered) {
   EXPECT_TRUE(t.redundant(A(t, "object")));
 }
 
+TEST(TableAssembly, TheBookFollowsWhatTheWorldSawBecomeOfALegLetGo) {
+  // issue 14: a physical world says what became of the leg the hand let go at the palm;
+  // the task does not decide it (section 2.1's delivery happens only when it happened)
+  auto t = paper_task();
+  for (const char* a : {"object", "close", "human"}) t.apply(A(t, a));
+  task::Effect e = t.apply(A(t, "open"), {task::Release::Kind::on_table, "it fell beside the palm"});
+  EXPECT_FALSE(e.delivered);
+  EXPECT_TRUE(e.dropped);
+  EXPECT_EQ(e.note, "it fell beside the palm");
+  EXPECT_EQ(t.leg(0), task::LegState::stack) << "a leg to fetch again";
+  EXPECT_EQ(t.held_leg(), -1);
+  EXPECT_FALSE(t.hand_closed());
+  EXPECT_EQ(t.object_target(), 0) << "the fallen leg is the next to fetch";
+  // fetched again and lost on the floor
+  for (const char* a : {"object", "close", "human"}) t.apply(A(t, a));
+  e = t.apply(A(t, "open"), {task::Release::Kind::lost, "fell to the floor"});
+  EXPECT_TRUE(e.dropped);
+  EXPECT_EQ(t.leg(0), task::LegState::lost);
+  EXPECT_EQ(t.legs_lost(), 1);
+  // the next one taken: delivered, with the world's note in brackets
+  for (const char* a : {"object", "close", "human"}) t.apply(A(t, a));
+  e = t.apply(A(t, "open"), {task::Release::Kind::delivered, "caught at its end"});
+  EXPECT_TRUE(e.delivered);
+  EXPECT_EQ(e.note, "delivered leg 1 into the palm (caught at its end)");
+  EXPECT_EQ(t.legs_delivered(), 1);
+  // the book's own rule without a world's word (the symbolic world)
+  for (const char* a : {"object", "close", "human"}) t.apply(A(t, a));
+  EXPECT_TRUE(t.apply(A(t, "open")).delivered);
+  // a grasp that missed: the arm no longer counts as at the leg
+  t.apply(A(t, "object"));
+  ASSERT_TRUE(t.redundant(A(t, "object")));
+  t.lose_place();
+  EXPECT_FALSE(t.redundant(A(t, "object"))) << "reaching for the leg means something again";
+}
+
 TEST(SymbolicWorld, DurationsComeFromTheTimingModel) {
   task::TimingModel tm;
   task::SymbolicWorld w(paper_task(), tm);

@@ -64,6 +64,26 @@ TEST(VirtualUser, RecoversFromAWrongExecution) {
   EXPECT_EQ(u.intent(t).action, A("open"));
 }
 
+TEST(VirtualUser, AUserWhoseLegCouldNotBePutDownAsksForThePalmInstead) {
+  // issue 14: the world could not carry out the move to a location (the spot is taken): the
+  // user asks for the other delivery, and the other way round
+  user::UserProfile p;
+  p.plan = {user::Delivery::location};
+  user::VirtualUser u(kTV, p, pil::Rng(1));
+  task::TableAssembly t(kTV, {1, 4, 2});
+  t.apply(A("object"));
+  t.apply(A("close"));
+  EXPECT_EQ(u.intent(t).action, A("location"));
+  u.observe_failed(A("location"), t);
+  EXPECT_EQ(u.intent(t).action, A("human"));
+  u.observe_failed(A("human"), t);
+  EXPECT_EQ(u.intent(t).action, A("location"));
+  // a failure with nothing held changes no plan
+  task::TableAssembly empty(kTV, {1, 4, 2});
+  u.observe_failed(A("object"), empty);
+  EXPECT_EQ(u.intent(empty).action, A("object"));
+}
+
 TEST(VirtualUser, FeedbackHabits) {
   user::UserProfile p;
   p.thumb_up_when_right = 0.0;
