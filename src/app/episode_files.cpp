@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/factory.h"
+#include "app/interrupt.h"
 #include "app/json_reader.h"
 
 namespace app {
@@ -84,9 +85,11 @@ LegCounts leg_from(const nlohmann::json& j) {
   return l;
 }
 
-// writes text atomically: a temporary name beside the file, then a rename
+// writes text atomically: a temporary name beside the file, then a rename; a SIGINT or
+// SIGTERM meanwhile waits until the file is whole (interrupt.h)
 void write_atomically(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.string() + ".tmp";
+  Commit commit;
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;

@@ -11,6 +11,7 @@ namespace {
 
 std::atomic<int> g_signal{0};
 std::atomic<int> g_commits{0};
+std::atomic<const char*> g_note{nullptr};
 
 // async-signal-safe: write(2) and _exit(2) only
 [[noreturn]] void stop(int sig, const char* what) {
@@ -25,7 +26,10 @@ std::atomic<int> g_commits{0};
 
 void on_signal(int sig) {
   g_signal.store(sig);
-  if (g_commits.load() == 0) stop(sig, "no output written");
+  if (g_commits.load() == 0) {
+    const char* note = g_note.load();
+    stop(sig, note ? note : "no output written");
+  }
 }
 
 }  // namespace
@@ -40,6 +44,13 @@ void install_interrupt_handlers() {
 }
 
 int interrupt_signal() { return g_signal.load(); }
+
+void set_interrupt_note(const char* note) { g_note.store(note); }
+
+const char* interrupt_note_or(const char* fallback) {
+  const char* n = g_note.load();
+  return n ? n : fallback;
+}
 
 Commit::Commit() { g_commits.fetch_add(1); }
 Commit::~Commit() { g_commits.fetch_sub(1); }

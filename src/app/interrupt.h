@@ -9,6 +9,12 @@ namespace app {
 // installs the handlers (once, at the start of main)
 void install_interrupt_handlers();
 
+// what the stop message says was left (it must outlive the run; nullptr: "no output
+// written"), e.g. a sweep's finished episode files, which --resume goes on from
+void set_interrupt_note(const char* note);
+// the note set, else `fallback`
+const char* interrupt_note_or(const char* fallback);
+
 // the signal received so far (0: none)
 int interrupt_signal();
 

@@ -13,6 +13,7 @@
 
 #include "app/episode_files.h"
 #include "app/factory.h"
+#include "app/interrupt.h"
 
 namespace app {
 namespace {
@@ -140,6 +141,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
         if (!file.empty()) {
           write_episode_file(opt.episodes_dir, e);
           fs::remove(file.string() + ".running");
+          stop_if_interrupted(interrupt_note_or("no output written"));
         }
       },
       opt.progress_lines);

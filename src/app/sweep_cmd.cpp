@@ -16,6 +16,7 @@
 #include "app/episode_files.h"
 #include "app/factory.h"
 #include "app/figure.h"
+#include "app/interrupt.h"
 #include "app/learning.h"
 #include "app/outputs.h"
 #include "app/stats.h"
@@ -166,7 +167,11 @@ int cmd_sweep(const SweepArgs& a) {
       a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.seed = a.seed_set ? a.seed : sc.seed;
   opt.progress = !a.quiet && isatty(STDERR_FILENO);
-  opt.episodes_dir = episodes_dir(a.out);
+  // episodes as files where they are worth keeping: the full loop, a shard, a resumable
+  // sweep (a symbolic sweep of a whole grid takes seconds and keeps them in memory only)
+  const bool files = a.world != "symbolic" || a.perception != "oracle" || opt.shard_n > 1 ||
+                     opt.resume;
+  if (files) opt.episodes_dir = episodes_dir(a.out);
   SweepGrid grid;
   grid.scenario = file;
   grid.world = opt.world;
@@ -182,13 +187,21 @@ int cmd_sweep(const SweepArgs& a) {
     const std::size_t mine = n / opt.shard_n + (n % opt.shard_n > std::size_t(opt.shard_k - 1));
     if (!a.quiet && !opt.progress) opt.progress_lines = std::max<int>(1, static_cast<int>(mine / 10));
   }
+  // every input checked before anything is written
+  pil::Knowledge start;
+  opt.start = start_from(sc, "", start);
   if (opt.resume && std::filesystem::exists(std::filesystem::path(a.out) / "sweep.json") &&
       !same_grid(read_grid(a.out), grid))
     throw InputError("--resume: " + a.out + "/sweep.json is another grid (or another shard)");
-  write_grid(a.out, grid);
+  if (files) {
+    write_grid(a.out, grid);
+    // interrupted, the sweep leaves the episodes it finished, whole, for --resume
+    static std::string note;
+    note = "no output written; the episodes done are in " + episodes_dir(a.out) +
+           " (pilsim sweep --resume goes on)";
+    set_interrupt_note(note.c_str());
+  }
 
-  pil::Knowledge start;
-  opt.start = start_from(sc, "", start);
 
   const auto t0 = std::chrono::steady_clock::now();
   const SweepResult r = run_sweep(sc, opt);

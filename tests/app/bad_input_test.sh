@@ -170,6 +170,24 @@ interrupted)
     [ ! -e "$out" ] || fail "$* left $(ls -A "$out")"
   }
   interrupt TERM 1 143 "$tmp/sweep" "$pilsim" sweep "$scene" --reps 20000 --jobs 2
+  # a sweep that keeps its episodes as files (issue 17) leaves the finished ones, whole, and
+  # says so; no results, no temporary file
+  "$pilsim" sweep "$scene" --reps 20000 --jobs 2 --resume --out "$tmp/rs" -q 2> "$tmp/err" &
+  pid=$!
+  sleep 3
+  kill -TERM $pid
+  wait $pid; rc=$?
+  [ $rc -eq 143 ] || fail "resumable sweep after SIGTERM: exit $rc"
+  grep -q "no output written; the episodes done are in $tmp/rs/episodes" "$tmp/err" || fail "$(cat "$tmp/err")"
+  [ ! -e "$tmp/rs/results.csv" ] || fail "results.csv written"
+  ! ls "$tmp/rs/episodes" | grep -q '\.tmp$' || fail "a temporary episode file left"
+  python3 - "$tmp/rs/episodes" <<'PY' || fail "an episode file is not whole"
+import json, os, sys
+names = [n for n in os.listdir(sys.argv[1]) if n.endswith(".json")]
+assert names, "no episode kept"
+for n in names:
+    json.load(open(os.path.join(sys.argv[1], n)))
+PY
   interrupt INT 2 130 "$tmp/run" env -u DISPLAY "$pilsim" run "$scene" --world physical --perception oracle
   ;;
 fuzz_regressions)

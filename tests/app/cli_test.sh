@@ -104,7 +104,8 @@ sweep_shards_merge)
     if [ $world = symbolic ]; then sc=$scene; grid=(--reps 3 --rates 0.6,1.0)
     else printf '{"task": {"tables": 1}}' > "$tmp/one.json"; sc=$tmp/one.json
          grid=(--world physical --methods pil2,reactive --rates 1.0 --reps 1); fi
-    "$pilsim" sweep "$sc" "${grid[@]}" --out "$tmp/$world/whole" -q || fail "$world sweep"
+    # (--resume on a new folder: the whole grid, its episodes kept as files)
+    "$pilsim" sweep "$sc" "${grid[@]}" --out "$tmp/$world/whole" --resume -q || fail "$world sweep"
     for k in 1 2 3; do
       "$pilsim" sweep "$sc" "${grid[@]}" --shard $k/3 --out "$tmp/$world/s$k" -q || fail "$world shard $k"
     done
