@@ -102,7 +102,7 @@ struct Frames {
         std::ofstream out(cam_file);
         out.precision(17);
         for (int i = 0; i < kFrames; ++i) {
-          const auto s = scene.sample(77, i, perception::Split::held_out);
+          const auto s = scene.sample(77, i, perception::Split::held_out, perception::SensorSpec{});
           const vision::PinholeCamera c = perception::pinhole(s.view.camera);
           cv::imwrite((dir / (std::to_string(i) + "_rgb.png")).string(), s.view.frame.rgb);
           cv::imwrite((dir / (std::to_string(i) + "_depth.png")).string(),

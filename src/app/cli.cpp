@@ -94,6 +94,7 @@ struct RunArgs {
   std::string scenario, out = "out", method, world, perception, learnt, dump_images;
   std::uint64_t seed = 0;
   double rate = -1.0;
+  double noise_scale = -1.0;  // < 0: the scenario's camera.sensor.noise_scale
   bool seed_set = false, quiet = false, dump_state = false;
 };
 
@@ -123,7 +124,8 @@ void parse_size(const std::string& s, int& w, int& h) {
 }
 
 int cmd_run(const RunArgs& a) {
-  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
+  Scenario sc = load_scenario(a.scenario.empty() ? default_scenario() : a.scenario);
+  if (a.noise_scale >= 0) sc.camera.sensor.noise_scale = a.noise_scale;
   EpisodeSpec spec = default_spec(sc);
   if (!a.method.empty()) {
     if (!canonical_method(a.method))
@@ -336,6 +338,10 @@ int main(int argc, char** argv) {
   run->add_option("--perception", ra.perception, "oracle or camera")
       ->check(CLI::IsMember({"oracle", "camera"}));
   run->add_option("--learnt", ra.learnt, "start from the associations of a learnt.json");
+  run->add_option("--noise-scale", ra.noise_scale,
+                  "camera perception: the head camera's sensor noise (0 ideal, 1 the scenario's "
+                  "camera.sensor)")
+      ->check(number_in(0.0, 10.0));
   run->add_flag("--dump-state", ra.dump_state,
                 "physical world: write state.jsonl, the body poses after every action and gaze");
   run->add_option("--dump-images", ra.dump_images,
@@ -389,6 +395,9 @@ int main(int argc, char** argv) {
   dataset_sc->add_option("--split", dsa.split, "users and lighting: train, held_out or any")
       ->capture_default_str()
       ->check(CLI::IsMember({"train", "held_out", "any"}));
+  dataset_sc->add_option("--noise-scale", dsa.noise_scale,
+                         "the head camera's sensor noise (0 ideal; default the scenario's, 1)")
+      ->check(number_in(0.0, 10.0));
   dataset_sc->add_flag("--quiet,-q", dsa.quiet, "print nothing");
 
   TrainArgs tra;
@@ -396,6 +405,12 @@ int main(int argc, char** argv) {
       cli.add_subcommand("train-detector", "train the gesture detector's classifier on a dataset");
   train_sc->add_option("dir", tra.dir, "dataset folder (pilsim dataset)")->required();
   train_sc->add_option("--out", tra.out, "model file")->capture_default_str();
+  train_sc->add_option("--noise-scale", tra.noise_scales,
+                       "train on an ideal dataset's samples through the sensor at each of these "
+                       "noise scales")
+      ->delimiter(',')
+      ->check(number_in(0.0, 10.0));
+  train_sc->add_option("--scenario", tra.scenario, "the scenario whose camera.sensor is applied");
   train_sc->add_flag("--quiet,-q", tra.quiet, "print nothing");
 
   EvalArgs eva;
@@ -407,6 +422,12 @@ int main(int argc, char** argv) {
   eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
   eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.6)")
       ->check(number_in(0.0, 1.0));
+  eval_sc->add_option("--noise-scale", eva.noise_scales,
+                      "evaluate at these sensor noise scales (a dataset made with --noise-scale 0; "
+                      "several: a sweep, with DIR/noise_sweep.png)")
+      ->delimiter(',')
+      ->check(number_in(0.0, 10.0));
+  eval_sc->add_option("--scenario", eva.scenario, "the scenario whose camera.sensor is applied");
   eval_sc->add_flag("--quiet,-q", eva.quiet, "print nothing");
 
   view::ViewArgs va;
@@ -436,6 +457,9 @@ int main(int argc, char** argv) {
                     "follow each action gaze with a face gaze (the paper's section 5)");
   view_sc->add_option("--perception", va.perception, "oracle or camera (default: the scenario's)")
       ->check(CLI::IsMember({"oracle", "camera"}));
+  view_sc->add_option("--noise-scale", va.noise_scale,
+                      "camera perception: the head camera's sensor noise (0 ideal)")
+      ->check(number_in(0.0, 10.0));
   view_sc->add_flag("--quiet,-q", va.quiet, "print nothing");
 
   view::DemoArgs da;
@@ -492,8 +516,8 @@ int main(int argc, char** argv) {
     if (*check) return cmd_check(check_files);
     if (*render_sc) return cmd_render(rna, default_scenario());
     if (*dataset_sc) return cmd_dataset(dsa, default_scenario());
-    if (*train_sc) return cmd_train_detector(tra);
-    if (*eval_sc) return cmd_eval_detector(eva);
+    if (*train_sc) return cmd_train_detector(tra, default_scenario());
+    if (*eval_sc) return cmd_eval_detector(eva, default_scenario());
     if (*view_sc) {
       if (!view_size.empty()) parse_size(view_size, va.width, va.height);
       return view::cmd_view(va, default_scenario());

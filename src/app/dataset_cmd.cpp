@@ -16,6 +16,8 @@
 #include "render/context.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
+#include "perception/scene_view.h"
+#include "app/noise_sweep.h"
 
 namespace app {
 namespace fs = std::filesystem;
@@ -34,8 +36,9 @@ Eigen::Vector3d to_vec(const json& j) {
 perception::Split parse_split(const std::string& s) {
   if (s == "train") return perception::Split::train;
   if (s == "held_out") return perception::Split::held_out;
+  if (s == "shifted") return perception::Split::shifted;
   if (s == "any") return perception::Split::any;
-  throw InputError("--split: expected train, held_out or any, got '" + s + "'");
+  throw InputError("--split: expected train, held_out, shifted or any, got '" + s + "'");
 }
 
 std::string stem(int i) {
@@ -47,7 +50,9 @@ std::string stem(int i) {
 // one labelled view of a dataset as read back
 struct Labelled {
   std::string id;
+  int index = 0;  // i of the sample (its streams)
   int gesture = 0;
+  Eigen::Vector2d motion_px = Eigen::Vector2d::Zero();
   vision::PinholeCamera cam;
   perception::GestureTruth truth;
 };
@@ -85,6 +90,9 @@ Dataset read_dataset(const std::string& dir) {
       const json j = json::parse(line);
       Labelled it;
       it.id = j.at("id").get<std::string>();
+      it.index = std::stoi(it.id);
+      if (j.contains("motion_px"))
+        it.motion_px = {j.at("motion_px").at(0).get<double>(), j.at("motion_px").at(1).get<double>()};
       const auto g = vision::gesture_from_name(j.at("gesture").get<std::string>());
       if (!g || *g < 0) throw InputError("unknown gesture '" + j.at("gesture").dump() + "'");
       it.gesture = *g;
@@ -104,6 +112,8 @@ Dataset read_dataset(const std::string& dir) {
       d.items.push_back(std::move(it));
     } catch (const json::exception& e) {
       throw InputError(labels.string() + ": line " + std::to_string(no) + ": " + e.what());
+    } catch (const std::logic_error& e) {  // stoi
+      throw InputError(labels.string() + ": line " + std::to_string(no) + ": id: " + e.what());
     } catch (const InputError& e) {
       throw InputError(labels.string() + ": line " + std::to_string(no) + ": " + e.what());
     }
@@ -121,6 +131,43 @@ std::pair<cv::Mat, cv::Mat> read_images(const Dataset& d, const Labelled& it) {
   if (depth.empty() || depth.type() != CV_16UC1)
     throw InputError(base + "_depth.png: cannot be read as 16-bit depth");
   return {rgb, depth};
+}
+
+// the dataset's own noise scale (what its images went through)
+double dataset_noise(const Dataset& d) { return d.meta.value("noise_scale", 0.0); }
+
+// the frame the detector gets: the images as stored (scale < 0), or an ideal dataset's images
+// through the sensor at `scale`, with the sample's own sensor stream
+std::pair<cv::Mat, cv::Mat> sensed_images(const Dataset& d, const Labelled& it, double scale,
+                                          const perception::SensorSpec& spec,
+                                          const std::string& stream) {
+  auto [rgb, depth] = read_images(d, it);
+  if (scale < 0) return {rgb, depth};
+  render::Frame f;
+  f.rgb = rgb;
+  depth.convertTo(f.depth, CV_32FC1, 0.001);
+  perception::SensorMotion m;
+  m.px = it.motion_px;
+  const std::string base = (fs::path(d.dir) / it.id).string();
+  m.mask = cv::imread(base + "_moving.png", cv::IMREAD_GRAYSCALE);
+  if (m.mask.empty() && it.motion_px.norm() > 0)
+    throw InputError(base + "_moving.png: cannot be read");
+  perception::SensorSpec sp = spec;
+  sp.noise_scale = scale;
+  pil::Rng rng = pil::Rng::derive(d.meta.value("seed", std::uint64_t{1}), stream);
+  perception::apply_sensor(f, sp, m, rng);
+  return {f.rgb, f.depth};
+}
+
+// the noise scales a command applies to a dataset: its images as stored ({-1}), or the
+// scales given, which need an ideal dataset
+std::vector<double> scales_for(const Dataset& d, const std::vector<double>& given) {
+  if (given.empty()) return {-1.0};
+  if (dataset_noise(d) != 0.0)
+    throw InputError(d.dir + ": --noise-scale needs a dataset of ideal images (pilsim dataset "
+                     "--noise-scale 0); this one was made at noise scale " +
+                     std::to_string(dataset_noise(d)));
+  return given;
 }
 
 }  // namespace
@@ -147,7 +194,8 @@ GestureScene::~GestureScene() = default;
 
 const std::string& GestureScene::driver() const { return impl_->context->description(); }
 
-GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception::Split split) {
+GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception::Split split,
+                                          const perception::SensorSpec& sensor) {
   Sample s;
   const std::string n = std::to_string(i);
   pil::Rng user_rng = pil::Rng::derive(seed, "gesture_user/" + n);
@@ -162,8 +210,35 @@ GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception:
   if (shown.gesture == sim::Gesture::pointing) shown.target = target;
   s.gaze_offset = Eigen::Vector3d(scene_rng.uniform(-0.05, 0.05), scene_rng.uniform(-0.05, 0.05),
                                   scene_rng.uniform(-0.05, 0.05));
+  // one view in ten: Robin holds a leg across the line of sight, hiding part of the hand
+  const bool occlude = scene_rng.uniform() < 0.1;
+  const double o_along = scene_rng.uniform(0.08, 0.2), o_side = scene_rng.uniform(-0.07, 0.07),
+               o_angle = scene_rng.uniform(0.0, M_PI);
   perception::look_for_gesture(world, s.gaze_offset);
+  if (occlude) {
+    const render::Camera head = perception::head_camera(world, impl_->K);
+    const Eigen::Vector3d c = head.X_WC.translation();
+    const Eigen::Vector3d palm = perception::gesture_spot(world.scene(), head, s.user.scene.distance);
+    const Eigen::Vector3d los = (palm - c).normalized();
+    const Eigen::Vector3d right = los.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d up = right.cross(los);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d axis = std::cos(o_angle) * right + std::sin(o_angle) * up;
+    X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+    const double along = std::min(o_along, 0.6 * s.user.scene.distance);
+    X.translation() = palm + s.user.scene.offset - along * los +
+                      o_side * (std::sin(o_angle) * right - std::cos(o_angle) * up);
+    s.user.scene.held_leg = X;
+  }
   s.view = perception::render_gesture(world, *impl_->renderer, impl_->K, shown, s.user, pose_rng);
+  // the robot knows the leg it holds and blanks it from the depth (as CameraPerception does)
+  for (std::size_t b = 0; b < s.view.frame.names.size(); ++b)
+    if (s.view.frame.names[b] == "held_leg")
+      s.view.frame.depth.setTo(0.0f, s.view.frame.ids == static_cast<int>(b + 1));
+  pil::Rng motion_rng = pil::Rng::derive(seed, "gesture_motion/" + n);
+  s.velocity = perception::draw_hand_velocity(motion_rng, 0.05);
+  pil::Rng sensor_rng = pil::Rng::derive(seed, "sensor/" + n);
+  s.motion = perception::sense(s.view, sensor, s.velocity, sensor_rng);
   return s;
 }
 
@@ -267,7 +342,8 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
   const perception::Split split = parse_split(a.split);
   if (fs::exists(a.out) && !(fs::is_directory(a.out) && fs::is_empty(a.out)))
     throw InputError(a.out + ": exists and is not an empty folder");
-  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
+  Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
+  if (a.noise_scale >= 0) sc.camera.sensor.noise_scale = a.noise_scale;
   GestureScene scene(sc);
   if (!a.quiet) std::cerr << "pilsim dataset: " << scene.driver() << "\n";
   const render::Intrinsics K = intrinsics(sc);
@@ -279,11 +355,13 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
   try {
     std::ostringstream labels;
     for (int i = 0; i < a.n; ++i) {
-      const GestureScene::Sample s = scene.sample(a.seed, i, split);
+      const GestureScene::Sample s = scene.sample(a.seed, i, split, sc.camera.sensor);
       const std::string id = stem(i);
       render::write_png(s.view.frame.rgb, (tmp / (id + "_rgb.png")).string());
       render::write_png(render::depth_to_mm16(s.view.frame.depth),
                         (tmp / (id + "_depth.png")).string());
+      // what moves during the exposure, for applying the sensor to an ideal dataset later
+      render::write_png(s.motion.mask, (tmp / (id + "_moving.png")).string());
       const perception::GestureTruth& t = s.view.truth;
       const sim::HandShape& h = t.hand.world;
       json j;
@@ -297,6 +375,8 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
       j["ray_dir"] = vec(h.index_ray_dir);
       j["thumb_dir"] = vec(h.thumb_dir);
       j["in_view"] = t.in_view;
+      j["velocity"] = vec(s.velocity);
+      j["motion_px"] = json::array({s.motion.px.x(), s.motion.px.y()});
       json X = json::array();
       for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) X.push_back(s.view.camera.X_WC.matrix()(r, c));
@@ -325,6 +405,7 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
                  {"n", a.n},
                  {"seed", a.seed},
                  {"split", perception::split_name(split)},
+                 {"noise_scale", sc.camera.sensor.noise_scale},
                  {"width", K.width},
                  {"height", K.height},
                  {"fx", K.fx},
@@ -346,22 +427,28 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
   return 0;
 }
 
-int cmd_train_detector(const TrainArgs& a) {
+int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario) {
   const Dataset d = read_dataset(a.dir);
+  const std::vector<double> scales = scales_for(d, a.noise_scales);
+  const perception::SensorSpec spec =
+      load_scenario(a.scenario.empty() ? default_scenario : a.scenario).camera.sensor;
   vision::GestureDetector det;
   std::vector<std::vector<float>> X;
   std::vector<int> y;
   int missed = 0;
-  for (const Labelled& it : d.items) {
-    const auto [rgb, depth] = read_images(d, it);
-    const vision::HandObservation o = det.observe(rgb, depth, it.cam);
-    if (!o.found) {
-      ++missed;
-      continue;
+  for (const Labelled& it : d.items)
+    for (std::size_t k = 0; k < scales.size(); ++k) {
+      // each scale its own draws, apart from the evaluation's ("sensor/i")
+      const auto [rgb, depth] = sensed_images(
+          d, it, scales[k], spec, "sensor_train/" + std::to_string(it.index) + "/" + std::to_string(k));
+      const vision::HandObservation o = det.observe(rgb, depth, it.cam);
+      if (!o.found) {
+        ++missed;
+        continue;
+      }
+      X.push_back(o.features);
+      y.push_back(it.gesture);
     }
-    X.push_back(o.features);
-    y.push_back(it.gesture);
-  }
   if (X.empty()) throw InputError(a.dir + ": no hand found in any sample");
   det.train(X, y);
   const fs::path out = fs::absolute(a.out);
@@ -384,8 +471,11 @@ int cmd_train_detector(const TrainArgs& a) {
   return 0;
 }
 
-int cmd_eval_detector(const EvalArgs& a) {
+int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
   const Dataset d = read_dataset(a.dir);
+  const std::vector<double> scales = scales_for(d, a.noise_scales);
+  const perception::SensorSpec spec =
+      load_scenario(a.scenario.empty() ? default_scenario : a.scenario).camera.sensor;
   const std::string model = a.model.empty() ? default_detector_model() : a.model;
   vision::GestureDetector det = [&] {
     try {
@@ -395,24 +485,59 @@ int cmd_eval_detector(const EvalArgs& a) {
     }
   }();
   if (a.threshold >= 0) det.options().confidence_threshold = a.threshold;
-  EvalTally tally;
-  for (const Labelled& it : d.items) {
-    const auto [rgb, depth] = read_images(d, it);
-    const auto t0 = std::chrono::steady_clock::now();
-    const vision::HandDetection det_r = det.detect(rgb, depth, it.cam);
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    tally.add(it.gesture, det_r, it.truth, secs);
-  }
-  json j = tally.json();
+  std::vector<EvalTally> tallies(scales.size());
+  for (std::size_t k = 0; k < scales.size(); ++k)
+    for (const Labelled& it : d.items) {
+      const auto [rgb, depth] =
+          sensed_images(d, it, scales[k], spec, "sensor/" + std::to_string(it.index));
+      const auto t0 = std::chrono::steady_clock::now();
+      const vision::HandDetection det_r = det.detect(rgb, depth, it.cam);
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      tallies[k].add(it.gesture, det_r, it.truth, secs);
+    }
+  // the figures at the dataset's own noise (or the first scale given), and the sweep
+  json j = tallies.front().json();
   j["dataset"] = a.dir;
   j["model"] = model;
   j["confidence_threshold"] = det.options().confidence_threshold;
+  j["noise_scale"] = scales.front() < 0 ? dataset_noise(d) : scales.front();
   const std::string out = a.json.empty() ? (fs::path(a.dir) / "eval.json").string() : a.json;
   const fs::path op = fs::absolute(out);
-  write_files(op.parent_path().string(), {{op.filename().string(), j.dump(2) + "\n"}});
-  if (!a.quiet)
-    std::cout << "eval-detector " << a.dir << ":\n" << tally.text() << "  wrote " << out << "\n";
+  std::vector<std::pair<std::string, std::string>> files;
+  std::string sweep_text;
+  if (scales.size() > 1) {
+    json sweep = json::array();
+    std::vector<SweepPoint> points;
+    for (std::size_t k = 0; k < scales.size(); ++k) {
+      json e = tallies[k].json();
+      sweep.push_back({{"noise_scale", scales[k]},
+                       {"accuracy", e["accuracy"]},
+                       {"per_class", e["per_class"]},
+                       {"confusion", e["confusion"]["counts"]}});
+      SweepPoint p;
+      p.scale = scales[k];
+      p.overall = e["accuracy"].get<double>();
+      for (int g = 0; g < vision::kGestures; ++g) p.per_class[g] = tallies[k].accuracy(g);
+      points.push_back(p);
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(2) << "  noise " << scales[k] << ": "
+           << std::setprecision(1) << 100 * p.overall << " % (";
+      for (int g = 0; g < vision::kGestures; ++g)
+        line << (g ? " " : "") << vision::gesture_name(g) << " " << 100 * p.per_class[g];
+      sweep_text += line.str() + ")\n";
+    }
+    j["noise_sweep"] = sweep;
+    const std::string png = op.stem().string() == "eval" ? "noise_sweep.png"
+                                                          : op.stem().string() + "_noise_sweep.png";
+    files.push_back({png, noise_sweep_png(points, d.meta.value("split", std::string("?")))});
+  }
+  files.insert(files.begin(), {op.filename().string(), j.dump(2) + "\n"});
+  write_files(op.parent_path().string(), files);
+  if (!a.quiet) {
+    std::cout << "eval-detector " << a.dir << ":\n" << tallies.front().text() << sweep_text;
+    std::cout << "  wrote " << out << (files.size() > 1 ? ", " + files[1].first : "") << "\n";
+  }
   return 0;
 }
 

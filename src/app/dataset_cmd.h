@@ -13,6 +13,7 @@
 
 #include "app/scenario.h"
 #include "perception/gesture_view.h"
+#include "perception/sensor_model.h"
 #include "vision/gesture_detector.h"
 
 namespace app {
@@ -21,22 +22,31 @@ struct DatasetArgs {
   std::string scenario, out;
   int n = 600;
   std::uint64_t seed = 1;
-  std::string split = "train";  // train, held_out, any
+  std::string split = "train";  // train, held_out, shifted, any
+  double noise_scale = -1;      // < 0: the scenario's camera.sensor.noise_scale
   bool quiet = false;
 };
 struct TrainArgs {
   std::string dir, out = "assets/models/gesture_detector.yml";
+  // sensor noise scales applied to an ideal dataset, each sample once at each (augmentation);
+  // empty: the images as stored
+  std::vector<double> noise_scales;
+  std::string scenario;  // whose camera.sensor is applied ("" = the default scenario)
   bool quiet = false;
 };
 struct EvalArgs {
   std::string dir, model, json;  // model "": the shipped one; json "": <dir>/eval.json
   double threshold = -1;         // < 0: the detector's default
+  // sensor noise scales applied to an ideal dataset (made with --noise-scale 0); empty: the
+  // images as stored. Several: a sweep (eval.json's "noise_sweep", DIR/noise_sweep.png)
+  std::vector<double> noise_scales;
+  std::string scenario;  // whose camera.sensor is applied ("" = the default scenario)
   bool quiet = false;
 };
 
 int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario);
-int cmd_train_detector(const TrainArgs& a);
-int cmd_eval_detector(const EvalArgs& a);
+int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario);
+int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario);
 
 // the shipped model: assets/models/gesture_detector.yml under the asset root
 std::string default_detector_model();
@@ -49,10 +59,16 @@ class GestureScene {
   ~GestureScene();
   struct Sample {
     perception::GestureUser user;
-    perception::GestureView view;
+    perception::GestureView view;  // the frame as the sensor delivered it
     Eigen::Vector3d gaze_offset;
+    Eigen::Vector3d velocity;      // the hand's, during the exposure (m/s)
+    perception::SensorMotion motion;
   };
-  Sample sample(std::uint64_t seed, int i, perception::Split split);
+  // sample i: its user, scene and pose from the seed's streams "gesture_user/i",
+  // "gesture_scene/i", "gesture_pose/i", the hand's motion from "gesture_motion/i" and the
+  // sensor's draws from "sensor/i"
+  Sample sample(std::uint64_t seed, int i, perception::Split split,
+                const perception::SensorSpec& sensor);
   const std::string& driver() const;
 
  private:

@@ -161,6 +161,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     co.K = intrinsics(sc);
     co.time_min_s = sc.detector.time_min_s;
     co.time_max_s = sc.detector.time_max_s;
+    co.sensor = sc.camera.sensor;
     try {
       camera = std::make_unique<perception::CameraPerception>(
           sc.vocab, *phys->world, *phys->sim, *renderer, *detector,

@@ -382,6 +382,34 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   if (!sc.camera.model.empty() && std::filesystem::path(sc.camera.model).is_relative())
     sc.camera.model =
         (std::filesystem::path(file).parent_path() / sc.camera.model).lexically_normal().string();
+  {
+    JsonReader sn = cam.object("sensor");
+    perception::SensorSpec& ss = sc.camera.sensor;
+    ss.noise_scale = sn.ranged("noise_scale", ss.noise_scale, 0, 10, "a scale in [0, 10]");
+    ss.min_range_m = sn.ranged("min_range_m", ss.min_range_m, 0, 5, "a range in [0, 5] metres");
+    ss.max_range_m = sn.ranged("max_range_m", ss.max_range_m, 0.1, 20, "a range in [0.1, 20] metres");
+    if (!(ss.min_range_m < ss.max_range_m)) sn.fail("min_range_m", "a range below max_range_m");
+    ss.axial_a_mm = sn.ranged("axial_a_mm", ss.axial_a_mm, 0, 100, "millimetres in [0, 100]");
+    ss.axial_b_mm = sn.ranged("axial_b_mm", ss.axial_b_mm, 0, 100, "mm per m^2 in [0, 100]");
+    ss.axial_z0_m = sn.ranged("axial_z0_m", ss.axial_z0_m, 0, 5, "a depth in [0, 5] metres");
+    ss.edge_step_m = sn.ranged("edge_step_m", ss.edge_step_m, 0.001, 1, "metres in [0.001, 1]");
+    ss.lateral_px = sn.ranged("lateral_px", ss.lateral_px, 0, 10, "pixels in [0, 10]");
+    ss.edge_dropout = sn.probability("edge_dropout", ss.edge_dropout);
+    ss.dropout = sn.probability("dropout", ss.dropout);
+    ss.quantization_mm =
+        sn.ranged("quantization_mm", ss.quantization_mm, 0, 100, "millimetres in [0, 100]");
+    ss.read_noise = sn.ranged("read_noise", ss.read_noise, 0, 50, "levels in [0, 50]");
+    ss.shot_noise = sn.ranged("shot_noise", ss.shot_noise, 0, 5, "a variance per level in [0, 5]");
+    ss.exposure_target =
+        sn.ranged("exposure_target", ss.exposure_target, 0.01, 1, "a share in [0.01, 1]");
+    ss.max_gain = sn.ranged("max_gain", ss.max_gain, 1, 64, "a gain in [1, 64]");
+    ss.exposure_sd = sn.ranged("exposure_sd", ss.exposure_sd, 0, 1, "a std dev in [0, 1]");
+    ss.white_balance_sd =
+        sn.ranged("white_balance_sd", ss.white_balance_sd, 0, 0.5, "a std dev in [0, 0.5]");
+    ss.exposure_time_s =
+        sn.ranged("exposure_time_s", ss.exposure_time_s, 0, 0.2, "seconds in [0, 0.2]");
+    sn.finish();
+  }
   cam.finish();
 
   JsonReader sw = r.object("sweep");

@@ -11,6 +11,7 @@
 
 #include "app/json_reader.h"
 #include "loop/episode.h"
+#include "perception/sensor_spec.h"
 #include "task/symbolic_world.h"
 #include "task/task_vocabulary.h"
 #include "user/noisy_oracle.h"
@@ -80,6 +81,9 @@ struct Scenario {
     // assets/models/gesture_detector.yml) and the confidence below which it discards
     std::string model;
     double threshold = 0.6;
+    // the head camera's RGB-D sensor (camera.sensor; perception/sensor_model.h): noise_scale
+    // 0 is the ideal camera, 1 the sensor described; --noise-scale overrides it
+    perception::SensorSpec sensor;
   } camera;
   struct Sweep {
     std::vector<std::string> methods;

@@ -18,6 +18,7 @@ CameraPerception::CameraPerception(const task::TaskVocabulary& vocab, const task
       renderer_(renderer),
       detector_(detector),
       rng_(rng),
+      sensor_rng_(rng_.next()),
       options_(options),
       hand_to_vocab_(vision::kGestures, -1) {
   const pil::Vocabulary& v = vocab_.vocab();
@@ -30,9 +31,15 @@ CameraPerception::CameraPerception(const task::TaskVocabulary& vocab, const task
     vocab_to_hand_.push_back(*h);
     hand_to_vocab_[*h] = g;
   }
-  for (int l = 0; l < sim_.model().num_links(); ++l) robot_links_.insert(sim_.model().link_name(l));
+  check_sensor(options_.sensor);
   // this episode's user as the camera sees them, drawn once from the episode's stream
   user_ = draw_gesture_user(rng_, Split::any);
+  // before the user steps in, the robot looks at where gestures are shown, where it hands
+  // legs over and at the table top, and keeps the depth it saw
+  const sim::SceneSpec& sc = sim_.scene();
+  std::vector<Eigen::Vector3d> looks{gesture_gaze_point(sc), sc.user_palm_handover};
+  if (!sc.locations.empty()) looks.push_back(sc.location(0));
+  workspace_.capture(sim_, renderer_, options_.K, looks, options_.sensor, sensor_rng_);
 }
 
 Eigen::Vector3d CameraPerception::aim_of(const task::Target& t) const {
@@ -62,23 +69,28 @@ std::optional<task::Target> CameraPerception::target_of(const Eigen::Vector3d& q
   return best;
 }
 
-cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat& seen_depth,
-                                     bool whole_scene) {
-  std::vector<render::Body> known;
-  const int held = world_.task().held_leg();
-  const std::string held_name = held >= 0 ? "leg" + std::to_string(held) : "";
-  for (render::Body& b : to_bodies(sim_.snapshot()))
-    if (robot_links_.count(b.name) || b.name == held_name ||
-        (whole_scene && b.name.rfind("user", 0) != 0))
-      known.push_back(std::move(b));
-  const render::Frame f = renderer_.render(known, camera);
-  // the known is what is seen where its model says it is, at its depth: a hand held in
+cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat& seen_depth) {
+  const render::Frame f =
+      renderer_.render(workspace_.robot_bodies(sim_, world_.task().held_leg()), camera);
+  // its own body is what is seen where its model says it is, at its depth: a hand held in
   // front of the arm is nearer than the arm and stays
   cv::Mat behind;
   cv::compare(seen_depth, f.depth - 0.02f, behind, cv::CMP_GE);
   cv::Mat mask = (f.ids > 0) & behind;
   // a pixel's worth of margin round the outlines
   cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), 1);
+  // the empty workspace: what is seen at (or beyond) its depth
+  const cv::Mat bg = workspace_.expected_depth(camera);
+  for (int v = 0; v < mask.rows; ++v) {
+    const float* b = bg.ptr<float>(v);
+    const float* z = seen_depth.ptr<float>(v);
+    uchar* m = mask.ptr<uchar>(v);
+    for (int u = 0; u < mask.cols; ++u) {
+      if (b[u] <= 0.0f || z[u] <= 0.0f) continue;
+      const double tol = options_.background_margin_m + 3.0 * axial_sigma_m(options_.sensor, b[u]);
+      if (z[u] >= b[u] - tol) m[u] = 255;
+    }
+  }
   return mask;
 }
 
@@ -86,12 +98,16 @@ vision::HandDetection CameraPerception::look(const ShownGesture& g, const Gestur
                                              const std::optional<Eigen::Vector3d>& near) {
   GestureView view = render_gesture(sim_, renderer_, options_.K, g, user, rng_);
   sim_.set_user_hand_shape(std::nullopt);  // the hand drops once the gesture was seen
-  // self-filtering: the robot knows its own body and what it holds, so it blanks them from
-  // the depth image before it looks for a hand (a held leg is skin-coloured and near); when
-  // it looks for the palm near a point, it blanks the whole scene it knows (the table, the
-  // legs on the rack) and everything farther than the search radius from that point
+  // the frame as the sensor delivers it, the hand moving a little (or in passing)
+  const Eigen::Vector3d velocity =
+      draw_hand_velocity(sensor_rng_, near ? 0.0 : options_.brief_prob);
+  sense(view, options_.sensor, velocity, sensor_rng_);
+  // self-filtering: the robot knows its own body, what it holds and the empty workspace, so it
+  // blanks them from the depth image before it looks for a hand (a held leg and the legs on
+  // the rack are skin-coloured); when it looks for the palm near a point, it also blanks
+  // everything farther than the search radius from that point
   cv::Mat depth = view.frame.depth.clone();
-  depth.setTo(0.0f, known_mask(view.camera, view.frame.depth, near.has_value()));
+  depth.setTo(0.0f, known_mask(view.camera, view.frame.depth));
   const vision::PinholeCamera cam = pinhole(view.camera);
   if (near) {
     const double r = options_.palm_look_m;

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "perception/gesture_view.h"
+#include "perception/sensor_model.h"
+#include "perception/workspace_model.h"
 #include "pil/rng.h"
 #include "render/renderer.h"
 #include "sim/sim_world.h"
@@ -33,6 +35,13 @@ struct CameraPerceptionOptions {
   double time_max_s = 2.5;
   // locate_palm: only what lies this near where the robot expects the palm is looked at (m)
   double palm_look_m = 0.2;
+  // the head camera's sensor (camera.sensor; noise_scale 0: the ideal camera)
+  SensorSpec sensor;
+  // how often a sign is shown in passing, the hand still moving (draw_hand_velocity)
+  double brief_prob = 0.05;
+  // a seen pixel this near the empty workspace's depth (or farther) is the workspace (m; the
+  // sensor's 3 sigma_z is added)
+  double background_margin_m = 0.03;
 };
 
 class CameraPerception final : public task::Perception {
@@ -62,21 +71,23 @@ class CameraPerception final : public task::Perception {
   }
 
   const GestureUser& user() const { return user_; }
+  const WorkspaceModel& workspace() const { return workspace_; }
   // the last detection, for tests and the trace
   const std::optional<vision::HandDetection>& last() const { return last_; }
 
  private:
   std::optional<task::Target> target_of(const Eigen::Vector3d& table_point) const;
   Eigen::Vector3d aim_of(const task::Target& t) const;
-  // the pixels of the robot's own body and the leg it holds (with `whole_scene`, of every
-  // body but the user's), seen from `camera`: where their model is drawn and the seen depth
-  // is not nearer than the model (2 cm)
-  cv::Mat known_mask(const render::Camera& camera, const cv::Mat& seen_depth, bool whole_scene);
+  // what the robot knows of what it sees from `camera`: its own body and the leg it holds
+  // (its model at its joint angles: where the model is drawn and the seen depth is not nearer
+  // than the model's, 2 cm) and the empty workspace (where the seen depth is at or beyond the
+  // workspace's, within background_margin_m)
+  cv::Mat known_mask(const render::Camera& camera, const cv::Mat& seen_depth);
   // poses and renders the hand, blanks the known (and, with `near`, all that is farther than
   // palm_look_m from it) and detects (on_view, last())
   vision::HandDetection look(const ShownGesture& g, const GestureUser& user,
                              const std::optional<Eigen::Vector3d>& near);
-  std::set<std::string> robot_links_;
+  WorkspaceModel workspace_;
 
   const task::TaskVocabulary& vocab_;
   const task::World& world_;
@@ -84,6 +95,7 @@ class CameraPerception final : public task::Perception {
   render::Renderer& renderer_;
   const vision::GestureDetector& detector_;
   pil::Rng rng_;
+  pil::Rng sensor_rng_;  // the sensor's draws and the hand's motion, apart from the user's
   CameraPerceptionOptions options_;
   GestureUser user_;
   std::vector<int> vocab_to_hand_;    // instruction gesture -> vision gesture index

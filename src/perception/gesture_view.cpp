@@ -17,22 +17,33 @@ using Eigen::Vector3d;
 
 constexpr double kDeg = M_PI / 180.0;
 
-// the skin ramp of draw_hand_params (light to dark); a user's tone is at t in [0, 5)
-const Vector3d kTones[] = {{0.96, 0.80, 0.69}, {0.89, 0.69, 0.56}, {0.78, 0.57, 0.43},
-                           {0.62, 0.43, 0.31}, {0.45, 0.30, 0.21}, {0.33, 0.22, 0.16}};
+// skin tones from very light to very dark (sRGB; Fitzpatrick I to VI and beyond the
+// training ramp's ends for the shifted set); a user's tone is at t in [0, 7)
+const Vector3d kTones[] = {{0.98, 0.86, 0.78}, {0.96, 0.80, 0.69}, {0.89, 0.69, 0.56},
+                           {0.78, 0.57, 0.43}, {0.62, 0.43, 0.31}, {0.45, 0.30, 0.21},
+                           {0.33, 0.22, 0.16}, {0.22, 0.14, 0.10}};
 constexpr int kToneSteps = static_cast<int>(std::size(kTones)) - 1;
+const Vector3d kLighter{1.0, 0.93, 0.88}, kDarker{0.15, 0.095, 0.07};  // shifted only
 
 Vector3d tone(double t) {
   const int k = std::clamp(static_cast<int>(t), 0, kToneSteps - 1);
   return kTones[k] + (t - k) * (kTones[k + 1] - kTones[k]);
 }
 
-// shirt colours (sRGB), none of them skin-like (no reds, oranges or browns): training and
-// held-out palettes are disjoint
-const Vector3d kShirtsTrain[] = {{0.20, 0.32, 0.62}, {0.15, 0.45, 0.30}, {0.30, 0.30, 0.33},
-                                 {0.45, 0.25, 0.55}, {0.10, 0.12, 0.20}, {0.55, 0.62, 0.70}};
-const Vector3d kShirtsHeld[] = {
-    {0.12, 0.25, 0.45}, {0.25, 0.50, 0.45}, {0.42, 0.44, 0.48}, {0.30, 0.20, 0.42}};
+// an sRGB colour from hue (degrees), saturation and value
+Vector3d hsv(double h, double s, double v) {
+  h = std::fmod(std::fmod(h, 360.0) + 360.0, 360.0) / 60.0;
+  const int i = static_cast<int>(h);
+  const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  switch (i) {
+    case 0: return {v, t, p};
+    case 1: return {q, v, p};
+    case 2: return {p, v, t};
+    case 3: return {p, q, v};
+    case 4: return {t, p, v};
+    default: return {v, p, q};
+  }
+}
 
 // a value in [lo, hi) taken from alternating bands: `bands` equal bands, the even ones for
 // training and the odd ones held out; `any` uses the whole range
@@ -72,6 +83,8 @@ const char* split_name(Split s) {
       return "train";
     case Split::held_out:
       return "held_out";
+    case Split::shifted:
+      return "shifted";
     case Split::any:
       return "any";
   }
@@ -80,38 +93,62 @@ const char* split_name(Split s) {
 
 GestureUser draw_gesture_user(pil::Rng& rng, Split split) {
   GestureUser u;
-  // the hand: wrist offsets and pose noise as draw_hand_params draws them; the length and
-  // the skin tone from bands that a split owns
+  const bool shifted = split == Split::shifted;
+  // the ranges a split draws from: train and held_out take alternate bands of the same
+  // ranges, shifted lies outside them (docs/vision.md, "Users and scenes")
+  const Split band = shifted ? Split::any : split;
+  const bool side = rng.uniform() < 0.5;  // shifted: below or above a range
+  // the hand: pose noise as draw_hand_params draws it; the length (a child's to a large
+  // adult's), the skin tone and the wrist's habitual turn and tilt from the split's ranges
   u.hand = draw_hand_params(rng, true);
-  u.hand.length = banded(rng, 0.18, 0.20, 4, split);
-  // skin: 10 bands over the ramp's 5 steps; each tone +-0.02 per channel
-  u.hand.skin = tone(banded(rng, 0.0, kToneSteps, 10, split));
+  const double len = banded(rng, 0.135, 0.21, 6, band);
+  u.hand.length = !shifted ? len : side ? 0.115 + (len - 0.135) / 0.075 * 0.02
+                                        : 0.21 + (len - 0.135) / 0.075 * 0.015;
+  const double t = banded(rng, 0.0, kToneSteps, 14, band);
+  u.hand.skin = !shifted ? tone(t)
+                : side   ? kTones[0] + (t / kToneSteps) * (kLighter - kTones[0])
+                         : kTones[kToneSteps] + (t / kToneSteps) * (kDarker - kTones[kToneSteps]);
   for (int c = 0; c < 3; ++c)
     u.hand.skin[c] = std::clamp(u.hand.skin[c] + rng.uniform(-0.02, 0.02), 0.0, 1.0);
+  const double wk = shifted ? 1.6 : 1.0;  // flexion, deviation, roll
+  u.hand.wrist_offset = wk * Vector3d(rng.uniform(-15, 15), rng.uniform(-15, 15),
+                                      rng.uniform(-20, 20)) * kDeg;
   SceneVariation& v = u.scene;
   // the key light: from above, an azimuth in one of 8 bands of 45 degrees around the scene,
   // an elevation of 35 to 75 degrees
-  const double az = banded(rng, 0.0, 2 * M_PI, 8, split);
+  const double az = banded(rng, 0.0, 2 * M_PI, 8, band);
   const double el = rng.uniform(35.0, 75.0) * kDeg;
   v.light.direction =
       -Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  // colour temperature (warm to cool) and brightness
-  const double warm = banded(rng, -1.0, 1.0, 4, split);
-  const double bright = rng.uniform(0.75, 1.1);
-  v.light.colour = bright * Vector3d(0.93 + 0.06 * warm, 0.91, 0.88 - 0.08 * warm);
-  const double amb = rng.uniform(0.22, 0.40);
-  v.light.ambient = Vector3d(amb, amb * 1.04, amb * 1.1);
-  const double grey = rng.uniform(0.55, 0.9);
+  // dim to bright, warm to cool, a green or magenta cast; shifted: dimmer or brighter and
+  // more strongly cast than training saw
+  const double warm = banded(rng, -1.0, 1.0, 4, band) * (shifted ? 1.6 : 1.0);
+  const double tint = rng.uniform(-1.0, 1.0) * (shifted ? 0.12 : 0.06);
+  const double b = rng.uniform(0.0, 1.0);
+  const double bright = !shifted ? 0.35 + 0.95 * b : side ? 0.2 + 0.12 * b : 1.35 + 0.2 * b;
+  const Vector3d cast(0.93 + 0.06 * warm, 0.91 + tint, 0.88 - 0.08 * warm);
+  v.light.colour = bright * cast;
+  const double amb = rng.uniform(0.22, 0.40) * std::sqrt(bright);
+  v.light.ambient = amb * Vector3d(cast.x() / 0.93, cast.y() / 0.91 * 1.04, cast.z() / 0.88 * 1.1);
+  const double grey = rng.uniform(0.35, 0.9);
   v.background = Vector3d(grey, grey * 1.02, grey * 1.05).cwiseMin(1.0);
-  const std::uint64_t n_train = std::size(kShirtsTrain), n_held = std::size(kShirtsHeld);
-  const std::uint64_t pick = rng.below(split == Split::held_out ? n_held
-                                       : split == Split::train  ? n_train
-                                                                : n_train + n_held);
-  v.shirt = split == Split::held_out ? kShirtsHeld[pick]
-            : pick < n_train         ? kShirtsTrain[pick]
-                                     : kShirtsHeld[pick - n_train];
-  v.distance = rng.uniform(0.9, 1.15);
+  // the shirt and sleeves: any colour, hues in 12 bands; one user in eight wears a
+  // skin-like sleeve (near the hand's own tone), one in twelve an orange one (Robin's arm's)
+  const double hue = banded(rng, 0.0, 360.0, 12, band);
+  const double sat = rng.uniform(0.1, 0.85), val = rng.uniform(0.15, 0.85);
+  const double kind = rng.uniform();
+  const double k = rng.uniform(0.85, 1.1);
+  v.shirt = kind < 0.125  ? Vector3d((k * u.hand.skin).cwiseMin(1.0))
+            : kind < 0.21 ? hsv(18 + 14 * sat, 0.7 + 0.2 * val, 0.65 + 0.3 * sat)
+                          : hsv(hue, sat, val);
+  // where the hand is shown: 0.4 to 1.2 m from the camera (shifted: farther), and in one
+  // view in twenty near the edge of the image
+  const double dist = banded(rng, 0.4, 1.2, 8, band);
+  v.distance = shifted ? 1.2 + (dist - 0.4) / 0.8 * 0.25 : dist;
+  const bool edge = rng.uniform() < 0.05;
+  const double edge_side = rng.uniform() < 0.5 ? -1.0 : 1.0;
   v.offset = Vector3d(rng.uniform(-0.06, 0.06), rng.uniform(-0.08, 0.08), rng.uniform(-0.06, 0.06));
+  if (edge) v.offset.y() += edge_side * 0.38 * v.distance;
   return u;
 }
 
@@ -133,6 +170,43 @@ Eigen::Vector3d gesture_spot(const sim::SceneSpec& scene, const render::Camera& 
   const Vector3d spot(scene.user_body.x() - 0.35, scene.user_body.y() + 0.12, 1.15);
   const Vector3d c = head.X_WC.translation();
   return c + distance * (spot - c).normalized();
+}
+
+Eigen::Vector3d draw_hand_velocity(pil::Rng& rng, double brief) {
+  const bool passing = rng.uniform() < brief;
+  const double speed = passing ? rng.uniform(0.2, 0.6) : rng.uniform(0.0, 0.06);
+  // a direction uniform over the sphere
+  const double cz = rng.uniform(-1.0, 1.0), phi = rng.uniform(0.0, 2 * M_PI);
+  const double r = std::sqrt(std::max(0.0, 1.0 - cz * cz));
+  return speed * Vector3d(r * std::cos(phi), r * std::sin(phi), cz);
+}
+
+cv::Mat moving_mask(const render::Frame& frame) {
+  std::vector<uchar> moves(frame.names.size() + 1, 0);
+  for (std::size_t i = 0; i < frame.names.size(); ++i) {
+    const std::string& n = frame.names[i];
+    moves[i + 1] = (n.rfind("user_hand", 0) == 0 || n == "user_forearm") ? 255 : 0;
+  }
+  cv::Mat m(frame.ids.size(), CV_8UC1);
+  for (int v = 0; v < m.rows; ++v) {
+    const int* id = frame.ids.ptr<int>(v);
+    uchar* out = m.ptr<uchar>(v);
+    for (int u = 0; u < m.cols; ++u)
+      out[u] = id[u] > 0 && id[u] < static_cast<int>(moves.size()) ? moves[id[u]] : 0;
+  }
+  return m;
+}
+
+SensorMotion sense(GestureView& view, const SensorSpec& spec, const Eigen::Vector3d& velocity,
+                   pil::Rng& rng) {
+  SensorMotion m;
+  m.mask = moving_mask(view.frame);
+  // the palm's image motion over the exposure
+  const Vector3d p0 = view.truth.palm_W, p1 = p0 + velocity * spec.exposure_time_s;
+  const auto a = view.camera.project(p0), b = view.camera.project(p1);
+  if (a && b) m.px = Eigen::Vector2d(b->x() - a->x(), b->y() - a->y());
+  apply_sensor(view.frame, spec, m, rng);  // draws nothing at noise scale 0
+  return m;
 }
 
 vision::PinholeCamera pinhole(const render::Camera& camera) {
@@ -184,16 +258,24 @@ std::vector<render::Body> gesture_bodies(const sim::SimWorld& world, const sim::
   // its origin) stretched to the distance between them
   auto sleeve = [&](const char* name, const char* mesh, const Vector3d& from, const Vector3d& to,
                     double mesh_length) {
-    render::Body b;
-    b.name = name;
-    b.mesh = mesh;
-    b.X_WB = frame_along_z(from, from - to);
-    b.scale = Vector3d(1, 1, (to - from).norm() / mesh_length);
-    b.colour = scene.shirt;
-    bodies.push_back(b);
+    render::Body s;
+    s.name = name;
+    s.mesh = mesh;
+    s.X_WB = frame_along_z(from, from - to);
+    s.scale = Vector3d(1, 1, (to - from).norm() / mesh_length);
+    s.colour = scene.shirt;
+    bodies.push_back(s);
   };
   sleeve("user_upper_arm", "mannequin_upper_arm.glb", S, E, 0.30);
   sleeve("user_forearm", "mannequin_forearm.glb", E, W, 0.27);
+  if (scene.held_leg) {
+    render::Body leg;
+    leg.name = "held_leg";
+    leg.mesh = "leg.glb";
+    leg.X_WB = *scene.held_leg;
+    leg.X_WB.translate(Vector3d(0, 0, -world.scene().leg_length / 2));  // the mesh starts at the end
+    bodies.push_back(leg);
+  }
   return bodies;
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "perception/sensor_model.h"
 #include "pil/rng.h"
 #include "render/camera.h"
 #include "render/renderer.h"
@@ -28,6 +29,9 @@ struct SceneVariation {
   // the line of sight (world, m), from the nominal spot in front of the user's right chest
   double distance = 1.0;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  // a leg Robin holds between its camera and the hand (datasets: the hand partly hidden),
+  // drawn as "held_leg" at this pose (the leg's centre, its axis along z)
+  std::optional<Eigen::Isometry3d> held_leg;
 };
 
 // one virtual user as the camera sees them: the hand and the scene around it
@@ -40,8 +44,8 @@ struct GestureUser {
 // ranges: skin tones (held_out: tones between the training ramp's), hand lengths, light
 // directions (azimuths), light colours and shirt colours, so a held-out test sees no user
 // and no lighting that was trained on. `any` draws from the union (episodes).
-enum class Split { train, held_out, any };
-const char* split_name(Split s);  // "train", "held_out", "any"
+enum class Split { train, held_out, shifted, any };
+const char* split_name(Split s);  // "train", "held_out", "shifted", "any"
 
 // a user and a scene drawn from rng; always the same number of draws for a split
 GestureUser draw_gesture_user(pil::Rng& rng, Split split);
@@ -100,6 +104,19 @@ GestureView render_gesture(sim::SimWorld& world, render::Renderer& renderer,
 // shirt colour (what render_gesture draws)
 std::vector<render::Body> gesture_bodies(const sim::SimWorld& world, const sim::PosedHand& hand,
                                          const SceneVariation& scene);
+
+// how fast the hand moves while the camera exposes (world, m/s): a hand held still drifts a
+// few centimetres a second; with probability `brief` the sign is shown in passing, the hand
+// still moving at up to 0.6 m/s (section 4.3: gestures shown too briefly). Always 5 draws.
+Eigen::Vector3d draw_hand_velocity(pil::Rng& rng, double brief);
+
+// the sensor (sensor_model.h) applied to a rendered view: the user's hand and forearm move at
+// `velocity` (world, m/s) during the exposure. Returns what moved (the mask, the image
+// motion at noise scale 1).
+SensorMotion sense(GestureView& view, const SensorSpec& spec, const Eigen::Vector3d& velocity,
+                   pil::Rng& rng);
+// the pixels of the user's hand and forearm in a view (from its instance ids)
+cv::Mat moving_mask(const render::Frame& frame);
 
 // the detector's view of a render::Camera
 vision::PinholeCamera pinhole(const render::Camera& camera);

@@ -18,7 +18,7 @@ constexpr const char* kNames[kGestures] = {"pointing", "give_me",  "grasp",
                                            "release",  "thumb_up", "thumb_down"};
 // the model file's tag and the features' version: a model of other features is refused
 constexpr const char* kModelTag = "pilsim_gesture_detector";
-constexpr int kFeatureVersion = 1;
+constexpr int kFeatureVersion = 2;
 
 // the feature grid: kGrid x kGrid cells over a square of kWindow metres across the line of
 // sight, centred on the hand, world up at the top
@@ -29,6 +29,11 @@ constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
 
 // the finger of a pointing hand: points this far from the palm centre (m)
 constexpr double kFingerRadius = 0.075;
+// the most 3D points a hand is described by (a hand near the camera is subsampled)
+constexpr double kMaxPoints = 5000.0;
+// a hand is at most this long; a longer blob has the forearm in it (a skin-like sleeve)
+constexpr double kMaxHandExtent = 0.24;
+constexpr double kKeepHand = 0.21;
 
 // the depth in metres: the image itself when it is CV_32FC1, else converted into `buf`
 cv::Mat depth_in_metres(const cv::Mat& depth, cv::Mat& buf) {
@@ -82,6 +87,60 @@ void pca(const std::vector<Vector3d>& pts, const Vector3d& mean, Eigen::Matrix3d
     axes.col(i) = es.eigenvectors().col(2 - i);
     sd[i] = std::sqrt(std::max(0.0, es.eigenvalues()[2 - i]));
   }
+}
+
+// A hand longer than kMaxHandExtent along its main axis has the forearm in it (a sleeve of
+// the skin's colour, or a bare arm): the end farther from the camera is the arm's, and only
+// the kKeepHand nearest the other end is kept, in the points and in the mask.
+void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam) {
+  Eigen::Matrix3d axes;
+  Vector3d sd;
+  pca(obs.points_W, obs.centroid_W, axes, sd);
+  const Vector3d a = axes.col(0);
+  double lo = 1e9, hi = -1e9;
+  for (const Vector3d& p : obs.points_W) {
+    const double t = (p - obs.centroid_W).dot(a);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  if (hi - lo <= kMaxHandExtent) return;
+  // the mean distance from the camera of the points in each end's tenth
+  const Vector3d eye = cam.X_WC.translation();
+  const double span = hi - lo;
+  double d_lo = 0, d_hi = 0;
+  int n_lo = 0, n_hi = 0;
+  for (const Vector3d& p : obs.points_W) {
+    const double t = (p - obs.centroid_W).dot(a);
+    if (t < lo + 0.1 * span) d_lo += (p - eye).norm(), ++n_lo;
+    if (t > hi - 0.1 * span) d_hi += (p - eye).norm(), ++n_hi;
+  }
+  const bool hand_at_lo = d_lo / std::max(1, n_lo) < d_hi / std::max(1, n_hi);
+  auto keep = [&](const Vector3d& p) {
+    const double t = (p - obs.centroid_W).dot(a);
+    return hand_at_lo ? t <= lo + kKeepHand : t >= hi - kKeepHand;
+  };
+  std::vector<Vector3d> kept;
+  Vector3d sum = Vector3d::Zero();
+  for (const Vector3d& p : obs.points_W)
+    if (keep(p)) kept.push_back(p), sum += p;
+  int x0 = obs.mask.cols, y0 = obs.mask.rows, x1 = -1, y1 = -1, pixels = 0;
+  for (int r = obs.box.y; r < obs.box.y + obs.box.height; ++r) {
+    uchar* m = obs.mask.ptr<uchar>(r);
+    for (int c = obs.box.x; c < obs.box.x + obs.box.width; ++c) {
+      if (!m[c]) continue;
+      if (!keep(cam.unproject(c, r, z.at<float>(r, c)))) {
+        m[c] = 0;
+        continue;
+      }
+      ++pixels;
+      x0 = std::min(x0, c), y0 = std::min(y0, r), x1 = std::max(x1, c), y1 = std::max(y1, r);
+    }
+  }
+  if (kept.size() < 8 || pixels == 0) return;
+  obs.points_W = std::move(kept);
+  obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
+  obs.box = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  obs.pixels = pixels;
 }
 
 }  // namespace
@@ -210,10 +269,11 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   s.mask.setTo(0);
   obs.mask = s.mask;
 
-  // skin: hue red to orange-yellow, saturated but not fully, not too dark; with depth in range
+  // skin: hue red to orange-yellow, saturated but not fully (Robin's orange arm is more),
+  // from very light to very dark; with depth in range
   cv::cvtColor(bgr, s.hsv, cv::COLOR_BGR2HSV);
-  cv::inRange(s.hsv, cv::Scalar(0, 45, 25), cv::Scalar(24, 175, 255), s.skin);
-  cv::inRange(s.hsv, cv::Scalar(172, 45, 25), cv::Scalar(180, 175, 255), s.range);
+  cv::inRange(s.hsv, cv::Scalar(0, 30, 12), cv::Scalar(28, 178, 255), s.skin);
+  cv::inRange(s.hsv, cv::Scalar(168, 30, 12), cv::Scalar(180, 178, 255), s.range);
   cv::bitwise_or(s.skin, s.range, s.skin);
   cv::inRange(z, 1e-3, opt.max_depth_m, s.valid);
   cv::bitwise_and(s.skin, s.valid, s.skin);
@@ -242,10 +302,15 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
       for (int c = box.x; c < box.x + box.width; ++c)
         if (labels.at<int>(r, c) == l) zs.push_back(z.at<float>(r, c));
     std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
-    const double zm = zs[zs.size() / 2];
+    double zm = zs[zs.size() / 2];
     const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
-    if (m2 < 0.002 || m2 > 0.05) continue;
-    const Vector3d p =
+    if (m2 < 0.0012) continue;
+    if (m2 > 0.05) {
+      // larger than a hand: a skin-coloured sleeve (or shirt) joins the hand to the arm; the
+      // hand is the blob's near end, looked for around its nearest depths
+      std::nth_element(zs.begin(), zs.begin() + zs.size() / 20, zs.end());
+      zm = zs[zs.size() / 20] + 0.05;
+    }    const Vector3d p =
         cam.unproject(s.centroids.at<double>(l, 0), s.centroids.at<double>(l, 1), zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (zm < best_z) {
@@ -283,17 +348,24 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   obs.pixels = big_area;
   obs.found = true;
 
-  // 3D points (world)
-  obs.points_W.reserve(static_cast<std::size_t>(big_area));
+  // 3D points (world): every pixel's, or every k-th row and column's for a hand near the
+  // camera (at most about kMaxPoints)
+  const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(big_area / kMaxPoints))));
+  obs.points_W.reserve(static_cast<std::size_t>(big_area / (step * step) + 1));
   Vector3d sum = Vector3d::Zero();
-  for (int r = obs.box.y; r < obs.box.y + obs.box.height; ++r)
-    for (int c = obs.box.x; c < obs.box.x + obs.box.width; ++c)
+  for (int r = obs.box.y; r < obs.box.y + obs.box.height; r += step)
+    for (int c = obs.box.x; c < obs.box.x + obs.box.width; c += step)
       if (obs.mask.at<uchar>(r, c)) {
         const Vector3d p = cam.unproject(c, r, z.at<float>(r, c));
         obs.points_W.push_back(p);
         sum += p;
       }
+  if (obs.points_W.size() < 8) {
+    obs.found = false;
+    return;
+  }
   obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
+  cut_at_wrist(obs, z, cam);
 
   // features: occupancy and relative depth on a metric grid across the line of sight, world
   // up at the top; then global shape values
@@ -358,7 +430,7 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   g[k++] = static_cast<float>(reach * 10.0);
   g[k++] = static_cast<float>(reach_up * 10.0);
   g[k++] = static_cast<float>(reach_down * 10.0);
-  g[k++] = static_cast<float>(np * (best_z / cam.fx) * (best_z / cam.fy) * 100.0);
+  g[k++] = static_cast<float>(obs.pixels * (best_z / cam.fx) * (best_z / cam.fy) * 100.0);
   g[k++] = static_cast<float>((obs.centroid_W.z() - opt.table_height) * 2.0);
   g[k++] = static_cast<float>(obs.box.width > 0 ? double(obs.box.height) / obs.box.width : 0);
 }

@@ -203,7 +203,7 @@ TEST(VisionModel, TrainingIsDeterministic) {
 
 TEST(GestureView, TheHandIsInTheHeadCamerasViewAndTheRayHitsItsTarget) {
   for (int i = 0; i < 12; ++i) {
-    const auto s = scene().sample(91, i, perception::Split::any);
+    const auto s = scene().sample(91, i, perception::Split::any, perception::SensorSpec{});
     EXPECT_TRUE(s.view.truth.in_view) << "sample " << i;
     // the hand is drawn: skin-coloured pixels of the hand's bodies
     int hand_px = 0;
@@ -237,8 +237,8 @@ TEST(GestureView, TrainingAndHeldOutUsersDoNotOverlap) {
     const auto ho = perception::draw_gesture_user(b, perception::Split::held_out);
     EXPECT_EQ(azimuth(tr) % 2, 0);
     EXPECT_EQ(azimuth(ho) % 2, 1);
-    EXPECT_EQ(static_cast<int>((tr.hand.length - 0.18) / 0.005) % 2, 0);
-    EXPECT_EQ(static_cast<int>((ho.hand.length - 0.18) / 0.005) % 2, 1);
+    EXPECT_EQ(static_cast<int>((tr.hand.length - 0.135) / 0.0125) % 2, 0);
+    EXPECT_EQ(static_cast<int>((ho.hand.length - 0.135) / 0.0125) % 2, 1);
     EXPECT_NE(tr.scene.shirt, ho.scene.shirt);
   }
 }
@@ -251,7 +251,7 @@ struct HeldOut {
     const vision::GestureDetector det = vision::GestureDetector::load(model_file());
     const int n = 360;  // 60 per class
     for (int i = 0; i < n; ++i) {
-      const auto s = scene().sample(20240606, i, perception::Split::held_out);
+      const auto s = scene().sample(20240606, i, perception::Split::held_out, perception::SensorSpec{});
       // the depth as the dataset stores it (millimetres)
       const cv::Mat depth = render::depth_to_mm16(s.view.frame.depth);
       const auto t0 = std::chrono::steady_clock::now();
@@ -298,7 +298,7 @@ TEST(VisionHeap, AFrameAllocatesNoFullFrameImage) {
 #else
   const vision::GestureDetector det = vision::GestureDetector::load(model_file());
   std::vector<app::GestureScene::Sample> frames;
-  for (int i = 0; i < 3; ++i) frames.push_back(scene().sample(5, i, perception::Split::held_out));
+  for (int i = 0; i < 3; ++i) frames.push_back(scene().sample(5, i, perception::Split::held_out, perception::SensorSpec{}));
   std::vector<cv::Mat> depths;
   for (const auto& s : frames) depths.push_back(render::depth_to_mm16(s.view.frame.depth));
   const auto detect = [&](int i) {

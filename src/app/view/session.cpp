@@ -354,6 +354,7 @@ Session::Session(const Scenario& sc, SessionOptions o)
     I.camera_options.K = intrinsics(sc_);
     I.camera_options.time_min_s = sc_.detector.time_min_s;
     I.camera_options.time_max_s = sc_.detector.time_max_s;
+    I.camera_options.sensor = sc_.camera.sensor;
   } else {
     I.oracle = std::make_unique<user::NoisyOracle>(det, v.num_gestures(),
                                                    pil::Rng::derive(spec.seed, "detector"));

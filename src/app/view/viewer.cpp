@@ -530,7 +530,8 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
   const auto keys = parse_keys(a.keys);
   if (a.width < 320 || a.height < 240 || a.width > 8192 || a.height > 8192)
     throw InputError("--size: expected a window of 320x240 to 8192x8192");
-  const Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
+  Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
+  if (a.noise_scale >= 0) sc.camera.sensor.noise_scale = a.noise_scale;
   SessionOptions so;
   so.method = a.method;
   so.seed = a.seed;

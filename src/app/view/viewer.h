@@ -50,6 +50,7 @@ struct ViewArgs {
   bool detector_inset = false;  // the inset shows the frame the detector last saw
   int max_steps = 0;         // stop the episode after this many trace rows (0: all)
   double speed = 1.0;
+  double noise_scale = -1;   // the head camera's sensor noise scale (< 0: the scenario's)
   bool quiet = false;
 };
 
