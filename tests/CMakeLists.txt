@@ -66,6 +66,9 @@ set_tests_properties(cli.render_writes_pngs PROPERTIES LABELS render)
 add_test(NAME physical.camera_closed_loop_one_table COMMAND bash ${CLI_TEST}
          camera_closed_loop_one_table $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(physical.camera_closed_loop_one_table PROPERTIES LABELS physical TIMEOUT 600)
+add_test(NAME physical.camera_high_noise_one_table COMMAND bash ${CLI_TEST}
+         camera_high_noise_one_table $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(physical.camera_high_noise_one_table PROPERTIES LABELS "physical;camera" TIMEOUT 600)
 add_test(NAME physical.dump_images_one_table COMMAND bash ${CLI_TEST} dump_images_one_table
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(physical.dump_images_one_table PROPERTIES LABELS physical TIMEOUT 600)
@@ -93,7 +96,8 @@ gtest_discover_tests(test_render PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_
 
 # the gesture detector and the gesture views, headless (DISPLAY unset); the held-out tests
 # render a few hundred frames
-add_executable(test_vision vision/vision_test.cpp vision/sensor_test.cpp)
+add_executable(test_vision vision/vision_test.cpp vision/sensor_test.cpp
+  vision/camera_perception_test.cpp)
 target_link_libraries(test_vision PRIVATE pilsim_app perception vision GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_vision PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_vision PROPERTIES LABELS vision TIMEOUT 300 DISCOVERY_TIMEOUT 60

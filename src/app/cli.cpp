@@ -394,7 +394,7 @@ int main(int argc, char** argv) {
   dataset_sc->add_option("--seed", dsa.seed, "seed")->capture_default_str()->check(kSeed);
   dataset_sc->add_option("--split", dsa.split, "users and lighting: train, held_out or any")
       ->capture_default_str()
-      ->check(CLI::IsMember({"train", "held_out", "any"}));
+      ->check(CLI::IsMember({"train", "held_out", "shifted", "any"}));
   dataset_sc->add_option("--noise-scale", dsa.noise_scale,
                          "the head camera's sensor noise (0 ideal; default the scenario's, 1)")
       ->check(number_in(0.0, 10.0));
@@ -418,7 +418,7 @@ int main(int argc, char** argv) {
       "eval-detector", "accuracy, confusion matrix and pointing error of the detector on a dataset");
   eval_sc->add_option("dir", eva.dir, "dataset folder (pilsim dataset)")->required();
   eval_sc->add_option("--model", eva.model,
-                      "model file (default assets/models/gesture_detector.yml)");
+                      "model file (default assets/models/gesture_detector.yml.gz)");
   eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
   eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.6)")
       ->check(number_in(0.0, 1.0));

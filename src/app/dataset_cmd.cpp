@@ -173,7 +173,7 @@ std::vector<double> scales_for(const Dataset& d, const std::vector<double>& give
 }  // namespace
 
 std::string default_detector_model() {
-  return (fs::path(asset_root()) / "assets/models/gesture_detector.yml").string();
+  return (fs::path(asset_root()) / "assets/models/gesture_detector.yml.gz").string();
 }
 
 struct GestureScene::Impl {
@@ -432,7 +432,9 @@ int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario) 
   const std::vector<double> scales = scales_for(d, a.noise_scales);
   const perception::SensorSpec spec =
       load_scenario(a.scenario.empty() ? default_scenario : a.scenario).camera.sensor;
-  vision::GestureDetector det;
+  vision::DetectorOptions opt;
+  opt.face_W = sim::SceneSpec{}.user_face;  // the scene the samples were drawn in
+  vision::GestureDetector det(opt);
   std::vector<std::vector<float>> X;
   std::vector<int> y;
   int missed = 0;
@@ -479,13 +481,16 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
   const std::string model = a.model.empty() ? default_detector_model() : a.model;
   vision::GestureDetector det = [&] {
     try {
-      return vision::GestureDetector::load(model);
+      vision::DetectorOptions opt;
+      opt.face_W = sim::SceneSpec{}.user_face;  // the scene the samples were drawn in
+      return vision::GestureDetector::load(model, opt);
     } catch (const vision::ModelError& e) {
       throw InputError(e.what());
     }
   }();
   if (a.threshold >= 0) det.options().confidence_threshold = a.threshold;
   std::vector<EvalTally> tallies(scales.size());
+  json samples = json::array();  // the first scale's reading of each sample
   for (std::size_t k = 0; k < scales.size(); ++k)
     for (const Labelled& it : d.items) {
       const auto [rgb, depth] =
@@ -495,6 +500,13 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       tallies[k].add(it.gesture, det_r, it.truth, secs);
+      if (k == 0)
+        samples.push_back({{"id", it.id},
+                           {"shown", vision::gesture_name(it.gesture)},
+                           {"detected", vision::gesture_name(det_r.gesture)},
+                           {"best", vision::gesture_name(det_r.best)},
+                           {"confidence", det_r.confidence},
+                           {"pixels", det_r.pixels}});
     }
   // the figures at the dataset's own noise (or the first scale given), and the sweep
   json j = tallies.front().json();
@@ -502,6 +514,7 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
   j["model"] = model;
   j["confidence_threshold"] = det.options().confidence_threshold;
   j["noise_scale"] = scales.front() < 0 ? dataset_noise(d) : scales.front();
+  j["samples"] = samples;
   const std::string out = a.json.empty() ? (fs::path(a.dir) / "eval.json").string() : a.json;
   const fs::path op = fs::absolute(out);
   std::vector<std::pair<std::string, std::string>> files;

@@ -27,7 +27,7 @@ struct DatasetArgs {
   bool quiet = false;
 };
 struct TrainArgs {
-  std::string dir, out = "assets/models/gesture_detector.yml";
+  std::string dir, out = "assets/models/gesture_detector.yml.gz";
   // sensor noise scales applied to an ideal dataset, each sample once at each (augmentation);
   // empty: the images as stored
   std::vector<double> noise_scales;
@@ -48,7 +48,7 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario);
 int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario);
 int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario);
 
-// the shipped model: assets/models/gesture_detector.yml under the asset root
+// the shipped model: assets/models/gesture_detector.yml.gz under the asset root
 std::string default_detector_model();
 
 // The scene the samples are drawn in: the scenario's physical world with Robin at its start,

@@ -101,7 +101,7 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
 
 std::string detector_model(const Scenario& sc) {
   if (!sc.camera.model.empty()) return sc.camera.model;
-  return asset_root() + "/assets/models/gesture_detector.yml";
+  return asset_root() + "/assets/models/gesture_detector.yml.gz";
 }
 
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
@@ -152,6 +152,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
       vision::DetectorOptions o;
       o.confidence_threshold = sc.camera.threshold;
       o.table_height = phys->sim->scene().table_height;
+      o.face_W = phys->sim->scene().user_face;  // where the robot looks for the user's face
       detector =
           std::make_unique<vision::GestureDetector>(vision::GestureDetector::load(model, o));
     } catch (const vision::ModelError& e) {

@@ -54,6 +54,20 @@ nlohmann::json metrics_json(const Scenario& sc, const EpisodeSpec& spec,
   }
   j["detection_rate_measured"] = r.counters.detection_rate_measured();
   j["detected_correctly"] = r.counters.detected_correctly;
+  // each sign class: how often it was shown (repeats included) and detected as itself
+  nlohmann::json per = nlohmann::json::object();
+  const pil::Vocabulary& v = sc.vocab.vocab();
+  for (int g = 0; g < v.num_gestures(); ++g) {
+    const auto& n = g < static_cast<int>(r.counters.instruction_signs.size())
+                        ? r.counters.instruction_signs[g]
+                        : std::array<int, 2>{0, 0};
+    per[v.gesture(g)] = {{"shown", n[0]}, {"detected", n[1]}};
+  }
+  const char* fb[2] = {"thumb_up", "thumb_down"};
+  for (int f = 0; f < 2; ++f)
+    per[fb[f]] = {{"shown", r.counters.feedback_signs[f][0]},
+                  {"detected", r.counters.feedback_signs[f][1]}};
+  j["signs"] = per;
   j["wait_s"] = r.counters.wait_s;
   j["episode_s"] = r.counters.ie_s + r.counters.nt_s + r.counters.wait_s;
   j["invalid_uncorrected"] = r.counters.invalid_uncorrected;

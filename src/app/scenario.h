@@ -78,7 +78,7 @@ struct Scenario {
     int height = 480;
     double hfov_deg = 65.0;
     // the camera perception's gesture detector: its model file ("" = the shipped
-    // assets/models/gesture_detector.yml) and the confidence below which it discards
+    // assets/models/gesture_detector.yml.gz) and the confidence below which it discards
     std::string model;
     double threshold = 0.6;
     // the head camera's RGB-D sensor (camera.sensor; perception/sensor_model.h): noise_scale

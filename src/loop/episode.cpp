@@ -26,8 +26,16 @@ Episode::Episode(const task::TaskVocabulary& vocab, task::World& world,
 
 std::optional<task::Detection> Episode::show(const task::Sign& sign) {
   Counters& c = result_.counters;
+  const bool instruction = sign.kind == task::Sign::Kind::instruction;
+  if (instruction && sign.id >= static_cast<int>(c.instruction_signs.size()))
+    c.instruction_signs.resize(sign.id + 1, {0, 0});
+  std::array<int, 2> unnamed{};  // an instruction sign without a gesture counts nowhere
+  std::array<int, 2>& per_class = !instruction  ? c.feedback_signs[sign.id == 0 ? 0 : 1]
+                                  : sign.id < 0 ? unnamed
+                                                : c.instruction_signs[sign.id];
   for (int attempt = 0; attempt < config_.max_repeats; ++attempt) {
-    if (sign.kind == task::Sign::Kind::instruction)
+    ++per_class[0];
+    if (instruction)
       ++c.instruction_gestures;
     else
       ++c.feedback_gestures;
@@ -51,7 +59,7 @@ std::optional<task::Detection> Episode::show(const task::Sign& sign) {
     if (d.sign.id != sign.id || d.sign.kind != sign.kind)
       ++c.misdetections;
     else
-      ++c.detected_correctly;
+      ++c.detected_correctly, ++per_class[1];
     return d;
   }
   return std::nullopt;

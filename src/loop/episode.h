@@ -3,6 +3,8 @@
 // metrics of section 4.2. It knows the world and the perception only through task/'s seams.
 #pragma once
 
+#include <array>
+
 #include <functional>
 #include <optional>
 #include <string>
@@ -81,6 +83,10 @@ struct Counters {
   int legs_total = 0;
   int legs_delivered = 0;
   int legs_lost = 0;  // on the floor or out of reach (a physical world's fault)
+  // per sign class, repeats included: {shown, detected as shown}; instruction gestures by id,
+  // feedback 0 thumb_up and 1 thumb_down
+  std::vector<std::array<int, 2>> instruction_signs;
+  std::array<std::array<int, 2>, 2> feedback_signs{};
 
   int gestures() const { return instruction_gestures + feedback_gestures; }
   // the share of shown signs detected as shown: the measured detection rate d

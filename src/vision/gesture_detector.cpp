@@ -34,6 +34,8 @@ constexpr double kMaxPoints = 5000.0;
 // a hand is at most this long; a longer blob has the forearm in it (a skin-like sleeve)
 constexpr double kMaxHandExtent = 0.24;
 constexpr double kKeepHand = 0.21;
+// the forest's size
+constexpr int kTrees = 100;
 
 // the depth in metres: the image itself when it is CV_32FC1, else converted into `buf`
 cv::Mat depth_in_metres(const cv::Mat& depth, cv::Mat& buf) {
@@ -104,17 +106,19 @@ void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& c
     hi = std::max(hi, t);
   }
   if (hi - lo <= kMaxHandExtent) return;
-  // the mean distance from the camera of the points in each end's tenth
+  // the hand is the end nearer the camera: the end nearer (along the axis) to the blob's
+  // nearest point (the robust nearest: the mean of its nearest 2 %)
   const Vector3d eye = cam.X_WC.translation();
-  const double span = hi - lo;
-  double d_lo = 0, d_hi = 0;
-  int n_lo = 0, n_hi = 0;
-  for (const Vector3d& p : obs.points_W) {
-    const double t = (p - obs.centroid_W).dot(a);
-    if (t < lo + 0.1 * span) d_lo += (p - eye).norm(), ++n_lo;
-    if (t > hi - 0.1 * span) d_hi += (p - eye).norm(), ++n_hi;
-  }
-  const bool hand_at_lo = d_lo / std::max(1, n_lo) < d_hi / std::max(1, n_hi);
+  std::vector<std::pair<double, double>> by_range;  // (distance from the camera, t)
+  by_range.reserve(obs.points_W.size());
+  for (const Vector3d& p : obs.points_W)
+    by_range.emplace_back((p - eye).norm(), (p - obs.centroid_W).dot(a));
+  const std::size_t n_near = std::max<std::size_t>(1, by_range.size() / 50);
+  std::partial_sort(by_range.begin(), by_range.begin() + n_near, by_range.end());
+  double t_near = 0;
+  for (std::size_t i = 0; i < n_near; ++i) t_near += by_range[i].second;
+  t_near /= static_cast<double>(n_near);
+  const bool hand_at_lo = t_near - lo < hi - t_near;
   auto keep = [&](const Vector3d& p) {
     const double t = (p - obs.centroid_W).dot(a);
     return hand_at_lo ? t <= lo + kKeepHand : t >= hi - kKeepHand;
@@ -272,8 +276,8 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   // skin: hue red to orange-yellow, saturated but not fully (Robin's orange arm is more),
   // from very light to very dark; with depth in range
   cv::cvtColor(bgr, s.hsv, cv::COLOR_BGR2HSV);
-  cv::inRange(s.hsv, cv::Scalar(0, 30, 12), cv::Scalar(28, 178, 255), s.skin);
-  cv::inRange(s.hsv, cv::Scalar(168, 30, 12), cv::Scalar(180, 178, 255), s.range);
+  cv::inRange(s.hsv, cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), s.skin);
+  cv::inRange(s.hsv, cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), s.range);
   cv::bitwise_or(s.skin, s.range, s.skin);
   cv::inRange(z, 1e-3, opt.max_depth_m, s.valid);
   cv::bitwise_and(s.skin, s.valid, s.skin);
@@ -308,11 +312,13 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
     if (m2 > 0.05) {
       // larger than a hand: a skin-coloured sleeve (or shirt) joins the hand to the arm; the
       // hand is the blob's near end, looked for around its nearest depths
-      std::nth_element(zs.begin(), zs.begin() + zs.size() / 20, zs.end());
-      zm = zs[zs.size() / 20] + 0.05;
+      // (its nearest 1 %, then the hand window of 12 cm either side from 3 cm before it)
+      std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.end());
+      zm = zs[zs.size() / 100] + 0.09;
     }    const Vector3d p =
         cam.unproject(s.centroids.at<double>(l, 0), s.centroids.at<double>(l, 1), zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
+    if (opt.face_W && (p - *opt.face_W).norm() < opt.face_radius_m) continue;
     if (zm < best_z) {
       best_z = zm;
       best = l;
@@ -567,7 +573,7 @@ void GestureDetector::train(const std::vector<std::vector<float>>& features,
   trees->setCVFolds(0);
   trees->setCalculateVarImportance(false);
   trees->setActiveVarCount(0);
-  trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, 60, 0));
+  trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, kTrees, 0));
   // RTrees draws its bootstrap samples and variable subsets from OpenCV's thread-local RNG:
   // seeded here, the same samples give the same forest
   cv::setRNGSeed(20240606);

@@ -57,6 +57,10 @@ struct DetectorOptions {
   // a hand's centre lies at least this high above the table (skin-coloured legs lying on it
   // are not hands); lower it where the known scene was blanked from the depth image
   double min_hand_height_m = 0.1;
+  // where the user's face is (world; the robot looks at it for feedback): a skin blob this
+  // near it is the face, not a hand. nullopt: faces are not told apart
+  std::optional<Eigen::Vector3d> face_W;
+  double face_radius_m = 0.2;
 };
 
 struct HandDetection {

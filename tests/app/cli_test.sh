@@ -169,6 +169,26 @@ PY
   [ "$found" -eq "$handovers" ] || fail "$found palm views found for $handovers handovers"
   ls "$tmp/seen" | grep -q "_handover_palm_not_found" && fail "a palm view without a palm"
   ;;
+camera_high_noise_one_table)
+  # issue 15: the head camera's sensor at three times its noise: the detector errs from the
+  # pixels, wrong gestures reach PIL (corrected or paid for in feedback) and discards are
+  # shown again, and every leg is still delivered; metrics.json counts each sign class
+  printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera"}' > "$tmp/cam.json"
+  env -u DISPLAY "$pilsim" run "$tmp/cam.json" --noise-scale 3 --seed "${PILSIM_NOISY_SEED:-1}" \
+    --out "$tmp/a" -q || fail "run exited $?"
+  python3 - "$tmp/a" <<'PY' || fail "noisy camera run: $(cat "$tmp/a/metrics.json")"
+import json, sys
+m = json.load(open(f'{sys.argv[1]}/metrics.json'))
+assert m['perception'] == 'camera', m
+assert m['legs_delivered'] == 4 and m['completed'], m
+assert m['misdetections'] >= 1, m
+assert m['detection_rate_measured'] < 1.0, m
+signs = m['signs']
+assert sum(v['shown'] for v in signs.values()) == m['gestures'], signs
+assert sum(v['detected'] for v in signs.values()) == m['detected_correctly'], signs
+assert all(0 <= v['detected'] <= v['shown'] for v in signs.values()), signs
+PY
+  ;;
 sweep_jobs_independent)
   "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"
   "$pilsim" sweep "$scene" --reps 3 --jobs 2 --out "$tmp/j2" -q || fail "jobs 2"

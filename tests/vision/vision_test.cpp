@@ -82,7 +82,7 @@ namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
 std::string model_file() {
-  return std::string(PILSIM_SOURCE_DIR) + "/assets/models/gesture_detector.yml";
+  return std::string(PILSIM_SOURCE_DIR) + "/assets/models/gesture_detector.yml.gz";
 }
 
 app::GestureScene& scene() {

@@ -114,9 +114,11 @@ MeshAsset mannequin_forearm() {
   return {"mannequin_forearm", {{"skin", skin(), arm_bone(0.040, 0.027, 0.27)}}};
 }
 
-// the palm: frame at the wrist, fingers along +x, 0.09 long, 0.085 wide (y), 0.025 thick (z)
+// the palm: frame at the wrist, fingers along +x, 0.094 long (to just past the knuckles, so
+// the fingers join it), 0.085 wide (y), 0.026 thick (z), its edges rounded to almost half its
+// thickness (a pad, not a box: it reads as a palm at 640x480)
 MeshAsset hand_palm() {
-  TriMesh palm = transformed(rounded_box({0.09, 0.085, 0.025}, 0.008, 2), shift(0.045, 0, 0));
+  TriMesh palm = transformed(rounded_box({0.094, 0.085, 0.026}, 0.012, 4), shift(0.047, 0, 0));
   return {"hand_palm", {{"palm", skin(), palm}}};
 }
 

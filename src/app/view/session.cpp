@@ -346,6 +346,7 @@ Session::Session(const Scenario& sc, SessionOptions o)
       vision::DetectorOptions dopt;
       dopt.confidence_threshold = sc_.camera.threshold;
       dopt.table_height = I.phys->sim->scene().table_height;
+      dopt.face_W = I.phys->sim->scene().user_face;
       I.detector = std::make_unique<vision::GestureDetector>(
           vision::GestureDetector::load(detector_model(sc_), dopt));
     } catch (const vision::ModelError& e) {
