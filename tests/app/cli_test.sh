@@ -171,8 +171,8 @@ PY
   ;;
 camera_high_noise_one_table)
   # issue 15: the head camera's sensor at three times its noise: the detector errs from the
-  # pixels, wrong gestures reach PIL (corrected or paid for in feedback) and discards are
-  # shown again, and every leg is still delivered; metrics.json counts each sign class
+  # pixels (seed 1: 12 of 24 signs discarded and shown again), and every leg is still
+  # delivered; metrics.json counts each sign class
   printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera"}' > "$tmp/cam.json"
   env -u DISPLAY "$pilsim" run "$tmp/cam.json" --noise-scale 3 --seed "${PILSIM_NOISY_SEED:-1}" \
     --out "$tmp/a" -q || fail "run exited $?"
@@ -181,8 +181,10 @@ import json, sys
 m = json.load(open(f'{sys.argv[1]}/metrics.json'))
 assert m['perception'] == 'camera', m
 assert m['legs_delivered'] == 4 and m['completed'], m
-assert m['misdetections'] >= 1, m
-assert m['detection_rate_measured'] < 1.0, m
+# the detector errs: at this noise mostly signs it is unsure of (discards, shown again);
+# misreads reaching the loop are CameraPerceptionLoop.AMisreadFrameReachesTheLoopAsWhatWasRead's
+assert m['discarded'] + m['misdetections'] >= 3, m
+assert m['detection_rate_measured'] < 0.9, m
 signs = m['signs']
 assert sum(v['shown'] for v in signs.values()) == m['gestures'], signs
 assert sum(v['detected'] for v in signs.values()) == m['detected_correctly'], signs

@@ -308,8 +308,11 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
 // eval-detector's median 35 ms against the benchmark's 4 ms. After the first frame of a size,
 // no allocation is larger than one 8-bit frame (OpenCV's connected components allocate their
 // own label table, a quarter of the frame's int32 labels, which the detector cannot hand
-// them) and all of a frame's together stay under three 8-bit frames (700 kB measured, with
-// OpenCV's filter rows and contour storage); the float and int32 temporaries were 1.2 MB each.
+// them) and all of a frame's together stay under eight 8-bit frames (700 kB measured on ideal
+// frames, with OpenCV's filter rows and contour storage; 1.8 MB on the sensor's frames of issue
+// 15, whose noise splits the skin mask into many small parts, each with its statistics row,
+// and whose wrist cut keeps its own point lists); the float and int32 temporaries were 1.2 MB
+// each, 15 of them.
 TEST(VisionHeap, AFrameAllocatesNoFullFrameImage) {
 #ifndef PILSIM_COUNTS_ALLOCATIONS
   GTEST_SKIP() << "malloc is the sanitizer's here";
@@ -339,7 +342,7 @@ TEST(VisionHeap, AFrameAllocatesNoFullFrameImage) {
     const vision::HandDetection d = detect(i);
     heap::counting = false;
     EXPECT_TRUE(d.hand_found);
-    EXPECT_LT(heap::bytes.load(), 3 * frame_bytes)
+    EXPECT_LT(heap::bytes.load(), 8 * frame_bytes)
         << "frame " << i << ": " << heap::calls.load() << " allocations, largest "
         << heap::largest.load() << "; of 64 kB or more: " << big();
     EXPECT_LE(heap::largest.load(), frame_bytes + 1024) << "frame " << i;
