@@ -1,5 +1,7 @@
 #include "app/factory.h"
 
+#include "app/knowledge_json.h"
+
 #include <cstdio>
 
 #include <filesystem>
@@ -21,6 +23,7 @@
 #include "user/virtual_user.h"
 
 namespace app {
+namespace fs = std::filesystem;
 
 EpisodeSpec default_spec(const Scenario& sc) {
   EpisodeSpec s;
@@ -44,7 +47,8 @@ std::string asset_root() {
 }
 
 std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, bool camera,
-                                        std::optional<std::uint64_t> seed) {
+                                        std::optional<std::uint64_t> seed,
+                                        bool modelled_planning_time) {
   auto p = std::make_unique<Physical>();
   const std::string root = asset_root();
   try {
@@ -53,6 +57,9 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     scene.legs = sc.layout.tables * sc.layout.legs_per_table;
     scene.physics.rate_hz = sc.physics.rate_hz;
     scene.physics.solver_iterations = sc.physics.solver_iterations;
+    scene.physics.grasp_hold_n *= sc.faults.grasp_strength_scale;
+    scene.physics.leg_friction_scale = sc.faults.friction_scale;
+    scene.obstacles = sc.obstacles;
     if (sc.layout.legs_per_table != 4)
       throw InputError(sc.file + ": /task/legs_per_table: the physical table tops have 4 sockets");
     if (scene.legs > 12)
@@ -76,6 +83,12 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     o.planner.seed = pil::Rng::derive(seed.value_or(sc.seed), "planner").next();
     o.user_margin_m = sc.physics.user_margin_m;
     o.asset_root = root;
+    if (modelled_planning_time) o.plan_check_cost_s = kPlanCheckCostS;
+    o.faults.seed = pil::Rng::derive(seed.value_or(sc.seed), "faults").next();
+    o.faults.palm_away_prob = sc.faults.palm_away_prob;
+    o.faults.palm_away_m = sc.faults.palm_away_m;
+    o.faults.handover_error_m = sc.faults.handover_error_m;
+    o.faults.knock_over_prob = sc.faults.knock_over_prob;
     // where this user holds out its hand for a handover: its own spot near the scene's
     // nominal point (the scenario's, or drawn from the seed), a little off at each handover
     pil::Rng hr = pil::Rng::derive(seed.value_or(sc.seed), "handover");
@@ -124,7 +137,8 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
         std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
     world = symbolic.get();
   } else {
-    phys = make_physical(sc, spec.dump_state, spec.perception == "camera", spec.seed);
+    phys = make_physical(sc, spec.dump_state, spec.perception == "camera", spec.seed,
+                         spec.modelled_planning_time);
     world = phys->world.get();
   }
   user::DetectorModel det = sc.detector;
@@ -237,8 +251,41 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     run.world_metrics.push_back(
         {"handover_palm_error_mean_m", h.palms_seen > 0 ? h.palm_error_sum_m / h.palms_seen : 0.0});
     run.world_metrics.push_back({"handover_palm_error_max_m", h.palm_error_max_m});
+    // what Bullet decided (issue 14)
+    const physical::OutcomeStats& f = phys->world->outcome_stats();
+    run.world_metrics.push_back({"handovers_failed", f.handovers_failed});
+    run.world_metrics.push_back({"placements_failed", f.placements_failed});
+    run.world_metrics.push_back({"legs_dropped", f.legs_dropped});
+    run.world_metrics.push_back({"legs_regrasped", f.legs_regrasped});
+    run.world_metrics.push_back({"legs_knocked", f.legs_knocked});
+    run.world_metrics.push_back({"palms_moved_away", f.palms_moved_away});
+    run.world_metrics.push_back({"grip_slips", phys->sim->grip_slips()});
+    run.world_metrics.push_back({"user_drops", phys->sim->user_drops()});
   }
   return run;
 }
+
+// the default scenario, from the working folder or else from the source tree
+std::string default_scenario() {
+  const std::string rel = "assets/scenes/table_assembly.json";
+  if (fs::exists(rel)) return rel;
+  return (fs::path(PILSIM_SOURCE_DIR) / rel).string();
+}
+
+// the learnt associations an episode starts from: `file` if given, else the scenario's
+// `learnt` field; nullptr when neither names one. Errors name what pointed at the file.
+const pil::Knowledge* start_from(const Scenario& sc, const std::string& file,
+                                 pil::Knowledge& storage) {
+  const std::string path = file.empty() ? sc.learnt_file : file;
+  if (path.empty()) return nullptr;
+  try {
+    storage = load_knowledge(path);
+  } catch (const InputError& e) {
+    throw InputError((file.empty() ? sc.file + ": /learnt" : std::string("--learnt")) + ": " +
+                     e.what());
+  }
+  return &storage;
+}
+
 
 }  // namespace app
