@@ -345,7 +345,7 @@ std::vector<BodyPose> hand_bodies(const PosedHand& hand, const std::string& pref
   std::vector<BodyPose> out;
   const double s = hand.params.length / kMeshHandLength;
   out.push_back(
-      {prefix + "/palm", "hand_palm.glb", hand.X_WH, Vector3d::Constant(s), hand.params.skin});
+      {prefix + "/palm", "hand_palm_round.glb", hand.X_WH, Vector3d::Constant(s), hand.params.skin});
   for (int f = 0; f < kFingers; ++f) {
     const Bone kinds[3] = {f == 0 ? Bone::metacarpal : Bone::proximal,
                            f == 0 ? Bone::proximal : Bone::middle, Bone::distal};

@@ -137,7 +137,7 @@ struct PosedHand {
 // it), pointing without a target, or a target within reach of the palm centre.
 PosedHand pose_gesture(const GestureRequest& req, const HandParams& params, const HandJoints& q);
 
-// the drawn bodies: "<prefix>/palm" (hand_palm.glb scaled by length / 0.19) and one
+// the drawn bodies: "<prefix>/palm" (hand_palm_round.glb scaled by length / 0.19) and one
 // hand_phalanx.glb per bone, "<prefix>/<finger>/<bone>" (x scaled by the length, y and z by
 // radius / 0.08), all coloured with the skin tone
 std::vector<BodyPose> hand_bodies(const PosedHand& hand, const std::string& prefix = "user_hand");

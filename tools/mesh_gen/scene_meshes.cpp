@@ -114,12 +114,19 @@ MeshAsset mannequin_forearm() {
   return {"mannequin_forearm", {{"skin", skin(), arm_bone(0.040, 0.027, 0.27)}}};
 }
 
-// the palm: frame at the wrist, fingers along +x, 0.094 long (to just past the knuckles, so
-// the fingers join it), 0.085 wide (y), 0.026 thick (z), its edges rounded to almost half its
-// thickness (a pad, not a box: it reads as a palm at 640x480)
+// the palm: frame at the wrist, fingers along +x, 0.09 long, 0.085 wide (y), 0.025 thick (z)
+// (the user's hand in the physics: its convex hull, and the resting hand in the snapshot)
 MeshAsset hand_palm() {
-  TriMesh palm = transformed(rounded_box({0.094, 0.085, 0.026}, 0.012, 4), shift(0.047, 0, 0));
+  TriMesh palm = transformed(rounded_box({0.09, 0.085, 0.025}, 0.008, 2), shift(0.045, 0, 0));
   return {"hand_palm", {{"palm", skin(), palm}}};
+}
+
+// the palm a gesture is drawn with (sim::hand_bodies; the physics keeps hand_palm): 0.094 long
+// (to just past the knuckles, so the fingers join it), 0.085 wide (y), 0.026 thick (z), its
+// edges rounded to almost half its thickness (a pad, not a box: it reads as a palm at 640x480)
+MeshAsset hand_palm_round() {
+  TriMesh palm = transformed(rounded_box({0.094, 0.085, 0.026}, 0.012, 4), shift(0.047, 0, 0));
+  return {"hand_palm_round", {{"palm", skin(), palm}}};
 }
 
 // a unit phalanx: a capsule of radius 0.08 whose end spheres sit on x = 0 and x = 1; the
@@ -141,6 +148,7 @@ std::vector<MeshAsset> scene_meshes() {
   v.push_back(mannequin_upper_arm());
   v.push_back(mannequin_forearm());
   v.push_back(hand_palm());
+  v.push_back(hand_palm_round());
   v.push_back(hand_phalanx());
   return v;
 }
