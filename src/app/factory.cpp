@@ -114,7 +114,7 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
 
 std::string detector_model(const Scenario& sc) {
   if (!sc.camera.model.empty()) return sc.camera.model;
-  return asset_root() + "/assets/models/gesture_detector.yml";
+  return asset_root() + "/assets/models/gesture_detector.yml.gz";
 }
 
 EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
@@ -166,6 +166,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
       vision::DetectorOptions o;
       o.confidence_threshold = sc.camera.threshold;
       o.table_height = phys->sim->scene().table_height;
+      o.face_W = phys->sim->scene().user_face;  // where the robot looks for the user's face
       detector =
           std::make_unique<vision::GestureDetector>(vision::GestureDetector::load(model, o));
     } catch (const vision::ModelError& e) {
@@ -175,6 +176,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     co.K = intrinsics(sc);
     co.time_min_s = sc.detector.time_min_s;
     co.time_max_s = sc.detector.time_max_s;
+    co.sensor = sc.camera.sensor;
     try {
       camera = std::make_unique<perception::CameraPerception>(
           sc.vocab, *phys->world, *phys->sim, *renderer, *detector,

@@ -11,6 +11,7 @@
 
 #include "app/json_reader.h"
 #include "loop/episode.h"
+#include "perception/sensor_spec.h"
 #include "sim/scene.h"
 #include "task/symbolic_world.h"
 #include "task/task_vocabulary.h"
@@ -91,9 +92,12 @@ struct Scenario {
     int height = 480;
     double hfov_deg = 65.0;
     // the camera perception's gesture detector: its model file ("" = the shipped
-    // assets/models/gesture_detector.yml) and the confidence below which it discards
+    // assets/models/gesture_detector.yml.gz) and the confidence below which it discards
     std::string model;
     double threshold = 0.6;
+    // the head camera's RGB-D sensor (camera.sensor; perception/sensor_model.h): noise_scale
+    // 0 is the ideal camera, 1 the sensor described; --noise-scale overrides it
+    perception::SensorSpec sensor;
   } camera;
   struct Sweep {
     std::vector<std::string> methods;

@@ -215,6 +215,28 @@ PY
   [ "$found" -eq "$handovers" ] || fail "$found palm views found for $handovers handovers"
   ls "$tmp/seen" | grep -q "_handover_palm_not_found" && fail "a palm view without a palm"
   ;;
+camera_high_noise_one_table)
+  # issue 15: the head camera's sensor at three times its noise: the detector errs from the
+  # pixels (seed 1: 12 of 24 signs discarded and shown again), and every leg is still
+  # delivered; metrics.json counts each sign class
+  printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera"}' > "$tmp/cam.json"
+  env -u DISPLAY "$pilsim" run "$tmp/cam.json" --noise-scale 3 --seed "${PILSIM_NOISY_SEED:-1}" \
+    --out "$tmp/a" -q || fail "run exited $?"
+  python3 - "$tmp/a" <<'PY' || fail "noisy camera run: $(cat "$tmp/a/metrics.json")"
+import json, sys
+m = json.load(open(f'{sys.argv[1]}/metrics.json'))
+assert m['perception'] == 'camera', m
+assert m['legs_delivered'] == 4 and m['completed'], m
+# the detector errs: at this noise mostly signs it is unsure of (discards, shown again);
+# misreads reaching the loop are CameraPerceptionLoop.AMisreadFrameReachesTheLoopAsWhatWasRead's
+assert m['discarded'] + m['misdetections'] >= 3, m
+assert m['detection_rate_measured'] < 0.9, m
+signs = m['signs']
+assert sum(v['shown'] for v in signs.values()) == m['gestures'], signs
+assert sum(v['detected'] for v in signs.values()) == m['detected_correctly'], signs
+assert all(0 <= v['detected'] <= v['shown'] for v in signs.values()), signs
+PY
+  ;;
 sweep_jobs_independent)
   "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"
   "$pilsim" sweep "$scene" --reps 3 --jobs 2 --out "$tmp/j2" -q || fail "jobs 2"

@@ -346,6 +346,7 @@ Session::Session(const Scenario& sc, SessionOptions o)
       vision::DetectorOptions dopt;
       dopt.confidence_threshold = sc_.camera.threshold;
       dopt.table_height = I.phys->sim->scene().table_height;
+      dopt.face_W = I.phys->sim->scene().user_face;
       I.detector = std::make_unique<vision::GestureDetector>(
           vision::GestureDetector::load(detector_model(sc_), dopt));
     } catch (const vision::ModelError& e) {
@@ -354,6 +355,7 @@ Session::Session(const Scenario& sc, SessionOptions o)
     I.camera_options.K = intrinsics(sc_);
     I.camera_options.time_min_s = sc_.detector.time_min_s;
     I.camera_options.time_max_s = sc_.detector.time_max_s;
+    I.camera_options.sensor = sc_.camera.sensor;
   } else {
     I.oracle = std::make_unique<user::NoisyOracle>(det, v.num_gestures(),
                                                    pil::Rng::derive(spec.seed, "detector"));
