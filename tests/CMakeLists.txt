@@ -31,7 +31,7 @@ pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/
 
 # the program as a user runs it
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh)
-foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
+foreach(case run_writes_outputs run_same_seed_same_trace timeline_joins run_bad_scenario_exit2
         run_unknown_field_exit2 urdf_matches_generator run_camera_perception_fails_clearly sweep_jobs_independent
         sweep_paper_findings learnt_reuse check_reports_miss)
   add_test(NAME cli.${case} COMMAND bash ${CLI_TEST} ${case} $<TARGET_FILE:pilsim>

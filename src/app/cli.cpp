@@ -149,7 +149,11 @@ int cmd_run(const RunArgs& a) {
   if (!a.dump_images.empty()) check_out_dir(a.dump_images, "--dump-images");
   check_out_dir(a.out, "--out");
   spec.dump_images = a.dump_images;
+  loop::Timeline timeline;
+  spec.timeline = &timeline;
   const EpisodeRun run = run_episode(sc, spec);
+  std::ostringstream timeline_out;
+  loop::write_timeline_jsonl(timeline_out, timeline.events());
   std::ostringstream trace;
   loop::write_trace_tsv(trace, run.result.trace, sc.vocab.vocab());
   nlohmann::json metrics = metrics_json(sc, spec, run.result);
@@ -163,13 +167,15 @@ int cmd_run(const RunArgs& a) {
       {"trace.tsv", trace.str()},
       {"metrics.json", metrics.dump(2) + "\n"},
       {"learnt.json", knowledge_to_json(run.learnt).dump(1) + "\n"},
-      {"learning.csv", learning_csv(learning_curve(run.result.trace))}};
+      {"learning.csv", learning_csv(learning_curve(run.result.trace))},
+      {"timeline.jsonl", timeline_out.str()}};
   if (a.dump_state) files.push_back({"state.jsonl", state.str()});
   write_files(a.out, files);
   if (!a.quiet) {
     std::cout << summary_text(sc, spec, run.result);
     std::cout << "  wrote " << (fs::path(a.out) / "trace.tsv").string() << ", metrics.json, "
-              << "learnt.json, learning.csv\n";
+              << "learnt.json, learning.csv, timeline.jsonl"
+              << (a.dump_state ? ", state.jsonl" : "") << "\n";
   }
   return 0;
 }
@@ -446,7 +452,7 @@ int main(int argc, char** argv) {
   demo_sc->add_option("what", da.what, "the demo: gaze")->required()->check(CLI::IsMember({"gaze"}));
   demo_sc->add_option("scenario", da.scenario,
                       "scenario file (default assets/scenes/table_assembly.json)");
-  demo_sc->add_option("--out", da.out, "output folder (demo.avi, frames/NNNN.png)")
+  demo_sc->add_option("--out", da.out, "output folder (demo.mp4 or demo.avi, frames/NNNN.png)")
       ->capture_default_str();
   demo_sc->add_option("--method", da.method, "the method (default: the scenario's)");
   demo_sc->add_option("--seed", demo_seed, "episode seed (default: the scenario's)")
@@ -457,6 +463,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 100000));
   demo_sc->add_option("--size", demo_size, "image size WxH (default 960x720)");
   demo_sc->add_option("--fps", da.fps, "video frames per second")->capture_default_str();
+  demo_sc->add_flag("--real-time", da.real_time,
+                    "pace the video in simulated time: each picture held until the next pause");
+  demo_sc->add_option("--video", da.video, "auto (MP4 where OpenCV can write it, else AVI), mp4 or avi")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "mp4", "avi"}));
+  demo_sc->add_flag("!--no-inset", da.inset, "leave out the head camera's inset");
   demo_sc->add_flag("--alternate-face", da.alternate_face,
                     "follow each action gaze with a face gaze (the paper's section 5)");
   demo_sc->add_option("--perception", da.perception, "oracle or camera (default: the scenario's)")

@@ -3,7 +3,9 @@
 #include <cstdio>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <streambuf>
 
 #include "app/render_cmd.h"
 #include "perception/camera_perception.h"
@@ -21,6 +23,34 @@
 #include "user/virtual_user.h"
 
 namespace app {
+namespace {
+
+// state.jsonl records the trace row (issue 19): each line the physical world writes, a JSON
+// object, gets "row" (the trace row under way, 0 before the episode) as its first field
+class RowStamp : public std::streambuf {
+ public:
+  RowStamp(std::ostream& to, std::function<int()> row) : to_(to), row_(std::move(row)) {}
+
+ protected:
+  int_type overflow(int_type ch) override {
+    if (traits_type::eq_int_type(ch, traits_type::eof())) return traits_type::not_eof(ch);
+    const char c = traits_type::to_char_type(ch);
+    if (line_start_ && c == '{') {
+      to_ << "{\"row\": " << row_() << ", ";
+    } else {
+      to_.put(c);
+    }
+    line_start_ = c == '\n';
+    return ch;
+  }
+
+ private:
+  std::ostream& to_;
+  std::function<int()> row_;
+  bool line_start_ = true;
+};
+
+}  // namespace
 
 EpisodeSpec default_spec(const Scenario& sc) {
   EpisodeSpec s;
@@ -117,6 +147,9 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
 
   // every random choice of the episode comes from its seed, one stream per part
   std::unique_ptr<task::SymbolicWorld> symbolic;
+  const loop::Episode* episode_ptr = nullptr;  // for the rows of state.jsonl
+  std::unique_ptr<RowStamp> state_stamp;
+  std::unique_ptr<std::ostream> state_out;
   std::unique_ptr<Physical> phys;
   task::World* world = nullptr;
   if (spec.world == "symbolic") {
@@ -124,7 +157,13 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
         std::make_unique<task::SymbolicWorld>(task::TableAssembly(sc.vocab, sc.layout), sc.timing);
     world = symbolic.get();
   } else {
-    phys = make_physical(sc, spec.dump_state, spec.perception == "camera", spec.seed);
+    if (spec.dump_state) {
+      state_stamp = std::make_unique<RowStamp>(*spec.dump_state, [&episode_ptr] {
+        return episode_ptr ? static_cast<int>(episode_ptr->progress().trace.size()) + 1 : 0;
+      });
+      state_out = std::make_unique<std::ostream>(state_stamp.get());
+    }
+    phys = make_physical(sc, state_out.get(), spec.perception == "camera", spec.seed);
     world = phys->world.get();
   }
   user::DetectorModel det = sc.detector;
@@ -190,29 +229,45 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
   loop::EpisodeConfig protocol = sc.protocol;
   protocol.face_for_feedback = sc.face_for_feedback.value_or(spec.perception == "camera");
   loop::Episode episode(sc.vocab, *world, *perception, person, *policy, protocol);
+  episode_ptr = &episode;
+  episode.set_timeline(spec.timeline);
   std::unique_ptr<ImageDumper> images;
   if (!spec.dump_images.empty()) {
     images = std::make_unique<ImageDumper>(sc, *renderer, spec.dump_images);
+    // every image is named by the trace row under way and the phase (issue 19), and listed
+    // with its event in the timeline
+    const auto written = [&](const std::string& stem, std::initializer_list<const char*> views) {
+      std::vector<std::string> files;
+      for (const char* view : views)
+        for (const char* kind : {"rgb", "depth", "ids"})
+          files.push_back(stem + view + "_" + kind + ".png");
+      episode.images_written(files);
+    };
     if (camera)  // what the detector saw, with what it made of it
-      camera->on_view([&, n = 0](const perception::GestureView& view,
-                                 const vision::HandDetection& d) mutable {
-        char stem[96];
+      camera->on_view([&, row = -1, n = 0](const perception::GestureView& view,
+                                           const vision::HandDetection& d) mutable {
+        const int now_row = static_cast<int>(episode.progress().trace.size()) + 1;
+        if (now_row != row) row = now_row, n = 0;
+        char stem[128];
         if (view.truth.held_out)  // the handover: only the palm is looked for
-          std::snprintf(stem, sizeof stem, "seen_%04d_handover_palm_%s", ++n,
+          std::snprintf(stem, sizeof stem, "step_%04d_handover_%d_palm_%s", row, ++n,
                         d.hand_found ? "found" : "not_found");
         else
-          std::snprintf(stem, sizeof stem, "seen_%04d_%s_as_%s", ++n,
+          std::snprintf(stem, sizeof stem, "step_%04d_seen_%d_%s_as_%s", row, ++n,
                         sim::gesture_name(view.truth.gesture), vision::gesture_name(d.gesture));
         images->dump_frame(view.frame, stem);
+        written(stem, {""});
       });
     episode.set_observer([&](int step, const std::string& phase) {
       char stem[64];
       std::snprintf(stem, sizeof stem, "step_%04d_%s", step, phase.c_str());
       images->dump(*phys->sim, stem);
+      written(stem, {"_head", "_overview"});
     });
   }
   EpisodeRun run;
   run.result = episode.run();
+  episode_ptr = nullptr;
   run.learnt = policy->knowledge();
   if (phys) {
     run.world_metrics = {{"sim_time_s", phys->sim->time()},

@@ -30,6 +30,7 @@ struct EpisodeSpec {
   std::string start_name;
   std::ostream* dump_state = nullptr;     // physical world: a JSON line per action and gaze
   std::string dump_images;                // physical world: head and overview PNGs per step
+  loop::Timeline* timeline = nullptr;     // every event of the episode (timeline.jsonl)
 };
 
 struct EpisodeRun {

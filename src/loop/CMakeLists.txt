@@ -1,2 +1,2 @@
-add_library(loop episode.cpp trace.cpp)
+add_library(loop episode.cpp timeline.cpp trace.cpp)
 target_link_libraries(loop PUBLIC user task pil)

@@ -1,5 +1,7 @@
 #include "loop/episode.h"
 
+#include "loop/trace.h"
+
 namespace loop {
 
 const char* source_name(Source s) {
@@ -24,6 +26,19 @@ Episode::Episode(const task::TaskVocabulary& vocab, task::World& world,
       policy_(policy),
       config_(config) {}
 
+TimelineEvent* Episode::event(double start_s, const char* what) {
+  if (!timeline_) return nullptr;
+  return &timeline_->add(static_cast<int>(result_.trace.size()) + 1, start_s, now(), what);
+}
+
+void Episode::gaze_event(double start_s, int gaze, int announces) {
+  if (TimelineEvent* e = event(start_s, "gaze")) {
+    e->fields = {{"gaze", json_string(vocab_.vocab().gaze(gaze))},
+                 {"announces", announces >= 0 ? json_string(vocab_.vocab().action(announces))
+                                              : std::string("null")}};
+  }
+}
+
 std::optional<task::Detection> Episode::show(const task::Sign& sign) {
   Counters& c = result_.counters;
   for (int attempt = 0; attempt < config_.max_repeats; ++attempt) {
@@ -31,6 +46,13 @@ std::optional<task::Detection> Episode::show(const task::Sign& sign) {
       ++c.instruction_gestures;
     else
       ++c.feedback_gestures;
+    const bool fb = sign.kind == task::Sign::Kind::feedback;
+    const std::string shown = fb ? (sign.id == 0 ? vocab_.vocab().ok_gesture() : vocab_.vocab().not_ok_gesture())
+                                  : vocab_.vocab().gesture(sign.id);
+    const double t0 = now();
+    if (TimelineEvent* e = event(t0, "gesture"))
+      e->fields = {{"kind", json_string(fb ? "feedback" : "instruction")},
+                   {"shown", json_string(shown)}};
     if (sign.kind == task::Sign::Kind::instruction && user_.shows_unseen()) {
       // outside the camera's view or too brief (section 4.3): nothing is detected; the user
       // sees no reaction and shows it again once the window has passed
@@ -39,11 +61,20 @@ std::optional<task::Detection> Episode::show(const task::Sign& sign) {
       DetectedSign u;
       u.unseen = true;
       detected_.push_back(u);
+      if (TimelineEvent* e = event(t0, "detection"))
+        e->fields = {{"shown", json_string(shown)}, {"detected", json_string("unseen")}};
       continue;
     }
+    if (timeline_) timeline_->begin_call();
     const task::Detection d = perception_.perceive(sign);
+    if (timeline_) timeline_->end_call();
     c.ie_s += d.duration_s;
     detected_.push_back({d.discarded, false, d.sign.kind, d.sign.id, d.confidence});
+    if (TimelineEvent* e = event(t0, "detection"))
+      e->fields = {{"shown", json_string(shown)},
+                   {"detected", json_string(detected_label(detected_.back(), vocab_.vocab()))},
+                   {"as_shown", json_bool(!d.discarded && d.sign.id == sign.id &&
+                                          d.sign.kind == sign.kind)}};
     if (d.discarded) {
       ++c.discarded;
       continue;
@@ -58,13 +89,28 @@ std::optional<task::Detection> Episode::show(const task::Sign& sign) {
 }
 
 void Episode::face_gaze() {
+  const double t0 = now();
   result_.counters.nt_s += world_.gaze(vocab_.vocab().ready_gaze());
   ++result_.counters.face_gazes;
+  gaze_event(t0, vocab_.vocab().ready_gaze(), -1);
 }
 
 void Episode::record(TraceRow& row) {
   row.detected = std::move(detected_);
   detected_.clear();
+  row.start_s = row_start_;
+  row.end_s = row_start_ = now();
+  if (TimelineEvent* e = event(row.end_s, "outcome")) {
+    const auto starts = [&](const char* p) { return row.note.rfind(p, 0) == 0; };
+    const char* what = !result_.stop_reason.empty() ? "stopped"
+                       : starts("failed: ")          ? "failed"
+                       : starts("interrupted by ")   ? "interrupted"
+                       : !row.ok                     ? "rejected"
+                                                     : "executed";
+    e->fields = {{"outcome", json_string(what)},
+                 {"action", json_string(vocab_.vocab().action(row.action))},
+                 {"note", json_string(row.note)}};
+  }
   result_.trace.push_back(row);
   if (observer_) observer_(static_cast<int>(result_.trace.size()), "end");
 }
@@ -112,6 +158,8 @@ EpisodeResult Episode::run() {
   h_t_ = world_.task().hand_state();
   s_prev_.reset();
   prediction_.reset();
+  wall_s_ = row_start_ = 0.0;
+  if (timeline_) timeline_->add(0, 0.0, 0.0, "start");
   if (observer_) observer_(0, "start");
   face_gaze();
 
@@ -144,7 +192,11 @@ EpisodeResult Episode::run() {
       ++c.predictions_used;
     } else {
       // the robot gazed at the face and waits; a busy user shows its gesture when it is free
-      if (busy) c.wait_s += user_.busy_s();
+      if (busy) {
+        const double b0 = now();
+        c.wait_s += user_.busy_s();
+        if (TimelineEvent* e = event(b0, "wait")) e->fields = {{"for", json_string("busy user")}};
+      }
       if (person_) {
         const PersonChoice pc = person_->instruction(want, false, true);
         if (pc.kind == PersonChoice::Kind::sign) want.sign = pc.sign;
@@ -198,8 +250,10 @@ EpisodeResult Episode::run() {
       row.meant_gesture = want.sign.id;
 
       // the gaze announces the action (section 2.1); the user answers or stays silent
+      const double g0 = now();
       c.nt_s += world_.gaze(row.gaze);
       ++c.action_gazes;
+      gaze_event(g0, row.gaze, prop.action);
       if (observer_) observer_(static_cast<int>(result_.trace.size()) + 1, "gaze");
       if (config_.face_for_feedback) {
         // the robot looks back at the user for the feedback window (the paper's section 5
@@ -258,6 +312,7 @@ EpisodeResult Episode::run() {
         if (pc.kind == PersonChoice::Kind::silence) fb.reset();
         if (pc.kind == PersonChoice::Kind::sign) fb = pc.sign;
       }
+      const double f0 = now();
       if (fb) {
         row.shown_feedback = fb->id;
         const auto det = show(*fb);
@@ -272,6 +327,9 @@ EpisodeResult Episode::run() {
         c.wait_s += config_.feedback_window_s;  // no feedback counts as ok
       }
       row.ok = ok;
+      if (TimelineEvent* e = event(f0, "feedback"))
+        e->fields = {{"f", json_string(ok ? "ok" : "not_ok")},
+                     {"shown", json_string(!fb ? std::string("none") : fb->id == 0 ? v.ok_gesture() : v.not_ok_gesture())}};
 
       if (!ok) {
         record(row);
@@ -289,8 +347,16 @@ EpisodeResult Episode::run() {
 
       if (source == Source::predicted) policy_.begin_state(s);
       policy_.feedback(s, prop.action, true);  // eq. 3
+      const double x0 = now();
+      if (timeline_) timeline_->begin_call();
       const task::ActionOutcome out = world_.execute(prop.action);
+      if (timeline_) timeline_->end_call();
       c.nt_s += out.duration_s;
+      wall_s_ += out.wall_s;
+      if (TimelineEvent* e = event(x0, "action"))
+        e->fields = {{"action", json_string(v.action(prop.action))},
+                     {"failed", json_bool(out.failed)},
+                     {"note", json_string(out.failed ? out.message : out.effect.note)}};
       if (out.failed) {
         // the world could not do it: the robot stops, looks at the user, waits
         ++c.world_failures;
@@ -335,6 +401,10 @@ EpisodeResult Episode::run() {
   result_.completed = c.legs_delivered == c.legs_total;
   if (!result_.completed && result_.stop_reason.empty() && c.legs_lost > 0)
     result_.stop_reason = std::to_string(c.legs_lost) + " legs lost (fell or out of reach)";
+  if (TimelineEvent* e = event(now(), "end"))
+    e->fields = {{"completed", json_bool(result_.completed)},
+                 {"legs_delivered", std::to_string(c.legs_delivered)},
+                 {"stop_reason", json_string(result_.stop_reason)}};
   return result_;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "loop/timeline.h"
 #include "pil/policy.h"
 #include "task/perception.h"
 #include "task/world.h"
@@ -57,6 +58,9 @@ struct TraceRow {
   // what the perception made of each sign shown for this row, attempt by attempt (the
   // instruction gesture, then the feedback); trace.h writes them as "pointing@0.93"
   std::vector<DetectedSign> detected;
+  // the simulated time (timeline.h's clock) at which the row began (when the previous row
+  // was settled; 0 for the first) and at which it was settled
+  double start_s = 0.0, end_s = 0.0;
 };
 
 struct Counters {
@@ -133,6 +137,18 @@ class Episode {
   void set_person(Person* p) { person_ = p; }
   // the trace and the counters so far (for an observer while run() is under way)
   const EpisodeResult& progress() const { return result_; }
+  // records every event into `timeline` (timeline.h), or nothing with nullptr; not owned
+  void set_timeline(Timeline* timeline) { timeline_ = timeline; }
+  // image files just written (by an observer, or during a detection or an action): listed
+  // with their event of the timeline
+  void images_written(const std::vector<std::string>& files) {
+    if (timeline_) timeline_->images(files);
+  }
+  // the episode's simulated time so far (timeline.h)
+  double now() const {
+    const Counters& c = result_.counters;
+    return c.ie_s + c.nt_s + c.wait_s - wall_s_;
+  }
 
  private:
   // the user shows a sign until it is detected (discarded and unseen ones are repeated)
@@ -140,6 +156,9 @@ class Episode {
   std::vector<DetectedSign> detected_;  // show()'s attempts since the last row began
   void face_gaze();
   void record(TraceRow& row);
+  // a timeline event of the row under way (nullptr without a timeline)
+  TimelineEvent* event(double start_s, const char* what);
+  void gaze_event(double start_s, int gaze, int announces);
   // a detected instruction gesture, checked by module 3's correction (section 3.3)
   struct Admitted {
     bool stands = true;  // false: invalid and not corrected; the robot waits
@@ -165,6 +184,9 @@ class Episode {
   EpisodeResult result_;
   Observer observer_;
   Person* person_ = nullptr;
+  Timeline* timeline_ = nullptr;
+  double wall_s_ = 0.0;     // the wall-clock part of NT (ActionOutcome::wall_s), off the clock
+  double row_start_ = 0.0;  // when the row under way began
 };
 
 }  // namespace loop

@@ -17,7 +17,7 @@ std::string detected_label(const DetectedSign& d, const pil::Vocabulary& v) {
 void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
                      const pil::Vocabulary& v) {
   out << "t\tg_t\ta_t\th_t\te_next\tf_next\ta_next\tg_next\tmodule\tsource\tmeant\tfeedback"
-         "\tdetected\tnote\n";
+         "\tdetected\tnote\tstart_s\tend_s\n";
   static const char* kFeedback[] = {"none", "thumb_up", "thumb_down"};
   for (const TraceRow& r : trace) {
     out << r.t << '\t' << v.gesture(r.s.g) << '\t' << v.action(r.s.a) << '\t' << v.hand_state(r.s.h)
@@ -28,7 +28,9 @@ void write_trace_tsv(std::ostream& out, const std::vector<TraceRow>& trace,
         << kFeedback[r.shown_feedback + 1] << '\t';
     for (std::size_t i = 0; i < r.detected.size(); ++i)
       out << (i ? ";" : "") << detected_label(r.detected[i], v);
-    out << '\t' << r.note << '\n';
+    char times[64];
+    std::snprintf(times, sizeof times, "\t%.3f\t%.3f", r.start_s, r.end_s);
+    out << '\t' << r.note << times << '\n';
   }
 }
 

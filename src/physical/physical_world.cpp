@@ -500,6 +500,7 @@ task::ActionOutcome PhysicalWorld::execute(int action) {
     const double exec = sim_.time() - t0 - (user_time_ - user0), plan = plan_wall_ - wall0;
     nt_exec_s_ += exec;
     nt_plan_s_ += plan;
+    out.wall_s = plan;
     return exec + plan;
   };
   const task::ActionEffect& e = task_.vocabulary().effect(action);

@@ -14,6 +14,8 @@ struct ActionOutcome {
   Effect effect;            // what it did to the task
   bool failed = false;      // the world could not carry it out (then nothing changed)
   std::string message;      // why, when failed
+  double wall_s = 0.0;      // of duration_s, the wall-clock part (the physical world's
+                            // planning): NT, but not simulated time (loop/timeline.h)
 };
 
 class World {

@@ -31,7 +31,57 @@ run_same_seed_same_trace)
   "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/c" --seed 10 --detection-rate 0.6 -q || fail "run c"
   cmp "$tmp/a/trace.tsv" "$tmp/b/trace.tsv" || fail "same seed, different traces"
   cmp "$tmp/a/metrics.json" "$tmp/b/metrics.json" || fail "same seed, different metrics"
+  cmp "$tmp/a/timeline.jsonl" "$tmp/b/timeline.jsonl" || fail "same seed, different timelines"
   cmp -s "$tmp/a/trace.tsv" "$tmp/c/trace.tsv" && fail "another seed, same trace"
+  ;;
+timeline_joins)
+  # issue 19: one timeline. trace.tsv's rows carry their simulated start and end; every event
+  # of timeline.jsonl names its row and lies within it; the rows tile the episode's time
+  "$pilsim" run "$scene" "${sym[@]}" --seed 4 --detection-rate 0.7 --out "$tmp/o" -q || fail "run"
+  python3 - "$tmp/o" <<'PY' || fail "timeline does not join the trace"
+import csv, json, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(f'{d}/trace.tsv'), delimiter='\t'))
+events = [json.loads(l) for l in open(f'{d}/timeline.jsonl')]
+m = json.load(open(f'{d}/metrics.json'))
+assert rows and events[0]['event'] == 'start' and events[-1]['event'] == 'end', events[:1]
+prev = 0.0
+for r in rows:
+    s, e = float(r['start_s']), float(r['end_s'])
+    assert abs(s - prev) < 1e-9 and e >= s, (r['t'], s, e, prev)
+    prev = e
+# the clock is IE + NT + the windows waited through (symbolic: no wall-clock planning)
+assert abs(events[-1]['end_s'] - m['episode_s']) < 1e-3, (events[-1], m['episode_s'])
+by_row = {}
+last = 0.0
+for ev in events:
+    # listed as they end: a feedback window holds the thumb's gesture and detection
+    assert ev['start_s'] <= ev['end_s'] and ev['end_s'] >= last - 1e-9, ev
+    last = ev['end_s']
+    by_row.setdefault(ev['row'], []).append(ev)
+for r in rows:
+    evs = by_row[int(r['t'])]
+    s, e = float(r['start_s']), float(r['end_s'])
+    assert all(s - 1e-3 <= ev['start_s'] and ev['end_s'] <= e + 1e-3 for ev in evs), (r['t'], evs)
+    out = [ev for ev in evs if ev['event'] == 'outcome']
+    assert len(out) == 1 and out[0]['action'] == r['a_next'], (r['t'], out)
+    assert out[0]['outcome'] == ('executed' if r['f_next'] == 'ok' and r['note'] and
+                                 not r['note'].startswith(('failed', 'interrupted')) else
+                                 out[0]['outcome']), out
+    if r['f_next'] == 'not_ok':
+        assert out[0]['outcome'] in ('rejected', 'interrupted'), out
+    gaze = [ev for ev in evs if ev['event'] == 'gaze' and ev['announces'] == r['a_next']]
+    assert gaze and gaze[0]['gaze'] == r['e_next'], (r['t'], evs)
+    fb = [ev for ev in evs if ev['event'] == 'feedback']
+    assert not fb or fb[-1]['f'] == r['f_next'], (r['t'], fb)
+shown = [ev for ev in events if ev['event'] == 'gesture']
+assert len(shown) == m['gestures'] - m['early_gestures'], (len(shown), m['gestures'])
+dets = [ev for ev in events if ev['event'] == 'detection']
+assert len(dets) == len(shown), (len(dets), len(shown))
+assert sum(1 for ev in dets if ev['as_shown'] is False) == m['misdetections'] + m['discarded']
+assert sum(1 for ev in events if ev['event'] == 'action') == m['manipulations'] + m['world_failures']
+assert sum(1 for ev in events if ev['event'] == 'gaze') == m['action_gazes'] + m['face_gazes']
+PY
   ;;
 run_bad_scenario_exit2)
   printf '{"user": {"palm_prob": 2}}' > "$tmp/bad.json"
@@ -162,12 +212,35 @@ PY
   # the second run dumps what the camera saw (the trace is the same with and without dumps):
   # one look for the palm per handover, each found
   env -u DISPLAY "$pilsim" run "$tmp/cam.json" --out "$tmp/b" --dump-images "$tmp/seen" -q \
-    || fail "second run exited $?"
+    --dump-state || fail "second run exited $?"
   cmp "$tmp/a/trace.tsv" "$tmp/b/trace.tsv" || fail "same seed, different traces"
+  # one timeline (issue 19): the image files are named by trace row and phase and listed with
+  # their events; state.jsonl records the row; apart from the image lists the timeline replays
+  python3 - "$tmp/a" "$tmp/b" "$tmp/seen" <<'PY' || fail "timeline, images and state do not join"
+import json, os, re, sys
+a, b, seen = sys.argv[1:]
+ta = [json.loads(l) for l in open(f'{a}/timeline.jsonl')]
+tb = [json.loads(l) for l in open(f'{b}/timeline.jsonl')]
+assert all(not e['images'] for e in ta), 'images listed without --dump-images'
+strip = lambda t: [{k: v for k, v in e.items() if k != 'images'} for e in t]
+assert strip(ta) == strip(tb), 'the timeline differs with --dump-images'
+listed = [f for e in tb for f in e['images']]
+assert len(listed) == len(set(listed)), 'an image listed twice'
+assert sorted(listed) == sorted(os.listdir(seen)), 'the folder and the timeline differ'
+for e in tb:
+    for f in e['images']:
+        m = re.match(r'step_(\d{4})_(start|gaze|feedback|end|seen|handover)_', f)
+        assert m, f
+        assert int(m.group(1)) == e['row'], (f, e['row'], e['event'])
+dets = [e for e in tb if e['event'] == 'detection' and e['images']]
+assert dets and all(any('_seen_' in f for f in e['images']) for e in dets), 'detector frames'
+rows = [json.loads(l)['row'] for l in open(f'{b}/state.jsonl')]
+assert rows[0] == 0 and rows == sorted(rows) and rows[-1] >= 4, rows[-3:]
+PY
   handovers=$(python3 -c "import json; print(json.load(open('$tmp/a/metrics.json'))['handovers'])")
-  found=$(ls "$tmp/seen" | grep -c "_handover_palm_found_rgb.png")
+  found=$(ls "$tmp/seen" | grep -c "_handover_[0-9]*_palm_found_rgb.png")
   [ "$found" -eq "$handovers" ] || fail "$found palm views found for $handovers handovers"
-  ls "$tmp/seen" | grep -q "_handover_palm_not_found" && fail "a palm view without a palm"
+  ls "$tmp/seen" | grep -q "_handover_[0-9]*_palm_not_found" && fail "a palm view without a palm"
   ;;
 sweep_jobs_independent)
   "$pilsim" sweep "$scene" --reps 3 --jobs 1 --out "$tmp/j1" -q || fail "jobs 1"

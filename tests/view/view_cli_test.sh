@@ -40,8 +40,16 @@ grep -q -- "--keys: expected FRAME:KEY" "$tmp/err" || fail "$(cat "$tmp/err")"
 # the demo, headless: a video and one PNG per frame
 env -u DISPLAY "$pilsim" demo gaze "$tmp/one.json" --steps 3 --size 320x240 --out "$tmp/demo" \
   > "$tmp/stdout" 2> "$tmp/err" || fail "demo exited $?: $(cat "$tmp/err")"
-[ -s "$tmp/demo/demo.avi" ] || fail "no demo.avi"
+# MP4 where OpenCV's writer can encode it, else AVI; the summary says which (issue 19)
+if [ -s "$tmp/demo/demo.mp4" ]; then
+  grep -Eq "demo.mp4 \((H.264|MPEG-4 part 2), " "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
+else
+  [ -s "$tmp/demo/demo.avi" ] || fail "no demo.mp4 or demo.avi"
+  grep -q "demo.avi (Motion JPEG, " "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
+fi
 n=$(ls "$tmp/demo/frames" | grep -c '^[0-9]\{4\}\.png$')
 [ "$n" -ge 6 ] || fail "only $n frames"
-grep -q "and $n frames" "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
+grep -q "and $n pictures" "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
+"$pilsim" demo gaze "$tmp/one.json" --video mkv 2> "$tmp/err"; rc=$?
+[ $rc -eq 2 ] || fail "demo --video mkv: exit $rc"
 echo ok

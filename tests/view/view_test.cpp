@@ -267,11 +267,57 @@ TEST(Demo, VideoHasTheFramesWritten) {
   EXPECT_GE(r.frames, 2 * a.steps);
   cv::VideoCapture cap(r.video);
   ASSERT_TRUE(cap.isOpened());
+  EXPECT_EQ(r.video_frames, r.frames);  // one video frame per picture without --real-time
   EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT)), r.frames);
+  // issue 19: MP4 where OpenCV can write it, AVI otherwise, named by what it is
+  EXPECT_TRUE((fs::path(r.video).extension() == ".mp4" && r.codec != "Motion JPEG") ||
+              (fs::path(r.video).extension() == ".avi" && r.codec == "Motion JPEG"))
+      << r.video << " " << r.codec;
+  // the step counter only moves forward (it once went t = 1, 0, 2, 1, 2 on feedback frames),
+  // and the captions follow the phase: no "waiting for your feedback" once the row settled
+  ASSERT_EQ(r.rows.size(), static_cast<std::size_t>(r.frames));
+  bool feedback_seen = false;
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    if (i > 0) EXPECT_GE(r.rows[i], r.rows[i - 1]) << "picture " << i;
+    if (r.phases[i] == "feedback") {
+      feedback_seen = true;
+      EXPECT_NE(r.captions[i].find("waiting for your feedback"), std::string::npos) << i;
+    }
+    if (r.phases[i] == "end") {
+      EXPECT_EQ(r.captions[i].find("waiting"), std::string::npos) << r.captions[i];
+      EXPECT_EQ(r.rows[i], r.rows[i - 1]) << "the row settled is the one announced";
+    }
+  }
+  EXPECT_TRUE(feedback_seen) << "the camera scenario looks back for the feedback";
+  EXPECT_EQ(r.rows.back(), a.steps);
   EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)), 320);
   cv::Mat first;
   ASSERT_TRUE(cap.read(first));
   EXPECT_EQ(first.rows, 240);
+}
+
+// issue 19: with real-time pacing each picture is held for the simulated time to the next
+// pause, so the video lasts as long as the episode's simulated time (to a frame per pause)
+TEST(Demo, RealTimePacingFollowsSimulatedTime) {
+  const fs::path d = tmp_dir("demo_rt");
+  DemoArgs a;
+  a.scenario = one_table_camera(d);
+  a.out = (d / "out").string();
+  a.steps = 2;
+  a.width = 160;
+  a.height = 120;
+  a.fps = 4;
+  a.real_time = true;
+  a.video = "avi";
+  a.inset = false;
+  a.quiet = true;
+  const DemoResult r = run_demo(a, kDefault);
+  EXPECT_EQ(fs::path(r.video).extension(), ".avi");
+  EXPECT_EQ(r.codec, "Motion JPEG");
+  EXPECT_GT(r.video_frames, 2 * r.frames);  // gazes and detections last seconds each
+  cv::VideoCapture cap(r.video);
+  ASSERT_TRUE(cap.isOpened());
+  EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT)), r.video_frames);
 }
 
 // issue 18: on a HiDPI display (a framebuffer of 2x2 pixels per screen unit) ImGui's panels

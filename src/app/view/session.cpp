@@ -511,6 +511,7 @@ void Session::publish(const std::string& phase) {
   p.phase = phase;
   const loop::EpisodeResult& pr = I.episode->progress();
   p.step = static_cast<int>(pr.trace.size());
+  p.time_s = I.episode->now();
   p.counters = pr.counters;
   p.counters.legs_total = I.phys->world->task().legs_total();
   p.counters.legs_delivered = I.phys->world->task().legs_delivered();

@@ -68,6 +68,7 @@ struct Panel {
   int pauses = 0;           // pictures published before this one (0: the constructor's)
   std::string phase;        // start, gaze, face, end, done
   int step = 0;             // trace rows so far
+  double time_s = 0;        // the episode's simulated time (loop/timeline.h's clock)
   std::optional<pil::State> state;  // s_t in force (after the last begin_state or proposal)
   bool have_proposal = false;
   pil::Module module = pil::Module::association;
