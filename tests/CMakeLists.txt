@@ -121,3 +121,16 @@ add_executable(test_soak app/soak_test.cpp)
 target_link_libraries(test_soak PRIVATE pilsim_app GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_soak PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_soak PROPERTIES LABELS soak TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+
+# the docs' examples (issue 19): every command and scenario example of README.md and docs/
+# is run and what the docs quote is compared with what the program prints
+# (tools/doc_test.py; PILSIM_UPDATE_DOCS=1 rewrites stale quoted outputs)
+set(PILSIM_DOC_PAGES README.md docs/tutorial.md docs/cli.md docs/scenario.md docs/metrics.md
+    docs/protocol.md docs/physical.md docs/vision.md docs/viewer.md docs/rendering.md
+    docs/architecture.md docs/hand.md docs/meshes.md)
+add_test(NAME docs.examples COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/doc_test.py
+         --pilsim $<TARGET_FILE:pilsim> ${PILSIM_DOC_PAGES} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.examples PROPERTIES LABELS docs TIMEOUT 900)
+add_test(NAME docs.doc_test_itself COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/doc_test_self.sh
+         $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.doc_test_itself PROPERTIES LABELS docs)

@@ -31,7 +31,8 @@ Every fenced block with a "$ " line and every ```json block must carry a marker:
 an example the test does not know about fails the test. Comparisons collapse runs of blanks
 and ignore the wall-clock parts listed in VOLATILE.
 
-Identical command lines run once across all pages (the first page's run is reused).
+A pilsim command line that writes a folder (--out) and was run before, on this page or an
+earlier one, is not run again: its output and status are reused.
 
 Figures change when the program does. To rewrite every quoted output and file excerpt with
 what the program gives now, run
@@ -56,7 +57,8 @@ NUM = re.compile(r'-?\d+(?:\.\d+)?(?:e[-+]?\d+)?')
 # wall-clock figures: the captured groups are not compared
 VOLATILE = [
     re.compile(r'episodes in ([0-9.]+) s with (\d+) jobs'),
-    re.compile(r'^pilsim (?:render|demo|view): (.+)$'),
+    re.compile(r'^pilsim [a-z-]+: (.*OpenGL.*)$'),  # the GL driver
+    re.compile(r'detector time per frame: median ([0-9.]+) ms, p95 ([0-9.]+) ms'),
     re.compile(r'(\d+) frames in ([0-9.]+) s \(([0-9.]+) fps\)'),
     re.compile(r'detector: ([0-9.]+) ms per frame'),
 ]
@@ -190,30 +192,57 @@ class Runner:
         self.cache = {}
         os.symlink(os.path.join(source, 'assets'), os.path.join(work, 'assets'))
 
+    @staticmethod
+    def cacheable(cmd):
+        # the expensive ones: a pilsim command line that writes a folder
+        return cmd.startswith('pilsim ') and '--out' in cmd and '\n' not in cmd
+
+    @staticmethod
+    def quiet(cmd):
+        return ' -q' in cmd.split('&&')[0] + ' '
+
+    @staticmethod
+    def key(cmd):
+        return re.sub(r' -q(?= |$)', '', cmd)
+
     def run_block(self, cmds):
         """[(output lines, status)] of each command, run in one shell"""
-        todo = [c for c, _ in cmds if c not in self.cache]
-        if todo:
-            script = ['exec 2>&1']
-            for n, c in enumerate(todo):
-                script += [f'echo "@@doc-test {n}@@"', c,
-                           '__s=$?; echo "@@doc-test-status $__s@@"; (exit $__s)']
-            t0 = time.time()
-            p = subprocess.run(['bash', '-c', '\n'.join(script)], cwd=self.work, env=self.env,
-                               stdout=subprocess.PIPE, stdin=subprocess.DEVNULL, timeout=600)
-            if self.verbose:
-                print(f'    ran {len(todo)} command(s) in {time.time() - t0:.1f} s: '
-                      + '; '.join(c.split('\n')[0][:60] for c in todo))
-            text = p.stdout.decode('utf-8', 'replace')
-            parts = re.split(r'@@doc-test (\d+)@@\n', text)
-            for n in range(len(todo)):
-                idx = parts.index(str(n)) if str(n) in parts else -1
-                chunk = parts[idx + 1] if idx >= 0 else ''
-                st = re.search(r'@@doc-test-status (\d+)@@\n?$', chunk)
-                status = int(st.group(1)) if st else -1
-                chunk = chunk[:st.start()] if st else chunk
-                self.cache[todo[n]] = (chunk.split('\n'), status)
-        return [self.cache[c] for c, _ in cmds]
+        # each command sees the status of the one before it ("echo $?"); a pilsim command
+        # line that ran before (on this page or an earlier one) is not run again
+        script = ['exec 2>&1', '__s=0']
+        reused = {}
+        for n, (c, _) in enumerate(cmds):
+            hit = self.cache.get(self.key(c)) if self.cacheable(c) else None
+            if hit and (hit[2] or not self.quiet(c)):  # a -q run does not stand for a loud one
+                reused[n] = ([] if self.quiet(c) else hit[0], hit[1])
+                script += [f'echo "@@doc-test {n}@@"; __s={reused[n][1]}',
+                           f'echo "@@doc-test-status $__s@@"']
+            else:
+                script += [f'echo "@@doc-test {n}@@"; (exit $__s)', c,
+                           '__s=$?; echo "@@doc-test-status $__s@@"']
+        t0 = time.time()
+        p = subprocess.run(['bash', '-c', '\n'.join(script)], cwd=self.work, env=self.env,
+                           stdout=subprocess.PIPE, stdin=subprocess.DEVNULL, timeout=600)
+        if self.verbose:
+            print(f'    {time.time() - t0:5.1f} s: '
+                  + '; '.join(c.split('\n')[0][:70] for n, (c, _) in enumerate(cmds)
+                              if n not in reused))
+        text = p.stdout.decode('utf-8', 'replace')
+        parts = re.split(r'@@doc-test (\d+)@@\n', text)
+        out = []
+        for n, (c, _) in enumerate(cmds):
+            if n in reused:
+                out.append(reused[n])
+                continue
+            idx = parts.index(str(n)) if str(n) in parts else -1
+            chunk = parts[idx + 1] if idx >= 0 else ''
+            st = re.search(r'@@doc-test-status (\d+)@@\n?$', chunk)
+            status = int(st.group(1)) if st else -1
+            chunk = chunk[:st.start()] if st else chunk
+            out.append((chunk.split('\n'), status))
+            if self.cacheable(c):
+                self.cache[self.key(c)] = (out[-1][0], out[-1][1], not self.quiet(c))
+        return out
 
 
 def check_page(page, runner, update, errors):

@@ -13,7 +13,7 @@ pkgs=(
   libopencv-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libopengl-dev libgles-dev libglx-mesa0
   libglfw3-dev libimgui-dev
-  xvfb xauth python3
+  xvfb xauth python3 jq
   clang libclang-rt-14-dev
 )
 

@@ -27,10 +27,15 @@ cv::Scalar bgr(const Eigen::Vector3d& c) { return cv::Scalar(255 * c.z(), 255 * 
 // a dark band with a line of text, at the top or the bottom of the image
 void band(cv::Mat& img, const std::string& text, bool bottom, const cv::Scalar& colour,
           double scale) {
+  if (text.empty()) return;
   const int font = cv::FONT_HERSHEY_SIMPLEX;
   const int thick = scale > 0.6 ? 2 : 1;
   int base = 0;
-  const cv::Size sz = cv::getTextSize(text, font, scale, thick, &base);
+  cv::Size sz = cv::getTextSize(text, font, scale, thick, &base);
+  if (sz.width > img.cols - 24) {  // a long line is set smaller, never cut off
+    scale *= static_cast<double>(img.cols - 24) / sz.width;
+    sz = cv::getTextSize(text, font, scale, thick, &base);
+  }
   const int h = sz.height + base + 16;
   const cv::Rect r(0, bottom ? img.rows - h : 0, img.cols, h);
   cv::Mat roi = img(r);
