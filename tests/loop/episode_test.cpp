@@ -32,6 +32,19 @@ loop::EpisodeResult run(const Config& s, const std::string& method, std::uint64_
   return ep.run();
 }
 
+// the same episode with a timeline (loop/timeline.h)
+loop::EpisodeResult run_timed(const Config& s, const std::string& method, std::uint64_t seed,
+                              loop::Timeline& timeline) {
+  task::SymbolicWorld world(task::TableAssembly(s.tv, s.layout), {});
+  user::NoisyOracle oracle(s.det, s.tv.vocab().num_gestures(), pil::Rng::derive(seed, "detector"));
+  user::VirtualUser person(s.tv, s.profile, pil::Rng::derive(seed, "user"));
+  pil::RngChooser chooser(pil::Rng::derive(seed, "policy"));
+  auto policy = pil::make_policy(method, s.tv.vocab(), chooser, user::paper_meanings(s.tv));
+  loop::Episode ep(s.tv, world, oracle, person, *policy, s.config);
+  ep.set_timeline(&timeline);
+  return ep.run();
+}
+
 std::string tsv(const loop::EpisodeResult& r, const pil::Vocabulary& v) {
   std::ostringstream o;
   loop::write_trace_tsv(o, r.trace, v);
@@ -264,3 +277,85 @@ TEST(Episode, AHopelessDetectorIsCutOffAndReported) {
 }
 
 }  // namespace
+
+// issue 19: one timeline. The rows tile the episode's simulated time (IE + NT + the windows
+// waited through); every event names its row and lies within it, the events are listed as
+// they end, and the counters can be read off the events. The same seed gives the same bytes.
+TEST(Timeline, RowsTileTheEpisodeAndEveryEventLiesInItsRow) {
+  Config s;
+  s.det.rate = 0.7;
+  s.profile.unseen_prob = 0.1;
+  s.profile.busy_prob = 0.1;
+  loop::Timeline tl;
+  const auto r = run_timed(s, "pil2", 11, tl);
+  ASSERT_TRUE(r.completed) << r.stop_reason;
+  const auto& c = r.counters;
+  const auto& ev = tl.events();
+  ASSERT_GE(ev.size(), 3u);
+  EXPECT_EQ(ev.front().event, "start");
+  EXPECT_EQ(ev.back().event, "end");
+  EXPECT_NEAR(ev.back().end_s, c.ie_s + c.nt_s + c.wait_s, 1e-9);  // no wall clock here
+  double prev_end = 0.0;
+  for (const auto& row : r.trace) {
+    EXPECT_DOUBLE_EQ(row.start_s, prev_end) << "row " << row.t;
+    EXPECT_GE(row.end_s, row.start_s);
+    prev_end = row.end_s;
+  }
+  int gazes = 0, gestures = 0, detections = 0, actions = 0, outcomes = 0, not_as_shown = 0;
+  double last_end = 0.0;
+  for (const auto& e : ev) {
+    EXPECT_LE(e.start_s, e.end_s) << e.event;
+    EXPECT_GE(e.end_s, last_end - 1e-12) << e.event << " listed before an event that ended later";
+    last_end = e.end_s;
+    if (e.row >= 1 && e.row <= static_cast<int>(r.trace.size())) {
+      const loop::TraceRow& row = r.trace[e.row - 1];
+      EXPECT_GE(e.start_s, row.start_s - 1e-9) << e.event << " of row " << e.row;
+      EXPECT_LE(e.end_s, row.end_s + 1e-9) << e.event << " of row " << e.row;
+    }
+    gazes += e.event == "gaze";
+    gestures += e.event == "gesture";
+    detections += e.event == "detection";
+    actions += e.event == "action";
+    outcomes += e.event == "outcome";
+    for (const auto& [k, v] : e.fields)
+      if (k == "as_shown" && v == "false") ++not_as_shown;
+  }
+  EXPECT_EQ(gazes, c.action_gazes + c.face_gazes);
+  EXPECT_EQ(gestures, c.gestures() - c.early_gestures);
+  EXPECT_EQ(detections, gestures);
+  EXPECT_EQ(not_as_shown, c.misdetections + c.discarded);
+  EXPECT_EQ(actions, c.manipulations + c.world_failures);
+  EXPECT_EQ(outcomes, static_cast<int>(r.trace.size()));
+  EXPECT_GT(c.unseen_gestures + c.misdetections, 0) << "the test should see a miss";
+
+  // replays byte for byte
+  loop::Timeline again;
+  const auto r2 = run_timed(s, "pil2", 11, again);
+  std::ostringstream a, b;
+  loop::write_timeline_jsonl(a, tl.events());
+  loop::write_timeline_jsonl(b, again.events());
+  EXPECT_EQ(a.str(), b.str());
+  EXPECT_EQ(tsv(r, s.tv.vocab()), tsv(r2, s.tv.vocab()));
+}
+
+// images written during a detection or an action are listed with that event; others (the
+// observer's, after a gaze or a row) with the last event
+TEST(Timeline, ImagesGoWithTheirEvent) {
+  loop::Timeline tl;
+  tl.add(0, 0, 0, "start");
+  tl.images({"a.png"});
+  tl.begin_call();
+  tl.images({"seen.png"});
+  tl.end_call();
+  tl.add(1, 0, 1, "detection");
+  tl.images({"b.png"});
+  ASSERT_EQ(tl.events().size(), 2u);
+  EXPECT_EQ(tl.events()[0].images, std::vector<std::string>{"a.png"});
+  EXPECT_EQ(tl.events()[1].images, (std::vector<std::string>{"seen.png", "b.png"}));
+  std::ostringstream o;
+  loop::TimelineEvent& e = tl.add(1, 1, 2, "outcome");
+  e.fields = {{"note", loop::json_string("say \"hi\"\n")}};
+  loop::write_timeline_jsonl(o, {e});
+  EXPECT_EQ(o.str(), "{\"row\": 1, \"start_s\": 1.000000, \"end_s\": 2.000000, \"event\": "
+                     "\"outcome\", \"note\": \"say \\\"hi\\\"\\u000a\", \"images\": []}\n");
+}
