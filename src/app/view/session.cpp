@@ -246,20 +246,22 @@ class ObservedWorld final : public task::World {
         return d;
       }
       cue = make_cue(sim_, w_.task(), e, -1, false, targets());
-      held_(cue);
+      hold(d);
       return d;
     }
     announced_ = announced_of(e);
     cue = make_cue(sim_, w_.task(), e, announced_, false, targets());
-    held_(cue);
+    hold(d);
     feedback_next_ = face_for_feedback_;
     if (alternate_) {
       d += w_.gaze(v.ready_gaze());
       cue = make_cue(sim_, w_.task(), v.ready_gaze(), announced_, true, targets());
-      held_(cue);
+      hold(d);
     }
     return d;
   }
+  // the gaze's seconds not yet on the loop's clock while its pause is held (Panel::time_s)
+  double held_s = 0;
   CueTargets targets() const {
     CueTargets t;
     t.palm = w_.handover_point();
@@ -278,6 +280,11 @@ class ObservedWorld final : public task::World {
   bool feedback_next_ = false;  // the next ready gaze looks back for the feedback
   int announced_ = -1;
   std::function<void(const Cue&)> held_;
+  void hold(double seconds) {
+    held_s = seconds;
+    held_(cue);
+    held_s = 0;
+  }
 };
 
 class PersonHook final : public loop::Person {
@@ -511,7 +518,7 @@ void Session::publish(const std::string& phase) {
   p.phase = phase;
   const loop::EpisodeResult& pr = I.episode->progress();
   p.step = static_cast<int>(pr.trace.size());
-  p.time_s = I.episode->now();
+  p.time_s = I.episode->now() + (I.world ? I.world->held_s : 0.0);
   p.counters = pr.counters;
   p.counters.legs_total = I.phys->world->task().legs_total();
   p.counters.legs_delivered = I.phys->world->task().legs_delivered();
