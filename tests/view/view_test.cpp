@@ -320,6 +320,35 @@ TEST(Demo, RealTimePacingFollowsSimulatedTime) {
   EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT)), r.video_frames);
 }
 
+// issue 19: the head camera's view is drawn into the top right corner of every picture (and
+// left out with --no-inset): there the pictures differ, below the inset they are the same
+TEST(Demo, HeadCameraInsetInTheTopRightCorner) {
+  const fs::path d = tmp_dir("demo_inset");
+  DemoArgs a;
+  a.scenario = one_table(d);
+  a.steps = 1;
+  a.width = 320;
+  a.height = 240;
+  a.video = "avi";
+  a.quiet = true;
+  a.out = (d / "with").string();
+  const DemoResult with = run_demo(a, kDefault);
+  a.inset = false;
+  a.out = (d / "without").string();
+  const DemoResult without = run_demo(a, kDefault);
+  ASSERT_EQ(with.frames, without.frames);
+  const cv::Mat w = cv::imread((fs::path(with.frames_dir) / "0001.png").string());
+  const cv::Mat wo = cv::imread((fs::path(without.frames_dir) / "0001.png").string());
+  ASSERT_FALSE(w.empty());
+  ASSERT_EQ(w.size(), wo.size());
+  const int iw = 320 / 4, ih = iw * 3 / 4;
+  const cv::Rect corner(320 - iw - 12, 30, iw, ih);
+  EXPECT_GT(cv::norm(w(corner), wo(corner), cv::NORM_L1) / corner.area(), 5.0)
+      << "no inset drawn";
+  const cv::Rect below(0, 120, 320, 80);  // the scene under the inset, above the caption
+  EXPECT_EQ(cv::norm(w(below), wo(below), cv::NORM_L1), 0.0);
+}
+
 // issue 18: on a HiDPI display (a framebuffer of 2x2 pixels per screen unit) ImGui's panels
 // are placed in screen units and the inset is blitted in pixels: it once put the panels at
 // framebuffer coordinates, off the window's right half
