@@ -64,6 +64,11 @@ VOLATILE = [
 ]
 
 
+# lines left out of what a command printed: progress reports (on standard error, in whatever
+# order the jobs finish)
+PROGRESS = re.compile(r'^pilsim sweep: \d+/\d+ episodes, ')
+
+
 class Block:
     def __init__(self, page, line, marker, lang, indent, body, start, end):
         self.page, self.line, self.marker, self.lang = page, line, marker, lang
@@ -239,7 +244,7 @@ class Runner:
             st = re.search(r'@@doc-test-status (\d+)@@\n?$', chunk)
             status = int(st.group(1)) if st else -1
             chunk = chunk[:st.start()] if st else chunk
-            out.append((chunk.split('\n'), status))
+            out.append(([l for l in chunk.split('\n') if not PROGRESS.match(l)], status))
             if self.cacheable(c):
                 self.cache[self.key(c)] = (out[-1][0], out[-1][1], not self.quiet(c))
         return out
