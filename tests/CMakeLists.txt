@@ -31,7 +31,7 @@ pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/
 
 # the program as a user runs it
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh)
-foreach(case run_writes_outputs run_same_seed_same_trace run_bad_scenario_exit2
+foreach(case run_writes_outputs run_same_seed_same_trace timeline_joins run_bad_scenario_exit2
         run_unknown_field_exit2 urdf_matches_generator run_camera_perception_fails_clearly sweep_jobs_independent
         sweep_paper_findings learnt_reuse check_reports_miss)
   add_test(NAME cli.${case} COMMAND bash ${CLI_TEST} ${case} $<TARGET_FILE:pilsim>
@@ -134,3 +134,16 @@ gtest_discover_tests(test_soak PROPERTIES LABELS soak TIMEOUT 900 DISCOVERY_TIME
 add_test(NAME cluster.slurm_sharded_sweep COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cluster/slurm_test.sh
          $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cluster.slurm_sharded_sweep PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
+
+# the docs' examples (issue 19): every command and scenario example of README.md and docs/
+# is run and what the docs quote is compared with what the program prints
+# (tools/doc_test.py; PILSIM_UPDATE_DOCS=1 rewrites stale quoted outputs)
+set(PILSIM_DOC_PAGES README.md docs/tutorial.md docs/cli.md docs/scenario.md docs/metrics.md
+    docs/protocol.md docs/physical.md docs/vision.md docs/viewer.md docs/rendering.md
+    docs/architecture.md docs/hand.md docs/meshes.md)
+add_test(NAME docs.examples COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/doc_test.py
+         --pilsim $<TARGET_FILE:pilsim> ${PILSIM_DOC_PAGES} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.examples PROPERTIES LABELS docs TIMEOUT 900)
+add_test(NAME docs.doc_test_itself COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/doc_test_self.sh
+         $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.doc_test_itself PROPERTIES LABELS docs)
