@@ -52,11 +52,25 @@ const char* interrupt_note_or(const char* fallback) {
   return n ? n : fallback;
 }
 
-Commit::Commit() { g_commits.fetch_add(1); }
+Commit::Commit() {
+  g_commits.fetch_add(1);
+  if (const int sig = g_signal.load()) {
+    // a signal came: no new set of files begins; the thread still inside a Commit stops the
+    // program when it comes out (or this one, when none is)
+    if (g_commits.fetch_sub(1) == 1) stop(sig, interrupt_note_or("no output written"));
+    for (;;) pause();
+  }
+}
 Commit::~Commit() { g_commits.fetch_sub(1); }
 
 void stop_if_interrupted(const char* what_was_written) {
   if (const int sig = g_signal.load()) stop(sig, what_was_written);
+}
+
+void stop_if_interrupted_and_no_commit(const char* what_was_written) {
+  // while another thread is inside a Commit, that thread stops when it comes out
+  if (g_commits.load() > 0) return;
+  stop_if_interrupted(what_was_written);
 }
 
 }  // namespace app

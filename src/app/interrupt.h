@@ -29,5 +29,8 @@ class Commit {
 
 // exits with 128 + signal, saying so, if a signal came (call with no temporary file left)
 void stop_if_interrupted(const char* what_was_written);
+// the same for threads that write files of their own (a sweep's episodes): returns while
+// another thread is inside a Commit, which then stops when it calls this in turn
+void stop_if_interrupted_and_no_commit(const char* what_was_written);
 
 }  // namespace app

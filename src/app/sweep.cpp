@@ -141,7 +141,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
         if (!file.empty()) {
           write_episode_file(opt.episodes_dir, e);
           fs::remove(file.string() + ".running");
-          stop_if_interrupted(interrupt_note_or("no output written"));
+          stop_if_interrupted_and_no_commit(interrupt_note_or("no output written"));
         }
       },
       opt.progress_lines);

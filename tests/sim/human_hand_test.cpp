@@ -323,7 +323,7 @@ TEST(HumanHand, BodiesForTheRenderer) {
   const std::vector<sim::BodyPose> bodies = sim::hand_bodies(h);
   ASSERT_EQ(bodies.size(), 16u);  // the palm and 15 phalanges (docs/meshes.md)
   EXPECT_EQ(bodies[0].name, "user_hand/palm");
-  EXPECT_EQ(bodies[0].mesh, "hand_palm.glb");
+  EXPECT_EQ(bodies[0].mesh, "hand_palm_round.glb");
   EXPECT_TRUE(bodies[0].X_WB.isApprox(h.X_WH));
   EXPECT_NEAR(bodies[0].scale.x(), p.length / 0.19, 1e-12);
   std::set<std::string> names;
