@@ -38,7 +38,6 @@ Eigen::Vector3d SceneSpec::location(int j) const {
   return {l.x(), l.y(), table_height};
 }
 
-
 SimWorld::SimWorld(const robot::RobotModel& model, const SceneSpec& scene,
                    const std::string& asset_root)
     : model_(model), scene_(scene), impl_(std::make_unique<Impl>()) {
@@ -493,51 +492,6 @@ void SimWorld::push_leg(int leg, const Eigen::Vector3d& impulse) {
   legs_.at(leg)->applyCentralImpulse(bt(impulse));
 }
 
-void SimWorld::set_user_hand(const Eigen::Isometry3d& X) {
-  user_hand_->getMotionState()->setWorldTransform(bt(X));
-  user_hand_->setWorldTransform(bt(X));
-}
-
-Eigen::Isometry3d SimWorld::user_hand() const { return eig(user_hand_->getWorldTransform()); }
-
-void SimWorld::carry_with_user_hand(int leg) {
-  if (impl_->carry) {
-    impl_->world->removeConstraint(impl_->carry.get());
-    impl_->carry.reset();
-  }
-  carried_leg_ = leg;
-  if (leg < 0) return;
-  const btTransform X_HL =
-      user_hand_->getWorldTransform().inverse() * legs_.at(leg)->getWorldTransform();
-  impl_->carry = std::make_unique<btFixedConstraint>(*user_hand_, *legs_[leg], X_HL,
-                                                     btTransform::getIdentity());
-  // held by the user's grip: pulled harder than it holds, the leg falls from the hand
-  impl_->carry->setBreakingImpulseThreshold(btScalar(scene_.physics.user_grip_n * dt()));
-  impl_->world->addConstraint(impl_->carry.get(), true);
-}
-
-bool SimWorld::leg_touches_user_hand(int leg) const {
-  auto& d = impl_->dispatcher;
-  for (int m = 0; m < d.getNumManifolds(); ++m) {
-    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-    const bool pair = (pm->getBody0() == user_hand_ && pm->getBody1() == legs_.at(leg)) ||
-                      (pm->getBody1() == user_hand_ && pm->getBody0() == legs_.at(leg));
-    if (!pair) continue;
-    for (int k = 0; k < pm->getNumContacts(); ++k)
-      if (pm->getContactPoint(k).getDistance() < btScalar(0.002)) return true;
-  }
-  return false;
-}
-
-void SimWorld::check_user_grip() {
-  // a grip pulled beyond its strength gave way (Bullet disabled the constraint)
-  if (!impl_->carry || impl_->carry->isEnabled()) return;
-  impl_->world->removeConstraint(impl_->carry.get());
-  impl_->carry.reset();
-  carried_leg_ = -1;
-  ++user_drops_;
-}
-
 std::vector<BodyPose> SimWorld::snapshot() const {
   std::vector<BodyPose> out;
   const auto X_WL = model_.link_poses(joint_positions());
@@ -573,10 +527,6 @@ std::vector<BodyPose> SimWorld::snapshot() const {
     out.push_back(
         {"user_hand", "hand_palm.glb", user_hand() * palm_mesh_in_hand(), Eigen::Vector3d::Ones()});
   return out;
-}
-
-void SimWorld::set_user_hand_shape(std::optional<std::vector<BodyPose>> bodies) {
-  user_hand_shape_ = std::move(bodies);
 }
 
 std::string SimWorld::snapshot_json(const std::string& event) const {
