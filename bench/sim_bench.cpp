@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "app/factory.h"
 #include "app/scenario.h"
@@ -34,6 +35,44 @@ void BM_PhysicsStepFullScene(benchmark::State& st) {
       static_cast<double>(st.iterations()) / scene.physics.rate_hz, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PhysicsStepFullScene)->Unit(benchmark::kMicrosecond);
+
+// issue 16: the step while Robin works, which sleeping cannot skip: the left hand holds leg 0
+// (grasped from the rack by the physical world, its fingers in contact with it), the left arm
+// sways every joint by +-0.15 rad at 0.5 Hz and the head turns, 12 legs and the user in the
+// scene; 240 Hz, the scene's solver settings
+void BM_PhysicsStepArmMovingWithLeg(benchmark::State& st) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, app::asset_root());
+  const task::TaskVocabulary tv = task::TaskVocabulary::paper();
+  physical::PhysicalWorld pw(task::TableAssembly(tv, {3, 4, 2}), w);
+  if (pw.execute(tv.vocab().find_action("object")).failed ||
+      !pw.execute(tv.vocab().find_action("close")).effect.grasped) {
+    st.SkipWithError("the hand did not grasp leg 0");
+    return;
+  }
+  const Eigen::VectorXd q0 = w.targets();
+  std::vector<int> dofs;
+  for (const char* j : {"left_a1", "left_a2", "left_a3", "left_a4", "left_a5", "left_a6",
+                        "left_a7", "neck_yaw"})
+    dofs.push_back(robin().dof_of(j));
+  Eigen::VectorXd q = q0, qd = Eigen::VectorXd::Zero(q0.size());
+  long s = 0;
+  for (auto _ : st) {
+    const double t = static_cast<double>(s++) * w.dt(), wt = 2.0 * M_PI * 0.5;
+    for (int d : dofs) {
+      q[d] = q0[d] + 0.15 * std::sin(wt * t);
+      qd[d] = 0.15 * wt * std::cos(wt * t);
+    }
+    w.set_targets(q, qd);
+    w.step();
+  }
+  st.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      static_cast<double>(st.iterations()) / scene.physics.rate_hz, benchmark::Counter::kIsRate);
+  st.counters["leg_held"] = w.held_leg() == 0;
+}
+BENCHMARK(BM_PhysicsStepArmMovingWithLeg)->Unit(benchmark::kMicrosecond);
 
 // one planner check: the acting arm and hand at a configuration against the scene and Robin's
 // own body (issue 18: the planner checks a motion every 5 mm of the farthest point's travel)

@@ -10,6 +10,11 @@ namespace sim {
 
 using namespace detail;
 
+namespace {
+// a leg slower than this (m/s, rad/s) for 2 s falls asleep
+constexpr double kLegSleepSpeed = 0.005, kLegSleepSpin = 0.05;
+}  // namespace
+
 Eigen::Isometry3d SceneSpec::rack_pose(int k) const {
   Eigen::Isometry3d X =
       translation(row_x, first_leg_y + leg_spacing * k, table_height + rack_height + leg_radius);
@@ -60,118 +65,8 @@ SimWorld::~SimWorld() {
   carry_with_user_hand(-1);
   for (auto& m : impl_->motors) w.removeMultiBodyConstraint(m.get());
   for (auto& c : impl_->colliders) w.removeCollisionObject(c.get());
-  if (impl_->robot) w.removeMultiBody(impl_->robot.get());
+  for (auto& p : impl_->parts) w.removeMultiBody(p.get());
   for (auto& b : impl_->bodies) w.removeRigidBody(b.get());
-}
-
-void SimWorld::build_robot(MeshLibrary& meshes) {
-  auto& w = *impl_->world;
-  const auto& order = model_.joint_order();
-  const int n = static_cast<int>(order.size());
-  impl_->robot = std::make_unique<btMultiBody>(n, btScalar(0), btVector3(0, 0, 0), true, false);
-  robot_ = impl_->robot.get();
-  robot_->setBaseWorldTransform(btTransform::getIdentity());
-  mb_link_of_model_link_.assign(model_.num_links(), -2);
-  mb_link_of_model_link_[model_.root()] = -1;
-  model_link_of_mb_link_.assign(n, -1);
-  motors_.assign(n, nullptr);
-  motor_dof_.assign(n, -1);
-  motor_mult_.assign(n, 1.0);
-  motor_off_.assign(n, 0.0);
-
-  // one multibody link per URDF joint, parents first; link frames = URDF link frames
-  for (int i = 0; i < n; ++i) {
-    const robot::Joint& j = model_.joints()[order[i]];
-    const int parent = mb_link_of_model_link_.at(j.parent_link);
-    // the URDF's inertia, taken about the link origin, where Bullet's link frame and so its
-    // centre of mass sit (the parallel axis theorem); the centre of mass itself stays on
-    // the joint's frame (see docs/physical.md)
-    const robot::LinkGeometry& g = model_.geometry(j.child_link);
-    const double mass = std::max(0.02, g.mass);
-    const Eigen::Vector3d c = g.X_LI.translation();
-    Eigen::Matrix3d I = g.X_LI.linear() * g.inertia * g.X_LI.linear().transpose();
-    I += g.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-    const Eigen::Vector3d d = I.diagonal().cwiseMax(1e-6);
-    const btVector3 inertia(btScalar(d.x()), btScalar(d.y()), btScalar(d.z()));
-    const btQuaternion rot = bt(Eigen::Quaterniond(j.X_PJ.linear())).inverse();
-    const btVector3 offset = bt(Eigen::Vector3d(j.X_PJ.translation()));
-    if (j.type == robot::Joint::Type::revolute)
-      robot_->setupRevolute(i, btScalar(mass), inertia, parent, rot, bt(j.axis), offset,
-                            btVector3(0, 0, 0), true);
-    else
-      robot_->setupFixed(i, btScalar(mass), inertia, parent, rot, offset, btVector3(0, 0, 0), true);
-    mb_link_of_model_link_[j.child_link] = i;
-    model_link_of_mb_link_[i] = j.child_link;
-  }
-  robot_->finalizeMultiDof();
-  robot_->setHasSelfCollision(false);
-  robot_->setLinearDamping(btScalar(0.04));
-  robot_->setAngularDamping(btScalar(0.04));
-  w.addMultiBody(robot_);
-
-  // colliders from the links' meshes (convex hulls), in the robot's group
-  link_colliders_.assign(model_.num_links(), nullptr);
-  link_shapes_.assign(model_.num_links(), nullptr);
-  link_shape_offset_.assign(model_.num_links(), Eigen::Isometry3d::Identity());
-  for (int l = 0; l < model_.num_links(); ++l) {
-    const robot::LinkGeometry& g = model_.geometry(l);
-    if (g.mesh.empty()) continue;
-    auto compound = std::make_unique<btCompoundShape>();
-    compound->addChildShape(bt(g.X_LG), meshes.hull(g.mesh, g.scale));
-    btCollisionShape* shape = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
-    const int mbl = mb_link_of_model_link_[l];
-    auto col = std::make_unique<btMultiBodyLinkCollider>(robot_, mbl);
-    col->setCollisionShape(shape);
-    btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
-    w.addCollisionObject(c, kRobot, kStatic | kLeg | kUser);
-    if (mbl < 0)
-      robot_->setBaseCollider(c);
-    else
-      robot_->getLink(mbl).m_collider = c;
-    link_colliders_[l] = c;
-    link_shapes_[l] = shape;
-    auto probe = std::make_unique<btCollisionObject>();
-    probe->setCollisionShape(shape);
-    impl_->probes.push_back(std::move(probe));
-  }
-  // Bullet solves a joint motor only in the simulation island of its link's or its parent's
-  // collider: a motor between two links without geometry (the neck's roll and yaw, the eyes'
-  // pans) was never solved and its joint never moved. Such links get a collider that
-  // collides with nothing, so that their motors belong to the robot's island.
-  for (int i = 0; i < n; ++i) {
-    if (robot_->getLink(i).m_collider) continue;
-    if (!impl_->no_geometry)
-      impl_->no_geometry = impl_->keep<btCollisionShape>(
-          std::make_unique<btSphereShape>(btScalar(0.001)), impl_->shapes);
-    auto col = std::make_unique<btMultiBodyLinkCollider>(robot_, i);
-    col->setCollisionShape(impl_->no_geometry);
-    btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
-    w.addCollisionObject(c, kRobot, 0);
-    robot_->getLink(i).m_collider = c;
-  }
-  btAlignedObjectArray<btQuaternion> sq;
-  btAlignedObjectArray<btVector3> sm;
-  robot_->forwardKinematics(sq, sm);
-  robot_->updateCollisionObjectWorldTransforms(sq, sm);
-  find_allowed_self_contacts();
-
-  // a position motor per revolute link; mimic joints follow their dof
-  const double dt = 1.0 / scene_.physics.rate_hz;
-  for (int i = 0; i < n; ++i) {
-    const robot::Joint& j = model_.joints()[order[i]];
-    if (j.type != robot::Joint::Type::revolute) continue;
-    // the joint's own effort from the URDF: 176 N m at the LWR's A1 and A2, 38 at A6 and
-    // A7, 5 at the SDH-2's fingers, 1 at the eye pans (issue 18)
-    const double effort = j.effort > 0.0 ? j.effort : scene_.physics.default_effort_nm;
-    auto motor =
-        std::make_unique<btMultiBodyJointMotor>(robot_, i, btScalar(0), btScalar(effort * dt));
-    motors_[i] = impl_->keep(std::move(motor), impl_->motors);
-    w.addMultiBodyConstraint(motors_[i]);
-    motor_dof_[i] = j.dof >= 0 ? j.dof : j.mimic_dof;
-    motor_mult_[i] = j.dof >= 0 ? 1.0 : j.mimic_multiplier;
-    motor_off_[i] = j.dof >= 0 ? 0.0 : j.mimic_offset;
-  }
-  set_targets(model_.zero(), model_.zero());
 }
 
 btRigidBody* SimWorld::add_static(const std::string& name, const std::string& mesh,
@@ -279,8 +174,12 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
     info.m_rollingFriction = btScalar(0.02);
     info.m_spinningFriction = btScalar(0.02);
     info.m_angularDamping = btScalar(0.3);
+    // a leg at rest sleeps (issue 16: 12 legs awake cost ~200 us a step): slower than this
+    // for Bullet's deactivation time (2 s) it stops being simulated until something touches
+    // it, it is moved or it is held
+    info.m_linearSleepingThreshold = btScalar(kLegSleepSpeed);
+    info.m_angularSleepingThreshold = btScalar(kLegSleepSpin);
     btRigidBody* b = impl_->keep(std::make_unique<btRigidBody>(info), impl_->bodies);
-    b->setActivationState(DISABLE_DEACTIVATION);
     w.addRigidBody(b, kLeg, kAll);
     legs_.push_back(b);
     leg_fixed_.push_back(false);
@@ -307,58 +206,10 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
   }
 }
 
-void SimWorld::set_targets(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  if (q.size() != model_.num_dofs() || qd.size() != model_.num_dofs())
-    throw std::invalid_argument("set_targets: expected one value per dof");
-  for (int d = 0; d < q.size(); ++d)
-    if (!std::isfinite(q[d]) || !std::isfinite(qd[d]))
-      throw std::invalid_argument("set_targets: a joint target is not finite");
-  target_q_ = q;
-  target_qd_ = qd;
-  for (size_t i = 0; i < motors_.size(); ++i) {
-    if (!motors_[i]) continue;
-    const int d = motor_dof_[i];
-    motors_[i]->setPositionTarget(btScalar(motor_mult_[i] * q[d] + motor_off_[i]), btScalar(0.3));
-    motors_[i]->setVelocityTarget(btScalar(motor_mult_[i] * qd[d]), btScalar(1.0));
-  }
-}
-
-void SimWorld::reset_joints(const Eigen::VectorXd& q) {
-  for (size_t i = 0; i < motors_.size(); ++i) {
-    if (!motors_[i]) continue;
-    const int d = motor_dof_[i];
-    robot_->setJointPos(static_cast<int>(i), btScalar(motor_mult_[i] * q[d] + motor_off_[i]));
-    robot_->setJointVel(static_cast<int>(i), btScalar(0));
-  }
-  btAlignedObjectArray<btQuaternion> sq;
-  btAlignedObjectArray<btVector3> sm;
-  robot_->forwardKinematics(sq, sm);
-  robot_->updateCollisionObjectWorldTransforms(sq, sm);
-  set_targets(q, model_.zero());
-}
-
-Eigen::VectorXd SimWorld::joint_positions() const {
-  Eigen::VectorXd q = model_.zero();
-  for (size_t i = 0; i < motors_.size(); ++i) {
-    if (!motors_[i]) continue;
-    const robot::Joint& j = model_.joints()[model_.joint_order()[i]];
-    if (j.dof >= 0) q[j.dof] = robot_->getJointPos(static_cast<int>(i));
-  }
-  return q;
-}
-
-Eigen::Isometry3d SimWorld::link_pose(int model_link) const {
-  const int mbl = mb_link_of_model_link_.at(model_link);
-  if (mbl == -1) return eig(robot_->getBaseWorldTransform());
-  return eig(robot_->getLink(mbl).m_cachedWorldTransform);
-}
-
 void SimWorld::step() {
   impl_->world->stepSimulation(btScalar(dt()), 0, btScalar(dt()));
   // Bullet's cached link transforms follow the collider update of the step
-  btAlignedObjectArray<btQuaternion> sq;
-  btAlignedObjectArray<btVector3> sm;
-  robot_->forwardKinematics(sq, sm);
+  update_robot_transforms(false);
   ++steps_;
   count_contacts();
   regrip_if_slipped();
@@ -376,8 +227,9 @@ void SimWorld::regrip_if_slipped() {
     if (std::abs(g->getAppliedImpulse(r)) >= limit) saturated = true;
   if (!saturated) return;
   X_LLeg_ = link_pose(held_link_).inverse() * leg_pose(held_leg_);
-  g->setPivotInA(bt(Eigen::Vector3d(X_LLeg_.translation())));
-  g->setFrameInA(btMatrix3x3(bt(Eigen::Quaterniond(X_LLeg_.linear()))));
+  const Eigen::Isometry3d X_BLeg = link_ref_[held_link_].X_BL * X_LLeg_;  // in Bullet's link
+  g->setPivotInA(bt(Eigen::Vector3d(X_BLeg.translation())));
+  g->setFrameInA(btMatrix3x3(bt(Eigen::Quaterniond(X_BLeg.linear()))));
   ++grip_slips_;
 }
 
@@ -417,18 +269,21 @@ Eigen::Vector3d SimWorld::leg_velocity(int i) const {
 
 void SimWorld::attach_to_robot(int leg, int model_link) {
   detach_from_robot();
-  const int mbl = mb_link_of_model_link_.at(model_link);
+  const LinkRef& r = link_ref_.at(model_link);
   const Eigen::Isometry3d X_WL = link_pose(model_link);
   X_LLeg_ = X_WL.inverse() * leg_pose(leg);
+  const Eigen::Isometry3d X_BLeg = r.X_BL * X_LLeg_;  // in Bullet's link frame
   impl_->grasp = std::make_unique<btMultiBodyFixedConstraint>(
-      robot_, mbl, legs_[leg], bt(Eigen::Vector3d(X_LLeg_.translation())), btVector3(0, 0, 0),
-      btMatrix3x3(bt(Eigen::Quaterniond(X_LLeg_.linear()))), btMatrix3x3::getIdentity());
+      parts_[r.part], r.link, legs_[leg], bt(Eigen::Vector3d(X_BLeg.translation())),
+      btVector3(0, 0, 0), btMatrix3x3(bt(Eigen::Quaterniond(X_BLeg.linear()))),
+      btMatrix3x3::getIdentity());
   // held by friction and grip force, not welded: a leg jerked or pushed harder slips
   impl_->grasp->setMaxAppliedImpulse(btScalar(scene_.physics.grasp_hold_n * dt()));
   impl_->world->addMultiBodyConstraint(impl_->grasp.get());
-  // the held leg no longer collides with the hand holding it
+  // the held leg no longer collides with the hand holding it; it stays awake while held
   impl_->world->removeRigidBody(legs_[leg]);
   impl_->world->addRigidBody(legs_[leg], kLeg, kStatic | kLeg | kUser);
+  legs_[leg]->forceActivationState(DISABLE_DEACTIVATION);
   held_leg_ = leg;
   held_link_ = model_link;
 }
@@ -439,14 +294,8 @@ void SimWorld::detach_from_robot() {
   impl_->grasp.reset();
   impl_->world->removeRigidBody(legs_[held_leg_]);
   impl_->world->addRigidBody(legs_[held_leg_], kLeg, kAll);
+  if (held_leg_ != carried_leg_) legs_[held_leg_]->forceActivationState(ACTIVE_TAG);
   held_leg_ = held_link_ = -1;
-}
-
-double SimWorld::motor_max_torque(int dof) const {
-  for (size_t i = 0; i < motors_.size(); ++i)
-    if (motors_[i] && motor_dof_[i] == dof && model_.joints()[model_.joint_order()[i]].dof == dof)
-      return static_cast<double>(motors_[i]->getMaxAppliedImpulse()) * scene_.physics.rate_hz;
-  return 0.0;
 }
 
 bool SimWorld::touches(int leg, int model_link) const {
@@ -486,9 +335,11 @@ void SimWorld::place_leg(int leg, const Eigen::Isometry3d& X) {
   b->setLinearVelocity(btVector3(0, 0, 0));
   b->setAngularVelocity(btVector3(0, 0, 0));
   b->clearForces();
+  b->activate(true);
 }
 
 void SimWorld::push_leg(int leg, const Eigen::Vector3d& impulse) {
+  legs_.at(leg)->activate(true);
   legs_.at(leg)->applyCentralImpulse(bt(impulse));
 }
 

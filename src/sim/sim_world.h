@@ -145,12 +145,25 @@ class SimWorld {
   SceneSpec scene_;
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  btMultiBody* robot_ = nullptr;
-  std::vector<int> mb_link_of_model_link_;  // -1 base, -2 none
-  std::vector<int> model_link_of_mb_link_;
-  std::vector<btMultiBodyJointMotor*> motors_;  // per multibody link (null for fixed joints)
-  std::vector<int> motor_dof_;                  // the model dof each motor follows
-  std::vector<double> motor_mult_, motor_off_;
+  // Robin in Bullet: a fixed-base multibody per branch of the torso (robot_parts.cpp); where
+  // each model link is: its branch, its Bullet link (-1 the base, -2 none) and its frame in
+  // that link's frame (not the identity for a massless leaf frame, which has no link)
+  struct LinkRef {
+    int part = 0, link = -2;
+    Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
+  };
+  struct Motor {
+    btMultiBodyJointMotor* motor = nullptr;
+    int part = 0, link = 0;
+    int dof = -1;         // the model dof it follows
+    bool own_dof = true;  // false: a mimic joint
+    double mult = 1.0, off = 0.0;
+  };
+  void update_robot_transforms(bool colliders);
+  void wake_part(int part);
+  std::vector<btMultiBody*> parts_;
+  std::vector<LinkRef> link_ref_;  // per model link
+  std::vector<Motor> motors_;      // per revolute joint
   Eigen::VectorXd target_q_, target_qd_;
   std::vector<btRigidBody*> legs_;
   std::vector<bool> leg_fixed_;

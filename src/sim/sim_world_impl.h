@@ -74,7 +74,9 @@ struct SimWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   btCollisionShape* no_geometry = nullptr;  // links without geometry (see the constructor)
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
-  std::unique_ptr<btMultiBody> robot;
+  std::vector<std::unique_ptr<btMultiBody>> parts;  // Robin's branches (robot_parts.cpp)
+  btAlignedObjectArray<btQuaternion> scratch_q;     // forward kinematics' scratch arrays
+  btAlignedObjectArray<btVector3> scratch_v;
   std::unique_ptr<btMultiBodyFixedConstraint> grasp;
   std::unique_ptr<btFixedConstraint> carry;
   std::vector<std::unique_ptr<btCollisionObject>> probes;  // per model link, for queries

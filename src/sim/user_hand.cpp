@@ -18,9 +18,14 @@ void SimWorld::carry_with_user_hand(int leg) {
   if (impl_->carry) {
     impl_->world->removeConstraint(impl_->carry.get());
     impl_->carry.reset();
+    // a leg let go may fall asleep again once at rest
+    if (carried_leg_ != held_leg_ && !leg_fixed_[carried_leg_])
+      legs_[carried_leg_]->forceActivationState(ACTIVE_TAG);
   }
   carried_leg_ = leg;
   if (leg < 0) return;
+  // the kinematic hand does not wake what it is joined to: the carried leg stays awake
+  legs_[leg]->forceActivationState(DISABLE_DEACTIVATION);
   const btTransform X_HL =
       user_hand_->getWorldTransform().inverse() * legs_.at(leg)->getWorldTransform();
   impl_->carry = std::make_unique<btFixedConstraint>(*user_hand_, *legs_[leg], X_HL,
@@ -48,6 +53,7 @@ void SimWorld::check_user_grip() {
   if (!impl_->carry || impl_->carry->isEnabled()) return;
   impl_->world->removeConstraint(impl_->carry.get());
   impl_->carry.reset();
+  if (carried_leg_ != held_leg_) legs_[carried_leg_]->forceActivationState(ACTIVE_TAG);
   carried_leg_ = -1;
   ++user_drops_;
 }
