@@ -23,7 +23,8 @@ const robot::RobotModel& robin() {
   return m;
 }
 
-// the full scene at 240 Hz, 50 solver iterations: Robin holding still, 12 legs, the user
+// the full scene at 240 Hz, the scene's solver iterations (20; 50 before issue 16): Robin
+// holding still, 12 legs, the user; once at rest the legs and Robin's branches sleep
 void BM_PhysicsStepFullScene(benchmark::State& st) {
   sim::SceneSpec scene;
   sim::SimWorld w(robin(), scene, app::asset_root());
@@ -39,9 +40,10 @@ BENCHMARK(BM_PhysicsStepFullScene)->Unit(benchmark::kMicrosecond);
 // issue 16: the step while Robin works, which sleeping cannot skip: the left hand holds leg 0
 // (grasped from the rack by the physical world, its fingers in contact with it), the left arm
 // sways every joint by +-0.15 rad at 0.5 Hz and the head turns, 12 legs and the user in the
-// scene; 240 Hz, the scene's solver settings
+// scene; 240 Hz, the solver's iterations as the argument (the scene's default among them)
 void BM_PhysicsStepArmMovingWithLeg(benchmark::State& st) {
   sim::SceneSpec scene;
+  scene.physics.solver_iterations = static_cast<int>(st.range(0));
   sim::SimWorld w(robin(), scene, app::asset_root());
   const task::TaskVocabulary tv = task::TaskVocabulary::paper();
   physical::PhysicalWorld pw(task::TableAssembly(tv, {3, 4, 2}), w);
@@ -72,7 +74,12 @@ void BM_PhysicsStepArmMovingWithLeg(benchmark::State& st) {
       static_cast<double>(st.iterations()) / scene.physics.rate_hz, benchmark::Counter::kIsRate);
   st.counters["leg_held"] = w.held_leg() == 0;
 }
-BENCHMARK(BM_PhysicsStepArmMovingWithLeg)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsStepArmMovingWithLeg)
+    ->ArgName("iterations")
+    ->Arg(50)
+    ->Arg(20)
+    ->Arg(10)
+    ->Unit(benchmark::kMicrosecond);
 
 // one planner check: the acting arm and hand at a configuration against the scene and Robin's
 // own body (issue 18: the planner checks a motion every 5 mm of the farthest point's travel)

@@ -1,5 +1,5 @@
 #version 430 core
-// pilsim scene pass: one key light with a shadow map (3x3 PCF) plus ambient, Blinn-Phong
+// pilsim scene pass: one key light with a shadow map (4-tap bilinear PCF) plus ambient, Blinn-Phong
 // with the material's roughness; writes colour, linear depth in metres and the instance id
 in vec3 v_world;
 in vec3 v_normal;
@@ -25,11 +25,14 @@ float lit_fraction(vec3 n) {
   vec3 p = v_light_clip.xyz / v_light_clip.w * 0.5 + 0.5;
   if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;
   float bias = max(0.0015 * (1.0 - dot(n, -u_light_dir)), 0.0004);
+  // four bilinear comparison taps half a texel off the centre: a 3x3-texel footprint filtered
+  // in hardware (16 depth fetches, not the 36 of nine taps: issue 16, for llvmpipe)
   float sum = 0.0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      sum += texture(u_shadow_map, vec3(p.xy + vec2(dx, dy) * u_shadow_texel, p.z - bias));
-  return sum / 9.0;
+  for (int dx = 0; dx < 2; ++dx)
+    for (int dy = 0; dy < 2; ++dy)
+      sum += texture(u_shadow_map,
+                     vec3(p.xy + (vec2(dx, dy) - 0.5) * u_shadow_texel, p.z - bias));
+  return sum / 4.0;
 }
 
 void main() {

@@ -70,8 +70,9 @@ std::optional<task::Target> CameraPerception::target_of(const Eigen::Vector3d& q
 }
 
 cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat& seen_depth) {
-  const render::Frame f =
-      renderer_.render(workspace_.robot_bodies(sim_, world_.task().held_leg()), camera);
+  // depth and ids only: no shadows or shading for a mask (issue 16)
+  const render::Frame f = renderer_.render(
+      workspace_.robot_bodies(sim_, world_.task().held_leg()), camera, render::Shading::geometry);
   // its own body is what is seen where its model says it is, at its depth: a hand held in
   // front of the arm is nearer than the arm and stays
   cv::Mat behind;

@@ -12,6 +12,7 @@ std::vector<render::Body> to_bodies(const std::vector<sim::BodyPose>& snapshot) 
   floor.X_WB.translation() = Eigen::Vector3d(0.5, 0, -0.005);
   floor.scale = Eigen::Vector3d(8, 8, 0.01);
   floor.colour = Eigen::Vector3d(0.62, 0.60, 0.56);
+  floor.casts_shadow = false;  // under everything: it shades nothing drawn
   out.push_back(floor);
   for (const sim::BodyPose& b : snapshot) {
     if (b.mesh.empty()) continue;

@@ -6,10 +6,13 @@
 
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <opencv2/imgproc.hpp>
 
 #include "render/gl.h"
 #include "render/gl_object.h"
@@ -451,13 +454,32 @@ Eigen::Matrix4f model_matrix(const Body& b) {
 
 void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp) {
   const int S = targets_->shadow_size;
+  // the map depends only on the casters, their poses and the light: a view of an unchanged
+  // scene (another camera, the same instant) reuses it
+  std::vector<float> key(light_vp.data(), light_vp.data() + 16);
+  key.push_back(static_cast<float>(S));
+  for (const Body& b : bodies) {
+    if (b.unlit || !b.casts_shadow) continue;
+    const Mesh* m = &mesh(b.mesh);
+    float id[2];
+    std::memcpy(id, &m, sizeof m);
+    key.insert(key.end(), id, id + 2);
+    const Eigen::Matrix4f M = model_matrix(b);
+    key.insert(key.end(), M.data(), M.data() + 16);
+  }
+  if (key == shadow_key_) {
+    ++shadow_reused_;
+    return;
+  }
+  shadow_key_ = std::move(key);
+  ++shadow_passes_;
   glBindFramebuffer(GL_FRAMEBUFFER, targets_->shadow_fbo.get());
   glViewport(0, 0, S, S);
   glClear(GL_DEPTH_BUFFER_BIT);
   glUseProgram(shadow_->id);
   shadow_->set("u_light_view_projection", light_vp);
   for (const Body& b : bodies) {
-    if (b.unlit) continue;  // markers cast no shadows
+    if (b.unlit || !b.casts_shadow) continue;  // markers cast no shadows, nor does the floor
     shadow_->set("u_model", model_matrix(b));
     for (const Part& p : mesh(b.mesh).parts) {
       glBindVertexArray(p.vao);
@@ -466,7 +488,7 @@ void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4
   }
 }
 
-void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
+void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera, Shading shading) {
   for (const Body& b : bodies) mesh(b.mesh);  // load (and fail) before drawing anything
   ensure_shadow_map();
   ensure_targets(camera.K.width, camera.K.height);
@@ -474,8 +496,9 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
+  const bool lit = shading == Shading::lit;
   const Eigen::Matrix4f light_vp = light_view_projection(options_.light);
-  shadow_pass(bodies, light_vp);
+  if (lit) shadow_pass(bodies, light_vp);
 
   const Targets& t = *targets_;
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
@@ -510,7 +533,7 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
     P.set("u_model", M);
     P.set("u_normal_matrix", Eigen::Matrix3f(M.block<3, 3>(0, 0).inverse().transpose()));
     P.set_uint("u_instance", static_cast<unsigned>(i + 1));
-    P.set_int("u_unlit", b.unlit ? 1 : 0);
+    P.set_int("u_unlit", b.unlit || !lit ? 1 : 0);
     // a mirroring scale turns the winding, and so front and back, inside out
     glFrontFace(M.block<3, 3>(0, 0).determinant() < 0 ? GL_CW : GL_CCW);
     for (const Part& p : mesh(b.mesh).parts) {
@@ -525,16 +548,18 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera) {
   check_gl("drawing");
 }
 
-Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera) {
-  draw(bodies, camera);
+Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera, Shading shading) {
+  draw(bodies, camera, shading);
   Frame f;
   const int W = targets_->width, H = targets_->height;
   cv::Mat rgba(H, W, CV_8UC4);
   f.depth.create(H, W, CV_32FC1);
   f.ids.create(H, W, CV_32SC1);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  if (shading == Shading::lit) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  }
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, f.depth.data);
   glReadBuffer(GL_COLOR_ATTACHMENT2);
@@ -542,11 +567,11 @@ Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("reading the frame back");
   // OpenGL's rows run bottom up
-  cv::Mat flipped;
-  cv::flip(rgba, flipped, 0);
-  f.rgb.create(H, W, CV_8UC3);
-  const int from_to[] = {0, 2, 1, 1, 2, 0};
-  cv::mixChannels(&flipped, 1, &f.rgb, 1, from_to, 3);
+  if (shading == Shading::lit) {
+    cv::Mat flipped;
+    cv::flip(rgba, flipped, 0);
+    cv::cvtColor(flipped, f.rgb, cv::COLOR_RGBA2BGR);
+  }
   cv::flip(f.depth, f.depth, 0);
   cv::flip(f.ids, f.ids, 0);
   f.names.reserve(bodies.size());

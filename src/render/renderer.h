@@ -27,7 +27,13 @@ struct Body {
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   std::optional<Eigen::Vector3d> colour;  // overrides the mesh's material colours
   bool unlit = false;                     // drawn flat in its colour (markers, rays)
+  // in the shadow map: false for what cannot shade anything drawn (the floor under all)
+  bool casts_shadow = true;
 };
+
+// what a render computes: the lit image with shadows, or only the geometry (depth and ids,
+// Frame::rgb left empty; no shadow pass and no shading: for self-filtering masks)
+enum class Shading { lit, geometry };
 
 struct Light {
   Eigen::Vector3d direction{-0.35, 0.45, -0.82};  // from the light towards the scene
@@ -48,8 +54,9 @@ struct RenderOptions {
   Light light;
   Eigen::Vector3d background{0.80, 0.83, 0.86};  // sRGB
   // the shadow map's side in texels, 1 to the context's GL_MAX_TEXTURE_SIZE; a change through
-  // Renderer::options() takes effect at the next draw (the map is reallocated)
-  int shadow_map_size = 2048;
+  // Renderer::options() takes effect at the next draw (the map is reallocated). 1024 since
+  // issue 16 (2048 before): a software rasterizer's fill rate, 4.3 mm texels over the scene
+  int shadow_map_size = 1024;
 };
 
 class Renderer {
@@ -65,10 +72,12 @@ class Renderer {
 
   // draws and reads back; throws RenderError for a missing or unreadable mesh, a shadow map
   // size the context cannot hold, or an error the GL context reports
-  Frame render(const std::vector<Body>& bodies, const Camera& camera);
+  Frame render(const std::vector<Body>& bodies, const Camera& camera,
+               Shading shading = Shading::lit);
   // draws into the offscreen framebuffer without reading back; then blit() copies its colour
   // into the framebuffer bound for drawing (the viewer's window) at the given rectangle
-  void draw(const std::vector<Body>& bodies, const Camera& camera);
+  void draw(const std::vector<Body>& bodies, const Camera& camera,
+            Shading shading = Shading::lit);
   void blit(int x, int y, int width, int height) const;
 
   const RenderOptions& options() const { return options_; }
@@ -77,6 +86,10 @@ class Renderer {
   int meshes_loaded() const { return static_cast<int>(meshes_.size()); }
   // the side of the shadow map's texture as the GL context holds it (texels)
   int shadow_map_texture_size() const;
+  // shadow passes drawn, and those skipped because no caster, the light or the map changed
+  // since the last one (the map was still right)
+  int shadow_passes() const { return shadow_passes_; }
+  int shadow_passes_reused() const { return shadow_reused_; }
 
  private:
   struct Part;
@@ -88,6 +101,9 @@ class Renderer {
   void ensure_shadow_map();
   void ensure_targets(int width, int height);
   void shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp);
+  // what the shadow map was drawn from: each caster's mesh and model matrix, the light
+  std::vector<float> shadow_key_;
+  int shadow_passes_ = 0, shadow_reused_ = 0;
 
   std::string asset_root_;
   RenderOptions options_;

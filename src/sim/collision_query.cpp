@@ -36,7 +36,7 @@ void SimWorld::find_allowed_self_contacts() {
     if (p >= 0) self_allowed_[l].push_back(link_colliders_[p]);
     Touch t;
     t.probe = link_colliders_[l];
-    t.m_collisionFilterGroup = kStatic;
+    t.m_collisionFilterGroup = kQuery;
     t.m_collisionFilterMask = kRobot;
     impl_->world->contactTest(link_colliders_[l], t);
     for (const btCollisionObject* o : t.found)
@@ -105,9 +105,9 @@ std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
   };
   const std::vector<Eigen::Isometry3d> X_WL = model_.link_poses(q);
   Hit hit;
-  // the query passes Bullet's group filter of every body it may hit (as a static body
-  // would), the right arm's links included; the acting arm's own links are skipped above
-  hit.m_collisionFilterGroup = kStatic;
+  // the query passes Bullet's group filter of every body it may hit (kQuery is in every
+  // mask), the right arm's links included; the acting arm's own links are skipped above
+  hit.m_collisionFilterGroup = kQuery;
   hit.m_collisionFilterMask = kAll;
   for (int leg : ignore) hit.skip.push_back(legs_.at(leg));
   // the user's hand is where the robot believes it (physical/user_clearance.h), not here

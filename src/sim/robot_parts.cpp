@@ -115,7 +115,7 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     auto col = std::make_unique<btMultiBodyLinkCollider>(mb, r.link);
     col->setCollisionShape(shape);
     btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
-    w.addCollisionObject(c, kRobot, kStatic | kLeg | kUser);
+    w.addCollisionObject(c, kRobot, collides_with(l));
     if (r.link < 0)
       mb->setBaseCollider(c);
     else
@@ -169,6 +169,15 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
   }
   target_q_ = target_qd_ = model_.zero();
   set_targets(model_.zero(), model_.zero());
+}
+
+int SimWorld::collides_with(int model_link) const {
+  // the torso stands fixed among fixed things: only what moves can touch it; the right arm and
+  // the head hold their poses above the table and cannot reach the floor: the floor plane's
+  // pairs with them (every link's, its box being infinite) were work for nothing (issue 16)
+  if (model_link == model_.root()) return kLeg | kUser | kQuery;
+  if (!acting_link(model_link)) return kStatic | kLeg | kUser | kQuery;
+  return kStatic | kLeg | kUser | kFloor | kQuery;
 }
 
 void SimWorld::update_robot_transforms(bool colliders) {

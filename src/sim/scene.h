@@ -11,7 +11,7 @@ namespace sim {
 
 struct PhysicsSettings {
   double rate_hz = 240.0;  // simulation steps per second
-  int solver_iterations = 50;
+  int solver_iterations = 20;  // 50 before issue 16: the same episodes (docs/performance.md)
   // the most a grasp holds before the leg slides in the hand (N, and N m about the grip):
   // friction and the SDH-2's grip force, mu 0.5 x 3 fingers x ~27 N (robin-facts.md)
   double grasp_hold_n = 40.0;

@@ -76,7 +76,8 @@ btRigidBody* SimWorld::add_static(const std::string& name, const std::string& me
   info.m_startWorldTransform = bt(X);
   info.m_friction = btScalar(0.8);
   btRigidBody* b = impl_->keep(std::make_unique<btRigidBody>(info), impl_->bodies);
-  impl_->world->addRigidBody(b, name.rfind("user", 0) == 0 ? kUser : kStatic, kAll);
+  const int group = name == "floor" ? kFloor : name.rfind("user", 0) == 0 ? kUser : kStatic;
+  impl_->world->addRigidBody(b, group, kAll);
   statics_.push_back({name, mesh, shape, b, scale});
   return b;
 }
@@ -282,7 +283,7 @@ void SimWorld::attach_to_robot(int leg, int model_link) {
   impl_->world->addMultiBodyConstraint(impl_->grasp.get());
   // the held leg no longer collides with the hand holding it; it stays awake while held
   impl_->world->removeRigidBody(legs_[leg]);
-  impl_->world->addRigidBody(legs_[leg], kLeg, kStatic | kLeg | kUser);
+  impl_->world->addRigidBody(legs_[leg], kLeg, kAll & ~kRobot);
   legs_[leg]->forceActivationState(DISABLE_DEACTIVATION);
   held_leg_ = leg;
   held_link_ = model_link;

@@ -160,6 +160,7 @@ class SimWorld {
     double mult = 1.0, off = 0.0;
   };
   void update_robot_transforms(bool colliders);
+  int collides_with(int model_link) const;  // the collision mask of a link's collider
   void wake_part(int part);
   std::vector<btMultiBody*> parts_;
   std::vector<LinkRef> link_ref_;  // per model link

@@ -30,9 +30,11 @@
 namespace sim {
 namespace detail {
 
-// collision groups
+// collision groups; the floor is a group of its own (only what can reach it collides with
+// it), and the planner's queries are in kQuery, which every mask lets through
 constexpr int kRobot = 1 << 6, kStatic = 1 << 7, kLeg = 1 << 8, kUser = 1 << 9;
-constexpr int kAll = kRobot | kStatic | kLeg | kUser;
+constexpr int kFloor = 1 << 10, kQuery = 1 << 11;
+constexpr int kAll = kRobot | kStatic | kLeg | kUser | kFloor | kQuery;
 // the assembly table: 0.8 m deep, this long along y
 constexpr double kTableLength = 1.4;
 
