@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/plot.h"
+#include "app/sweep.h"
 
 namespace app {
 namespace {
@@ -33,13 +34,14 @@ bool write_learning_png(const std::string& path, const std::vector<MeanLeg>& cur
   if (curves.empty()) return false;
   try {
     std::vector<std::string> names;
-    std::vector<double> rates;
+    std::vector<std::pair<double, double>> rates;  // the conditions: (rate, noise scale)
     int legs = 1;
     double top = 0.0;
     for (const auto& c : curves) {
       names.push_back(c.method);
-      if (std::find(rates.begin(), rates.end(), c.detection_rate) == rates.end())
-        rates.push_back(c.detection_rate);
+      if (std::find(rates.begin(), rates.end(), std::pair{c.detection_rate, c.noise_scale}) ==
+          rates.end())
+        rates.emplace_back(c.detection_rate, c.noise_scale);
       legs = std::max(legs, c.leg);
       if (std::isfinite(c.gestures)) top = std::max(top, c.gestures);
     }
@@ -61,15 +63,16 @@ bool write_learning_png(const std::string& path, const std::vector<MeanLeg>& cur
       ax.x_lo = 0.5;
       ax.x_hi = legs + 0.5;
       ax.y_hi = y_hi;
-      char title[64];
-      std::snprintf(title, sizeof title, "Gestures per leg, d = %.2f", rates[p]);
+      const std::string title =
+          "Gestures per leg, " + condition_label(rates[p].first, rates[p].second);
       draw_axes(img, ax, x_step, y_step, title, "# hand gestures (mean)",
                 "leg (order of delivery)");
       for (size_t m = 0; m < methods.size(); ++m) {
         const cv::Scalar& colour = kPalette[m % kPaletteSize];
         std::vector<cv::Point> pts;
         for (const auto& c : curves)
-          if (c.method == methods[m] && c.detection_rate == rates[p] && std::isfinite(c.gestures))
+          if (c.method == methods[m] && std::pair{c.detection_rate, c.noise_scale} == rates[p] &&
+              std::isfinite(c.gestures))
             pts.push_back(ax.to_px(c.leg, c.gestures, 0));
         for (size_t i = 1; i < pts.size(); ++i)
           cv::line(img, pts[i - 1], pts[i], colour, 2, cv::LINE_AA);
@@ -105,9 +108,9 @@ bool write_figure4_bars(const std::string& path, const std::vector<SummaryRow>& 
       ax.x_hi = n + 1.0;
       double y_step = 1.0;
       ax.y_hi = y_top(rows, kPanelMeans[p], kPanelSds[p], &y_step);
-      char title[96];
-      std::snprintf(title, sizeof title, "%s, d = %.2f", kPanelTitles[p],
-                    rows.front().detection_rate);
+      const std::string title =
+          std::string(kPanelTitles[p]) + ", " +
+          condition_label(rows.front().detection_rate, rows.front().noise_scale);
       draw_axes(img, ax, 10.0 * (n + 1), y_step, title, kPanelLabels[p], "");
       const int bottom = ax.box.y + ax.box.height;
       for (int i = 0; i < n; ++i) {

@@ -229,6 +229,10 @@ int main(int argc, char** argv) {
       ->each([&](const std::string&) { sa.methods_set = true; });
   sweep->add_option("--rates", sa.rates, "comma-separated detection rates (default 0.6,0.8,1.0)")
       ->each([&](const std::string&) { sa.rates_set = true; });
+  sweep->add_option("--noise-scales", sa.noise_scales,
+                    "comma-separated noise scales of the head camera: the conditions of a "
+                    "--perception camera sweep, whose detection rate is measured")
+      ->each([&](const std::string&) { sa.noise_scales_set = true; });
   sweep->add_option("--reps", sa.reps, "repetitions per method and rate (default 20)")
       ->check(CLI::Range(1, 100000));
   sweep->add_option("--jobs", sa.jobs, "parallel jobs (default: all cores)")

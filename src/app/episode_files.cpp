@@ -105,12 +105,14 @@ void write_atomically(const fs::path& file, const std::string& text) {
 
 std::vector<SweepEpisode> SweepGrid::cells() const {
   std::vector<SweepEpisode> out;
+  const bool by_noise = !noise_scales.empty();
   for (const auto& m : methods)
-    for (double d : rates)
+    for (double c : by_noise ? noise_scales : rates)
       for (int rep = 0; rep < reps; ++rep) {
         SweepEpisode e;
         e.method = m;
-        e.detection_rate = d;
+        e.detection_rate = by_noise ? kMeasured : c;
+        e.noise_scale = by_noise ? c : -1.0;
         e.rep = rep;
         e.seed = rep_seed(seed, rep);
         out.push_back(e);
@@ -122,7 +124,10 @@ std::string episodes_dir(const std::string& out) { return (fs::path(out) / "epis
 
 std::string episode_file_name(const SweepEpisode& e) {
   char b[160];
-  std::snprintf(b, sizeof b, "%s_d%.3f_r%02d.json", e.method.c_str(), e.detection_rate, e.rep);
+  if (e.noise_scale >= 0.0)
+    std::snprintf(b, sizeof b, "%s_n%.3f_r%02d.json", e.method.c_str(), e.noise_scale, e.rep);
+  else
+    std::snprintf(b, sizeof b, "%s_d%.3f_r%02d.json", e.method.c_str(), e.detection_rate, e.rep);
   return b;
 }
 
@@ -135,6 +140,7 @@ void write_episode_file(const std::string& dir, const SweepEpisode& e) {
                       {"steps", e.steps},
                       {"wall_s", e.wall_s},
                       {"counters", counters_json(e.counters)}};
+  if (e.noise_scale >= 0.0) j["noise_scale"] = e.noise_scale;
   nlohmann::json legs = nlohmann::json::array();
   for (const auto& l : e.legs) legs.push_back(leg_json(l));
   j["legs"] = legs;
@@ -150,6 +156,7 @@ std::optional<SweepEpisode> read_episode_file(const std::string& dir, const Swee
     SweepEpisode e;
     e.method = j.at("method").get<std::string>();
     e.detection_rate = j.at("detection_rate").get<double>();
+    e.noise_scale = j.value("noise_scale", -1.0);
     e.rep = j.at("rep").get<int>();
     e.seed = j.at("seed").get<std::uint64_t>();
     e.completed = j.at("completed").get<bool>();
@@ -157,8 +164,8 @@ std::optional<SweepEpisode> read_episode_file(const std::string& dir, const Swee
     e.wall_s = j.at("wall_s").get<double>();
     e.counters = counters_from(j.at("counters"));
     for (const auto& l : j.at("legs")) e.legs.push_back(leg_from(l));
-    if (e.method != cell.method || e.detection_rate != cell.detection_rate || e.rep != cell.rep ||
-        e.seed != cell.seed)
+    if (e.method != cell.method || e.detection_rate != cell.detection_rate ||
+        e.noise_scale != cell.noise_scale || e.rep != cell.rep || e.seed != cell.seed)
       throw InputError(file.string() + ": an episode of another grid (method " + e.method +
                        ", seed " + std::to_string(e.seed) + ")");
     return e;
@@ -168,10 +175,11 @@ std::optional<SweepEpisode> read_episode_file(const std::string& dir, const Swee
 }
 
 void write_grid(const std::string& out, const SweepGrid& g) {
-  const nlohmann::json j = {{"scenario", g.scenario}, {"world", g.world},
-                            {"perception", g.perception}, {"methods", g.methods},
-                            {"rates", g.rates},       {"reps", g.reps},
-                            {"seed", g.seed},         {"shard", {g.shard_k, g.shard_n}}};
+  nlohmann::json j = {{"scenario", g.scenario}, {"world", g.world},
+                      {"perception", g.perception}, {"methods", g.methods},
+                      {"rates", g.rates},       {"reps", g.reps},
+                      {"seed", g.seed},         {"shard", {g.shard_k, g.shard_n}}};
+  if (!g.noise_scales.empty()) j["noise_scales"] = g.noise_scales;
   fs::create_directories(out);
   write_atomically(fs::path(out) / "sweep.json", j.dump(2) + "\n");
 }
@@ -187,6 +195,7 @@ SweepGrid read_grid(const std::string& out) {
     g.perception = j.at("perception").get<std::string>();
     g.methods = j.at("methods").get<std::vector<std::string>>();
     g.rates = j.at("rates").get<std::vector<double>>();
+    g.noise_scales = j.value("noise_scales", std::vector<double>{});
     g.reps = j.at("reps").get<int>();
     g.seed = j.at("seed").get<std::uint64_t>();
     g.shard_k = j.at("shard").at(0).get<int>();

@@ -20,17 +20,21 @@ struct SweepGrid {
   std::string world = "symbolic", perception = "oracle";
   std::vector<std::string> methods;
   std::vector<double> rates;
+  // the camera's noise scales: when not empty the grid's conditions (rates then unused)
+  std::vector<double> noise_scales;
   int reps = 20;
   std::uint64_t seed = 1;
   // shard K of N (1-based) this folder holds; 1/1: all of it
   int shard_k = 1, shard_n = 1;
-  // the episodes of the grid, method-major, then rate, then repetition
+  // the episodes of the grid, method-major, then condition (rate or noise scale), then
+  // repetition
   std::vector<SweepEpisode> cells() const;
 };
 
 // the episode files' folder under a sweep's output folder
 std::string episodes_dir(const std::string& out);
-// the file name of an episode: METHOD_dRATE_rREP.json ("pil2_d0.600_r07.json")
+// the file name of an episode: METHOD_dRATE_rREP.json ("pil2_d0.600_r07.json"), or in a
+// noise-scale grid METHOD_nSCALE_rREP.json ("pil2_n3.000_r07.json")
 std::string episode_file_name(const SweepEpisode& e);
 
 // writes one episode's file atomically (a temporary name, then a rename); throws

@@ -175,7 +175,8 @@ bool write_png_as(const cv::Mat& image, const std::string& path) {
   return static_cast<bool>(out);
 }
 
-bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows) {
+bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows,
+                   const std::string& x_label) {
   if (rows.empty()) return false;
   try {
     // methods in order of first appearance, and the detection-rate range
@@ -214,7 +215,7 @@ bool write_figure4(const std::string& path, const std::vector<SummaryRow>& rows)
       ax.x_hi = x_hi;
       double y_step = 1.0;
       ax.y_hi = y_top(rows, kPanelMeans[p], kPanelSds[p], &y_step);
-      draw_axes(img, ax, x_step, y_step, kPanelTitles[p], kPanelLabels[p], "detection rate d");
+      draw_axes(img, ax, x_step, y_step, kPanelTitles[p], kPanelLabels[p], x_label);
       draw_series(img, ax, methods, rows, kPanelMeans[p], kPanelSds[p]);
     }
     draw_legend(img, {legend_x, kTop}, legend_w, methods);

@@ -80,12 +80,13 @@ std::string learning_csv(const std::vector<LegCounts>& legs) {
 
 std::vector<MeanLeg> mean_curves(const SweepResult& r) {
   std::vector<MeanLeg> out;
-  // episodes are grouped by cell (method-major, then rate): walk each run of equal cells
+  // episodes are grouped by cell (method-major, then condition): walk each run of equal cells
   for (size_t i = 0; i < r.episodes.size();) {
     size_t j = i;
     size_t legs = 0;
     while (j < r.episodes.size() && r.episodes[j].method == r.episodes[i].method &&
-           r.episodes[j].detection_rate == r.episodes[i].detection_rate) {
+           r.episodes[j].detection_rate == r.episodes[i].detection_rate &&
+           r.episodes[j].noise_scale == r.episodes[i].noise_scale) {
       size_t delivered = 0;
       for (const auto& l : r.episodes[j].legs) delivered += l.delivered ? 1 : 0;
       legs = std::max(legs, delivered);
@@ -95,6 +96,7 @@ std::vector<MeanLeg> mean_curves(const SweepResult& r) {
       MeanLeg m;
       m.method = r.episodes[i].method;
       m.detection_rate = r.episodes[i].detection_rate;
+      m.noise_scale = r.episodes[i].noise_scale;
       m.leg = static_cast<int>(k) + 1;
       for (size_t e = i; e < j; ++e) {
         const auto& ls = r.episodes[e].legs;
@@ -122,11 +124,14 @@ std::vector<MeanLeg> mean_curves(const SweepResult& r) {
 
 std::string mean_curves_csv(const std::vector<MeanLeg>& curves) {
   std::ostringstream s;
-  s << "method,detection_rate,leg,episodes,gestures_mean,instruction_gestures_mean,"
+  // the condition column: detection_rate, or noise_scale in a noise-scale grid
+  const bool by_noise = !curves.empty() && curves.front().noise_scale >= 0.0;
+  s << "method," << (by_noise ? "noise_scale" : "detection_rate")
+    << ",leg,episodes,gestures_mean,instruction_gestures_mean,"
        "feedback_gestures_mean,rejections_mean,predictions_used_mean,"
        "predictions_rejected_mean,rows_mean\n";
   for (const auto& m : curves)
-    s << m.method << ',' << fmt(m.detection_rate) << ',' << m.leg << ',' << m.episodes << ','
+    s << m.method << ',' << fmt(by_noise ? m.noise_scale : m.detection_rate) << ',' << m.leg << ',' << m.episodes << ','
       << fmt(m.gestures) << ',' << fmt(m.instruction_gestures) << ',' << fmt(m.feedback_gestures)
       << ',' << fmt(m.rejections) << ',' << fmt(m.predictions_used) << ','
       << fmt(m.predictions_rejected) << ',' << fmt(m.rows) << '\n';

@@ -35,7 +35,7 @@ std::string learning_csv(const std::vector<LegCounts>& legs);
 // the mean over a sweep cell's episodes of what they spent on leg `leg` (delivered legs only)
 struct MeanLeg {
   std::string method;
-  double detection_rate = 0.0;
+  double detection_rate = 0.0, noise_scale = -1.0;  // the cell's condition (sweep.h)
   int leg = 0;
   int episodes = 0;  // episodes of the cell that delivered this many legs
   double gestures = 0.0, instruction_gestures = 0.0, feedback_gestures = 0.0;
@@ -44,7 +44,7 @@ struct MeanLeg {
 };
 
 struct SweepResult;
-// the mean curves of every (method, rate) cell, in the sweep's order, legs in order
+// the mean curves of every (method, condition) cell, in the sweep's order, legs in order
 std::vector<MeanLeg> mean_curves(const SweepResult& r);
 // sweep's learning.csv
 std::string mean_curves_csv(const std::vector<MeanLeg>& curves);

@@ -492,6 +492,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   if (sc.sweep.rates.empty()) sw.fail("rates", "at least one detection rate in [0, 1]");
   for (double d : sc.sweep.rates)
     if (!(d >= 0.0 && d <= 1.0)) sw.fail("rates", "detection rates in [0, 1]");
+  sc.sweep.noise_scales = sw.numbers("noise_scales", {});
+  for (double x : sc.sweep.noise_scales)
+    if (!(x >= 0.0 && x <= 100.0)) sw.fail("noise_scales", "noise scales in [0, 100]");
   sc.sweep.reps = sw.integer("reps", sc.sweep.reps, 1, 100000);
   sw.finish();
 

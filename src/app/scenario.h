@@ -102,6 +102,9 @@ struct Scenario {
   struct Sweep {
     std::vector<std::string> methods;
     std::vector<double> rates{0.6, 0.8, 1.0};
+    // the camera perception's conditions (sweep --perception camera); empty: the camera's own
+    // camera.sensor.noise_scale
+    std::vector<double> noise_scales;
     int reps = 20;
   } sweep;
   // the user study of section 4.3 (`pilsim sweep` runs it when present): participants

@@ -57,16 +57,17 @@ std::vector<Comparison> compare(const SweepResult& r) {
       methods.push_back(row.method);
   const std::string ref = reference_method(methods);
   // each cell's episodes by repetition
-  std::map<std::pair<std::string, double>, std::map<int, const SweepEpisode*>> cells;
-  for (const auto& e : r.episodes) cells[{e.method, e.detection_rate}][e.rep] = &e;
+  std::map<std::tuple<std::string, double, double>, std::map<int, const SweepEpisode*>> cells;
+  for (const auto& e : r.episodes) cells[{e.method, e.detection_rate, e.noise_scale}][e.rep] = &e;
   std::vector<Comparison> out;
   for (const auto& row : r.summary) {
     Comparison c;
     c.method = row.method;
     c.vs = ref;
     c.detection_rate = row.detection_rate;
-    const auto& mine = cells[{row.method, row.detection_rate}];
-    const auto& theirs = cells[{ref, row.detection_rate}];
+    c.noise_scale = row.noise_scale;
+    const auto& mine = cells[{row.method, row.detection_rate, row.noise_scale}];
+    const auto& theirs = cells[{ref, row.detection_rate, row.noise_scale}];
     std::vector<double> g, g_ref, a, a_ref;
     for (const auto& [rep, e] : mine) {
       const auto it = theirs.find(rep);
@@ -118,30 +119,35 @@ std::string comparison_md(const SweepResult& r, const std::vector<Comparison>& c
   std::ostringstream s;
   const std::string ref = c.empty() ? std::string() : c.front().vs;
   s << "# Paired comparison against " << ref << "\n\n"
-    << "Every method met the same seeds at each rate (repetition r uses rep_seed(seed, r)), "
+    << "Every method met the same seeds in each condition (repetition r uses rep_seed(seed, r)), "
        "so each difference is taken episode by episode: method minus "
     << ref
     << ", mean and 95 % confidence interval (mean +- t_{0.975, n-1} sd / sqrt(n)). "
        "Negative: fewer than "
     << ref << ".\n";
-  // one table per rate (in order of first appearance), its methods in the sweep's order
-  std::vector<double> rates;
+  // one table per condition (in order of first appearance), its methods in the sweep's order
+  std::vector<std::pair<double, double>> conditions;
   for (const auto& row : r.summary)
-    if (std::find(rates.begin(), rates.end(), row.detection_rate) == rates.end())
-      rates.push_back(row.detection_rate);
-  for (double rate : rates) {
-    char head[64];
-    std::snprintf(head, sizeof head, "\n## d = %.2f\n\n", rate);
-    s << head << "| method | pairs | gestures | gestures - " << ref
-      << " (95 % CI) | actions | actions - " << ref << " (95 % CI) | IE s | NT s | RAD |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+    if (std::find(conditions.begin(), conditions.end(),
+                  std::pair{row.detection_rate, row.noise_scale}) == conditions.end())
+      conditions.emplace_back(row.detection_rate, row.noise_scale);
+  const bool by_noise = !conditions.empty() && conditions.front().second >= 0.0;
+  for (const auto& condition : conditions) {
+    s << "\n## " << condition_label(condition.first, condition.second) << "\n\n"
+      << "| method | pairs | " << (by_noise ? "measured d | " : "") << "gestures | gestures - "
+      << ref << " (95 % CI) | actions | actions - " << ref << " (95 % CI) | IE s | NT s | RAD |\n"
+      << (by_noise ? "|---" : "") << "|---|---|---|---|---|---|---|---|---|\n";
     for (size_t i = 0; i < c.size() && i < r.summary.size(); ++i) {
       const SummaryRow& row = r.summary[i];
-      if (row.detection_rate != rate) continue;
+      if (std::pair{row.detection_rate, row.noise_scale} != condition) continue;
       char cells[160];
+      s << "| " << row.method << " | " << c[i].gestures.n << " | ";
+      if (by_noise) {
+        std::snprintf(cells, sizeof cells, "%.2f +- %.2f", row.measured_mean, row.measured_sd);
+        s << cells << " | ";
+      }
       std::snprintf(cells, sizeof cells, "%.2f", row.gestures_mean);
-      s << "| " << row.method << " | " << c[i].gestures.n << " | " << cells << " | "
-        << diff_cell(c[i].gestures) << " | ";
+      s << cells << " | " << diff_cell(c[i].gestures) << " | ";
       std::snprintf(cells, sizeof cells, "%.2f", row.actions_mean);
       s << cells << " | " << diff_cell(c[i].actions) << " | ";
       std::snprintf(cells, sizeof cells, "%.1f | %.1f | %.3f", row.ie_mean, row.nt_mean,

@@ -24,10 +24,11 @@ struct PairedDiff {
 };
 PairedDiff paired_diff(const std::vector<double>& x, const std::vector<double>& y);
 
-// one sweep cell against the reference method at the same rate, on the same repetitions
+// one sweep cell against the reference method in the same condition (rate or noise scale),
+// on the same repetitions
 struct Comparison {
   std::string method, vs;
-  double detection_rate = 0.0;
+  double detection_rate = 0.0, noise_scale = -1.0;  // the condition (sweep.h)
   PairedDiff gestures, actions;
 };
 // the reference: reactive if the sweep has it, else its first method
@@ -37,7 +38,7 @@ std::vector<Comparison> compare(const SweepResult& r);
 // adds vs, gestures_diff_mean, gestures_diff_ci95 [lo, hi] (null with one repetition),
 // actions_diff_mean and actions_diff_ci95 to summary.json's rows (same order as compare())
 void add_comparisons(nlohmann::json& summary, const std::vector<Comparison>& c);
-// comparison.md: a table per rate of the differences and of IE, NT and RAD
+// comparison.md: a table per condition of the differences and of IE, NT and RAD
 std::string comparison_md(const SweepResult& r, const std::vector<Comparison>& c);
 
 }  // namespace app

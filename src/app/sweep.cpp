@@ -29,6 +29,15 @@ void draw_progress(int done, int total) {
 
 }  // namespace
 
+std::string condition_label(double detection_rate, double noise_scale) {
+  char buf[64];
+  if (noise_scale >= 0.0)
+    std::snprintf(buf, sizeof buf, "noise scale %.2f", noise_scale);
+  else
+    std::snprintf(buf, sizeof buf, "d = %.2f", detection_rate);
+  return buf;
+}
+
 std::string fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6f", v);
@@ -88,6 +97,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
   SweepGrid grid;
   grid.methods = opt.methods;
   grid.rates = opt.rates;
+  grid.noise_scales = opt.noise_scales;
   grid.reps = opt.reps;
   grid.seed = opt.seed;
   const std::vector<SweepEpisode> cells = grid.cells();
@@ -115,9 +125,17 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
         }
         const auto t0 = std::chrono::steady_clock::now();
         try {
-          EpisodeSpec spec = default_spec(sc);
+          // a noise-scale cell sees through its own sensor; a rate cell sets the oracle's d
+          Scenario own;
+          const Scenario* cell_sc = &sc;
+          if (e.noise_scale >= 0.0) {
+            own = sc;
+            own.camera.sensor.noise_scale = e.noise_scale;
+            cell_sc = &own;
+          }
+          EpisodeSpec spec = default_spec(*cell_sc);
           spec.method = e.method;
-          spec.detection_rate = e.detection_rate;
+          if (e.noise_scale < 0.0) spec.detection_rate = e.detection_rate;
           spec.seed = e.seed;
           spec.world = opt.world;
           spec.perception = opt.perception;
@@ -125,7 +143,7 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
           // NT's planning part from the checks made, not the wall clock: the same bytes on
           // every machine, in every shard
           spec.modelled_planning_time = true;
-          const EpisodeRun run = run_episode(sc, spec);
+          const EpisodeRun run = run_episode(*cell_sc, spec);
           e.counters = run.result.counters;
           e.steps = static_cast<int>(run.result.trace.size());
           e.completed = run.result.completed;
@@ -146,22 +164,27 @@ SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
       },
       opt.progress_lines);
 
-  if (opt.shard_n == 1) out.summary = summarize(out.episodes, opt.methods, opt.rates, opt.reps);
+  if (opt.shard_n == 1)
+    out.summary = summarize(out.episodes, opt.methods, opt.rates, opt.reps, opt.noise_scales);
   return out;
 }
 
 std::vector<SummaryRow> summarize(const std::vector<SweepEpisode>& episodes,
                                   const std::vector<std::string>& methods,
-                                  const std::vector<double>& rates, int reps) {
-  // summary per (method, rate), in input order
+                                  const std::vector<double>& rates, int reps,
+                                  const std::vector<double>& noise_scales) {
+  // summary per (method, condition), in input order
   std::vector<SummaryRow> summary;
+  const bool by_noise = !noise_scales.empty();
+  const std::vector<double>& conditions = by_noise ? noise_scales : rates;
   size_t i = 0;
   for (const auto& m : methods)
-    for (double d : rates) {
+    for (double c : conditions) {
       SummaryRow row;
       row.method = m;
-      row.detection_rate = d;
-      std::vector<double> g, a, ie, nt, rad;
+      row.detection_rate = by_noise ? kMeasured : c;
+      row.noise_scale = by_noise ? c : -1.0;
+      std::vector<double> g, a, ie, nt, rad, measured;
       for (int rep = 0; rep < reps; ++rep, ++i) {
         const SweepEpisode& e = episodes.at(i);
         g.push_back(e.counters.gestures());
@@ -169,6 +192,7 @@ std::vector<SummaryRow> summarize(const std::vector<SweepEpisode>& episodes,
         ie.push_back(e.counters.ie_s);
         nt.push_back(e.counters.nt_s);
         rad.push_back(e.counters.rad());
+        measured.push_back(e.counters.detection_rate_measured());
         row.completed += e.completed ? 1 : 0;
       }
       row.episodes = reps;
@@ -178,6 +202,7 @@ std::vector<SummaryRow> summarize(const std::vector<SweepEpisode>& episodes,
       mean_sd(ie, row.ie_mean, sd_unused);
       mean_sd(nt, row.nt_mean, sd_unused);
       mean_sd(rad, row.rad_mean, sd_unused);
+      mean_sd(measured, row.measured_mean, row.measured_sd);
       summary.push_back(row);
     }
   return summary;
@@ -201,12 +226,19 @@ std::string counters_csv(const loop::Counters& c) {
   return s.str();
 }
 
+namespace {
+bool noise_grid(const SweepResult& r) {
+  return !r.episodes.empty() && r.episodes.front().noise_scale >= 0.0;
+}
+}  // namespace
+
 std::string results_csv(const SweepResult& r) {
   std::ostringstream s;
-  s << "method,detection_rate,rep,seed,completed,steps," << counters_csv_columns()
-    << ",detection_rate_measured\n";
+  const bool by_noise = noise_grid(r);
+  s << "method," << (by_noise ? "noise_scale" : "detection_rate") << ",rep,seed,completed,steps,"
+    << counters_csv_columns() << ",detection_rate_measured\n";
   for (const auto& e : r.episodes)
-    s << e.method << ',' << fmt(e.detection_rate) << ',' << e.rep << ',' << e.seed << ','
+    s << e.method << ',' << fmt(by_noise ? e.noise_scale : e.detection_rate) << ',' << e.rep << ',' << e.seed << ','
       << (e.completed ? 1 : 0) << ',' << e.steps << ',' << counters_csv(e.counters) << ','
       << fmt(e.counters.detection_rate_measured()) << '\n';
   return s.str();
@@ -215,10 +247,17 @@ std::string results_csv(const SweepResult& r) {
 nlohmann::json summary_json(const SweepResult& r) {
   nlohmann::json arr = nlohmann::json::array();
   auto round6 = [](double v) { return std::round(v * 1e6) / 1e6; };
-  for (const auto& row : r.summary)
-    arr.push_back({{"method", row.method},
-                   {"detection_rate", row.detection_rate},
-                   {"episodes", row.episodes},
+  const bool by_noise = noise_grid(r);
+  for (const auto& row : r.summary) {
+    nlohmann::json o = {{"method", row.method}};
+    // a noise-scale grid's condition, and the detection rate its episodes measured
+    if (by_noise)
+      o.update({{"noise_scale", row.noise_scale},
+                {"detection_rate_measured_mean", round6(row.measured_mean)},
+                {"detection_rate_measured_sd", round6(row.measured_sd)}});
+    else
+      o["detection_rate"] = row.detection_rate;
+    o.update({{"episodes", row.episodes},
                    {"completed", row.completed},
                    {"gestures_mean", round6(row.gestures_mean)},
                    {"gestures_sd", round6(row.gestures_sd)},
@@ -227,6 +266,8 @@ nlohmann::json summary_json(const SweepResult& r) {
                    {"ie_s_mean", round6(row.ie_mean)},
                    {"nt_s_mean", round6(row.nt_mean)},
                    {"rad_mean", round6(row.rad_mean)}});
+    arr.push_back(o);
+  }
   return arr;
 }
 

@@ -20,6 +20,9 @@ namespace app {
 struct SweepOptions {
   std::vector<std::string> methods;
   std::vector<double> rates;
+  // the camera perception's conditions (issue 17): the head camera's noise scales
+  // (camera.sensor.noise_scale), the detection rate then measured; empty for the oracle
+  std::vector<double> noise_scales;
   int reps = 20;
   int jobs = 1;
   std::uint64_t seed = 1;
@@ -38,7 +41,8 @@ struct SweepOptions {
 
 struct SweepEpisode {
   std::string method;
-  double detection_rate = 0.0;
+  double detection_rate = 0.0;  // the oracle's rate d; kMeasured in a noise-scale grid
+  double noise_scale = -1.0;    // the camera's noise scale; < 0 in a rate grid
   int rep = 0;
   std::uint64_t seed = 0;
   loop::Counters counters;
@@ -48,17 +52,26 @@ struct SweepEpisode {
   double wall_s = 0.0;          // the wall-clock time it took (not in results.csv)
 };
 
+// a sweep's condition is either a detection rate d the oracle is set to (section 4.1) or a
+// noise scale of the head camera, whose detection rate is then measured, not set: such
+// cells carry kMeasured as their rate
+inline constexpr double kMeasured = -1.0;
+// "d = 0.60" or "noise scale 3.00"
+std::string condition_label(double detection_rate, double noise_scale);
+
 struct SweepResult {
-  std::vector<SweepEpisode> episodes;  // method-major, then rate, then repetition
+  std::vector<SweepEpisode> episodes;  // method-major, then condition, then repetition
   std::vector<SummaryRow> summary;     // one row per (method, rate), in the same order
 };
 
 // runs the options' shard of the grid (all of it for 1/1); the summary only for the whole grid
 SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt);
-// the summary rows of a whole grid's episodes (method-major, then rate, then repetition)
+// the summary rows of a whole grid's episodes (method-major, then condition, then
+// repetition): a rate grid, or a noise-scale grid when noise_scales is not empty
 std::vector<SummaryRow> summarize(const std::vector<SweepEpisode>& episodes,
                                   const std::vector<std::string>& methods,
-                                  const std::vector<double>& rates, int reps);
+                                  const std::vector<double>& rates, int reps,
+                                  const std::vector<double>& noise_scales = {});
 
 // calls work_on(i) for every i < n on `jobs` threads (items taken in order, each call
 // writing only its own slot), with a progress bar on stderr; rethrows the first exception
@@ -72,7 +85,8 @@ std::string fmt(double v);
 // mean and sample standard deviation (sd 0 for fewer than two values)
 void mean_sd(const std::vector<double>& v, double& mean, double& sd);
 
-// results.csv: one row per episode
+// results.csv: one row per episode; its condition column is detection_rate (a rate grid) or
+// noise_scale (a noise-scale grid)
 std::string results_csv(const SweepResult& r);
 // summary.json: an array of the summary rows
 nlohmann::json summary_json(const SweepResult& r);

@@ -41,7 +41,7 @@ void parse_shard(const std::string& s, int& k, int& n) {
 
 bool same_grid(const SweepGrid& a, const SweepGrid& b, bool any_shard = false) {
   return a.world == b.world && a.perception == b.perception && a.methods == b.methods &&
-         a.rates == b.rates && a.reps == b.reps && a.seed == b.seed && a.shard_n == b.shard_n &&
+         a.rates == b.rates && a.noise_scales == b.noise_scales && a.reps == b.reps && a.seed == b.seed && a.shard_n == b.shard_n &&
          (any_shard || a.shard_k == b.shard_k);
 }
 
@@ -70,7 +70,14 @@ void write_sweep_outputs(const std::string& out, const SweepResult& r, std::size
       {"summary.json", text(summary)},
       {"comparison.md", text(comparison)},
       {"learning.csv", text(learning)},
-      {"figure4.png", [&](const std::string& path) { return write_figure4(path, r.summary); }}};
+      {"figure4.png", [&](const std::string& path) {
+         if (r.summary.empty() || r.summary.front().noise_scale < 0.0)
+           return write_figure4(path, r.summary);
+         // a noise-scale grid: each cell at the detection rate its episodes measured
+         std::vector<SummaryRow> at_measured = r.summary;
+         for (auto& row : at_measured) row.detection_rate = row.measured_mean;
+         return write_figure4(path, at_measured, "measured detection rate d");
+       }}};
   if (!curves.empty())
     files.push_back({"learning.png",
                      [&](const std::string& path) { return write_learning_png(path, curves); }});
@@ -80,12 +87,17 @@ void write_sweep_outputs(const std::string& out, const SweepResult& r, std::size
                      }});
   write_outputs(out, files);
   if (quiet) return;
-  std::printf("%-10s %5s  %18s  %18s  %6s\n", "method", "d", "gestures (mean sd)",
-              "actions (mean sd)", "done");
-  for (const auto& row : r.summary)
-    std::printf("%-10s %5.2f  %10.1f %7.1f  %10.1f %7.1f  %3d/%d\n", row.method.c_str(),
-                row.detection_rate, row.gestures_mean, row.gestures_sd, row.actions_mean,
-                row.actions_sd, row.completed, row.episodes);
+  const bool by_noise = !r.summary.empty() && r.summary.front().noise_scale >= 0.0;
+  std::printf("%-10s %5s%s  %18s  %18s  %6s\n", "method", by_noise ? "noise" : "d",
+              by_noise ? "  measured d" : "", "gestures (mean sd)", "actions (mean sd)", "done");
+  for (const auto& row : r.summary) {
+    if (by_noise)
+      std::printf("%-10s %5.2f  %10.2f", row.method.c_str(), row.noise_scale, row.measured_mean);
+    else
+      std::printf("%-10s %5.2f", row.method.c_str(), row.detection_rate);
+    std::printf("  %10.1f %7.1f  %10.1f %7.1f  %3d/%d\n", row.gestures_mean, row.gestures_sd,
+                row.actions_mean, row.actions_sd, row.completed, row.episodes);
+  }
 }
 
 // the files write_sweep_outputs writes, for the closing line
@@ -150,7 +162,27 @@ int cmd_sweep(const SweepArgs& a) {
     if (!canonical_method(m))
       throw InputError(std::string("--methods: expected ") + kMethodForms + ", got '" +
                        m.substr(0, 40) + "'");
-  if (!a.rates_set) {
+  if (a.perception == "camera") {
+    // the head camera's detection rate is measured, not set: its conditions are noise scales
+    if (a.rates_set)
+      throw InputError("--rates: the camera perception measures its detection rate; vary the "
+                       "camera's noise with --noise-scales instead");
+    std::vector<std::string> given;
+    if (a.noise_scales_set) given = split_list(a.noise_scales, "--noise-scales");
+    if (!a.noise_scales_set) opt.noise_scales = sc.sweep.noise_scales;
+    for (const auto& v : given) {
+      const auto x = strict_double(v);
+      if (!x || !(*x >= 0.0 && *x <= 100.0))
+        throw InputError("--noise-scales: expected noise scales in [0, 100], got '" +
+                         v.substr(0, 40) + "'");
+      opt.noise_scales.push_back(*x);
+    }
+    if (opt.noise_scales.empty()) opt.noise_scales = {sc.camera.sensor.noise_scale};
+    opt.rates = {kMeasured};
+  } else if (a.noise_scales_set) {
+    throw InputError("--noise-scales: the noise scales are the camera perception's conditions "
+                     "(--world physical --perception camera)");
+  } else if (!a.rates_set) {
     opt.rates = sc.sweep.rates;
   } else {
     for (const auto& r : split_list(a.rates, "--rates")) {
@@ -178,6 +210,7 @@ int cmd_sweep(const SweepArgs& a) {
   grid.perception = opt.perception;
   grid.methods = opt.methods;
   grid.rates = opt.rates;
+  grid.noise_scales = opt.noise_scales;
   grid.reps = opt.reps;
   grid.seed = opt.seed;
   grid.shard_k = opt.shard_k;
@@ -213,10 +246,11 @@ int cmd_sweep(const SweepArgs& a) {
                   opt.shard_k, opt.shard_n, r.episodes.size(), wall, opt.jobs, a.out.c_str());
     return 0;
   }
-  write_sweep_outputs(a.out, r, opt.rates.size(), a.quiet);
+  const std::size_t conditions = r.summary.size() / opt.methods.size();
+  write_sweep_outputs(a.out, r, conditions, a.quiet);
   if (!a.quiet)
     std::printf("%zu episodes in %.2f s with %d jobs; wrote %s\n", r.episodes.size(), wall,
-                opt.jobs, written(a.out, opt.rates.size()).c_str());
+                opt.jobs, written(a.out, conditions).c_str());
   return 0;
 }
 
@@ -251,11 +285,13 @@ int cmd_merge(const MergeArgs& a) {
                        std::to_string(a.dirs.size()) + " folders given)");
     r.episodes.push_back(*found);
   }
-  r.summary = summarize(r.episodes, grid.methods, grid.rates, grid.reps);
-  write_sweep_outputs(a.out, r, grid.rates.size(), a.quiet);
+  r.summary = summarize(r.episodes, grid.methods, grid.rates, grid.reps, grid.noise_scales);
+  const std::size_t conditions =
+      grid.noise_scales.empty() ? grid.rates.size() : grid.noise_scales.size();
+  write_sweep_outputs(a.out, r, conditions, a.quiet);
   if (!a.quiet)
     std::printf("merged %zu episodes from %zu folders; wrote %s\n", r.episodes.size(),
-                a.dirs.size(), written(a.out, grid.rates.size()).c_str());
+                a.dirs.size(), written(a.out, conditions).c_str());
   return 0;
 }
 

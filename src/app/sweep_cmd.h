@@ -11,9 +11,11 @@ namespace app {
 
 struct SweepArgs {
   std::string scenario, out = "out/sweep", methods, rates;
+  std::string noise_scales;  // --noise-scales: the camera perception's conditions
   int reps = 0, jobs = 0;
   std::uint64_t seed = 0;
-  bool seed_set = false, quiet = false, methods_set = false, rates_set = false;
+  bool seed_set = false, quiet = false, methods_set = false, rates_set = false,
+       noise_scales_set = false;
   std::string world = "symbolic", perception = "oracle";
   std::string shard;   // "K/N"; "" = the whole grid
   bool resume = false;

@@ -105,6 +105,10 @@ command_line)
   expect_bad "--rates" "without empty items" "$pilsim" sweep "$scene" --rates "0.6,,1" --out "$tmp/o"
   expect_bad "--rates" "expected detection rates in [0, 1]" "$pilsim" sweep "$scene" --rates "0.6,nan" --out "$tmp/o"
   expect_bad "--rates" "expected detection rates in [0, 1]" "$pilsim" sweep "$scene" --rates " 0.6" --out "$tmp/o"
+  # issue 17: the camera's conditions are noise scales; the oracle's are rates
+  expect_bad "--noise-scales" "the camera perception's conditions" "$pilsim" sweep "$scene" --noise-scales 1 --out "$tmp/o"
+  expect_bad "--rates" "measures its detection rate" "$pilsim" sweep "$scene" --world physical --perception camera --rates 0.6 --out "$tmp/o"
+  expect_bad "--noise-scales" "expected noise scales in [0, 100]" "$pilsim" sweep "$scene" --world physical --perception camera --noise-scales 1,-2 --out "$tmp/o"
   expect_bad "--methods" "without empty items" "$pilsim" sweep "$scene" --methods "" --out "$tmp/o"
   expect_bad "--methods" "expected pil2" "$pilsim" sweep "$scene" --methods "pil2,irl1@ 0.5" --out "$tmp/o"
   expect_bad "--method" "got 'irl1@ 0.5'" "$pilsim" run "$scene" "${sym[@]}" --method "irl1@ 0.5" --out "$tmp/o"
@@ -174,7 +178,12 @@ interrupted)
   # says so; no results, no temporary file
   "$pilsim" sweep "$scene" --reps 20000 --jobs 2 --resume --out "$tmp/rs" -q 2> "$tmp/err" &
   pid=$!
-  sleep 3
+  # until it has finished some episodes (a loaded machine starts it slowly), then a moment more
+  for _ in $(seq 300); do
+    [ -n "$(ls "$tmp/rs/episodes" 2>/dev/null | head -1)" ] && break
+    sleep 0.1
+  done
+  sleep 1
   kill -TERM $pid
   wait $pid; rc=$?
   [ $rc -eq 143 ] || fail "resumable sweep after SIGTERM: exit $rc"

@@ -149,11 +149,15 @@ PY
   ;;
 sweep_shards_merge)
   # issue 17: three shards merged give the bytes of one sweep, in the symbolic and the
-  # physical world; --resume runs only what is missing; bad shards are refused
-  for world in symbolic physical; do
+  # physical world, and with the head camera over noise scales; --resume runs only what is
+  # missing; bad shards are refused
+  printf '{"task": {"tables": 1}}' > "$tmp/one.json"
+  for world in symbolic physical camera; do
     if [ $world = symbolic ]; then sc=$scene; grid=(--reps 3 --rates 0.6,1.0)
-    else printf '{"task": {"tables": 1}}' > "$tmp/one.json"; sc=$tmp/one.json
-         grid=(--world physical --methods pil2,reactive --rates 1.0 --reps 1); fi
+    elif [ $world = physical ]; then sc=$tmp/one.json
+         grid=(--world physical --methods pil2,reactive --rates 1.0 --reps 1)
+    else sc=$tmp/one.json  # two episodes in three shards: one shard has none
+         grid=(--world physical --perception camera --methods pil2 --noise-scales 1,4 --reps 1); fi
     # (--resume on a new folder: the whole grid, its episodes kept as files)
     "$pilsim" sweep "$sc" "${grid[@]}" --out "$tmp/$world/whole" --resume -q || fail "$world sweep"
     for k in 1 2 3; do
@@ -164,6 +168,18 @@ sweep_shards_merge)
       cmp "$tmp/$world/whole/$f" "$tmp/$world/merged/$f" || fail "$world: merged $f differs"
     done
   done
+  # the camera's conditions are its noise scales; the detection rate comes from the pixels
+  python3 - "$tmp/camera/whole" <<'PY' || fail "camera sweep's measured rates"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/results.csv")))
+assert [r["noise_scale"] for r in rows] == ["1.000000", "4.000000"], rows
+d = [float(r["detection_rate_measured"]) for r in rows]
+assert d[0] > 0.6 and d[1] < d[0] - 0.3, d
+s = json.load(open(sys.argv[1] + "/summary.json"))
+assert [round(x["detection_rate_measured_mean"], 6) for x in s] == [round(x, 6) for x in d], s
+assert all("detection_rate" not in x for x in s), s
+PY
+  ls "$tmp/camera/whole/episodes" | grep -qx "pil2_n4.000_r00.json" || fail "camera episode file name"
   # resume: one episode file gone, one episode run again, the same results
   rm "$tmp/symbolic/whole/episodes/pil2_d0.600_r01.json"
   "$pilsim" sweep "$scene" --reps 3 --rates 0.6,1.0 --out "$tmp/symbolic/whole" --resume -q || fail "resume"

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "app/episode_files.h"
+#include "app/stats.h"
+
 #include <map>
 
 namespace {
@@ -61,3 +64,68 @@ TEST(Sweep, PapersFindingsThatThisImplementationShows) {
 }
 
 }  // namespace
+
+namespace {
+
+// a noise-scale grid's results as run_sweep leaves them, with made-up counters (the camera
+// itself is tested end to end by cli.sweep_shards_merge)
+app::SweepResult noise_grid_result() {
+  app::SweepGrid g;
+  g.methods = {"reactive", "pil2"};
+  g.rates = {app::kMeasured};
+  g.noise_scales = {1.0, 3.0};
+  g.reps = 2;
+  app::SweepResult r;
+  r.episodes = g.cells();
+  for (auto& e : r.episodes) {
+    // the camera reads every gesture at scale 1 and one of two at scale 3
+    e.counters.instruction_gestures = e.noise_scale < 2 ? 10 : 20;
+    e.counters.detected_correctly = 10;
+    e.completed = true;
+  }
+  r.summary = app::summarize(r.episodes, g.methods, g.rates, g.reps, g.noise_scales);
+  return r;
+}
+
+}  // namespace
+
+TEST(SweepNoiseScales, TheCameraGridsConditionsAreItsNoiseScales) {
+  // issue 17: with the camera the detection rate is measured, so the grid varies the noise
+  app::SweepGrid g;
+  g.methods = {"pil2"};
+  g.rates = {app::kMeasured};
+  g.noise_scales = {0.5, 3.0};
+  g.reps = 2;
+  const auto cells = g.cells();
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(cells[2].noise_scale, 3.0);
+  EXPECT_EQ(cells[2].rep, 0);
+  EXPECT_EQ(cells[0].seed, cells[2].seed);  // the same users in every condition
+  EXPECT_EQ(app::episode_file_name(cells[3]), "pil2_n3.000_r01.json");
+  app::SweepEpisode rate_cell;
+  rate_cell.method = "pil2";
+  rate_cell.detection_rate = 0.6;
+  EXPECT_EQ(app::episode_file_name(rate_cell), "pil2_d0.600_r00.json");
+}
+
+TEST(SweepNoiseScales, OutputsNameTheNoiseScaleAndTheMeasuredRate) {
+  const app::SweepResult r = noise_grid_result();
+  ASSERT_EQ(r.summary.size(), 4u);
+  EXPECT_EQ(r.summary[1].noise_scale, 3.0);
+  EXPECT_NEAR(r.summary[0].measured_mean, r.episodes[0].counters.detection_rate_measured(), 1e-12);
+  EXPECT_GT(r.summary[0].measured_mean, r.summary[1].measured_mean);
+  const std::string csv = app::results_csv(r);
+  EXPECT_EQ(csv.substr(0, csv.find(',', 7)), "method,noise_scale");
+  const auto j = app::summary_json(r);
+  EXPECT_FALSE(j[0].contains("detection_rate"));
+  EXPECT_EQ(j[1]["noise_scale"], 3.0);
+  EXPECT_TRUE(j[1].contains("detection_rate_measured_mean"));
+  // comparison.md: a table per noise scale, each paired on the same seeds
+  const auto cmp = app::compare(r);
+  const std::string md = app::comparison_md(r, cmp);
+  EXPECT_NE(md.find("## noise scale 1.00"), std::string::npos) << md;
+  EXPECT_NE(md.find("## noise scale 3.00"), std::string::npos) << md;
+  EXPECT_EQ(md.find("d = -1"), std::string::npos) << md;
+  EXPECT_EQ(cmp[3].gestures.n, 2);
+  EXPECT_EQ(cmp[3].noise_scale, 3.0);
+}
