@@ -379,7 +379,8 @@ TEST(Renderer, ShadowMapSizeChangedThroughOptionsResizesTheTexture) {
   const auto bodies = perception::to_bodies(s.sim.snapshot());
   const render::Camera cam = perception::overview_camera(K);
   render::Renderer r(PILSIM_SOURCE_DIR);
-  EXPECT_EQ(r.shadow_map_texture_size(), 2048);
+  const int default_size = render::RenderOptions{}.shadow_map_size;  // 1024 since issue 16
+  EXPECT_EQ(r.shadow_map_texture_size(), default_size);
   const render::Frame first = r.render(bodies, cam);
   r.options().shadow_map_size = 512;
   const render::Frame changed = r.render(bodies, cam);
@@ -392,9 +393,9 @@ TEST(Renderer, ShadowMapSizeChangedThroughOptionsResizesTheTexture) {
   EXPECT_LT(mean_abs_diff(changed.rgb, want.rgb, &mx, &over), 0.01) << "max " << mx;
   // the size made a difference (the shadows' edges), and going back gives the first picture
   EXPECT_GT(mean_abs_diff(first.rgb, changed.rgb, &mx, &over), 0.01);
-  r.options().shadow_map_size = 2048;
+  r.options().shadow_map_size = default_size;
   const render::Frame back = r.render(bodies, cam);
-  EXPECT_EQ(r.shadow_map_texture_size(), 2048);
+  EXPECT_EQ(r.shadow_map_texture_size(), default_size);
   EXPECT_LT(mean_abs_diff(back.rgb, first.rgb, &mx, &over), 0.01) << "max " << mx;
 }
 
