@@ -24,7 +24,8 @@ layout(location = 2) out uint o_instance;
 float lit_fraction(vec3 n) {
   vec3 p = v_light_clip.xyz / v_light_clip.w * 0.5 + 0.5;
   if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;
-  float bias = max(0.0015 * (1.0 - dot(n, -u_light_dir)), 0.0004);
+  // slope-scaled, in proportion to the texel (tuned on a 2048² map): a coarser map needs more
+  float bias = max(0.0015 * (1.0 - dot(n, -u_light_dir)), 0.0004) * (u_shadow_texel * 2048.0);
   // four bilinear comparison taps half a texel off the centre: a 3x3-texel footprint filtered
   // in hardware (16 depth fetches, not the 36 of nine taps: issue 16, for llvmpipe)
   float sum = 0.0;
