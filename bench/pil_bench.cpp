@@ -2,6 +2,8 @@
 // symbolic episode, and the default sweep (section 4.1). Run: build/pilsim_bench
 #include <benchmark/benchmark.h>
 
+#include "app/allocator.h"
+
 #include "app/factory.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
@@ -69,4 +71,13 @@ BENCHMARK(BM_DefaultSweep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRe
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// the allocator as pilsim itself sets it (app/allocator.h), so the loop's figures are the
+// program's
+int main(int argc, char** argv) {
+  app::tune_allocator();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,3 +1,7 @@
+#include "app/allocator.h"
 #include "app/cli.h"
 
-int main(int argc, char** argv) { return app::main(argc, argv); }
+int main(int argc, char** argv) {
+  app::tune_allocator();
+  return app::main(argc, argv);
+}
