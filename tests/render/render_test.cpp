@@ -504,3 +504,60 @@ TEST(Renderer, FrontFacesAreLitByTheirNormalNotFlippedBySilhouette) {
 }
 
 }  // namespace
+
+namespace {
+
+// issue 16: a geometry-only render (the self-filter's mask) gives the lit render's depth and
+// ids exactly, without a colour image and without drawing the shadow map
+TEST(Renderer, GeometryShadingGivesTheLitRendersDepthAndIds) {
+  context();
+  StartScene& s = start_scene();
+  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
+  const auto bodies = perception::to_bodies(s.sim.snapshot());
+  const render::Camera cam = perception::overview_camera(K);
+  render::Renderer r(PILSIM_SOURCE_DIR);
+  const render::Frame lit = r.render(bodies, cam);
+  const int passes = r.shadow_passes() + r.shadow_passes_reused();
+  const render::Frame geo = r.render(bodies, cam, render::Shading::geometry);
+  EXPECT_TRUE(geo.rgb.empty());
+  EXPECT_EQ(r.shadow_passes() + r.shadow_passes_reused(), passes) << "no shadow pass";
+  EXPECT_EQ(cv::countNonZero(geo.ids != lit.ids), 0);
+  cv::Mat diff;
+  cv::absdiff(geo.depth, lit.depth, diff);
+  double mx = 0;
+  cv::minMaxLoc(diff, nullptr, &mx);
+  EXPECT_EQ(mx, 0.0);
+  EXPECT_GT(cv::countNonZero(geo.ids), geo.ids.total() / 2) << "the scene was drawn";
+}
+
+// issue 16: the shadow map is drawn again only when a caster moved; a reused map gives the
+// picture a fresh renderer draws, and a moved caster's shadow moves with it
+TEST(Renderer, TheShadowMapIsReusedOnlyWhileNothingMoves) {
+  context();
+  StartScene& s = start_scene();
+  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
+  auto bodies = perception::to_bodies(s.sim.snapshot());
+  const render::Camera cam = perception::overview_camera(K);
+  render::Renderer r(PILSIM_SOURCE_DIR);
+  r.render(bodies, cam);
+  const render::Frame again = r.render(bodies, cam);
+  EXPECT_EQ(r.shadow_passes(), 1);
+  EXPECT_EQ(r.shadow_passes_reused(), 1);
+  render::Renderer fresh(PILSIM_SOURCE_DIR);
+  double mx = 0, over = 0;
+  EXPECT_EQ(mean_abs_diff(again.rgb, fresh.render(bodies, cam).rgb, &mx, &over), 0.0);
+  // the user's body steps 30 cm aside: its shadow on the floor goes with it
+  for (render::Body& b : bodies)
+    if (b.name == "user_body") b.X_WB.translation().y() += 0.3;
+  const render::Frame moved = r.render(bodies, cam);
+  EXPECT_EQ(r.shadow_passes(), 2);
+  render::Renderer fresh2(PILSIM_SOURCE_DIR);
+  EXPECT_EQ(mean_abs_diff(moved.rgb, fresh2.render(bodies, cam).rgb, &mx, &over), 0.0);
+  // the floor is drawn but casts nothing: moving it leaves the map as it was
+  for (render::Body& b : bodies)
+    if (b.name == "floor") b.X_WB.translation().z() -= 0.001;
+  r.render(bodies, cam);
+  EXPECT_EQ(r.shadow_passes(), 2);
+}
+
+}  // namespace

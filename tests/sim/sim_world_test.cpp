@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "physical/physical_world.h"
 #include "robot/robot_model.h"
 
@@ -108,6 +110,62 @@ TEST(SimWorld, AHeldLegSlipsWhenJerkedHarderThanTheGripHolds) {
       EXPECT_LT(offset().norm(), 0.005) << "a gentle push does not";
       EXPECT_EQ(w.grip_slips(), 0);
     }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// issue 16: what has come to rest sleeps, and sleeping must not freeze anything that is
+// asked to move: a branch of Robin left at rest for 3 s follows a new target, a leg asleep on
+// the rack moves when pushed, and the leg the hand grasped after the rest moves with the arm
+TEST(SimWorld, WhatSleptAtRestMovesAgainWhenAskedOrTouched) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  for (int s = 0; s < 3 * 240; ++s) w.step();  // > 2 s: the legs and the branches sleep
+  // the right arm (it stands still in every episode) and the head, after their rest
+  Eigen::VectorXd q = w.targets();
+  const int a1 = robin().dof_of("right_a1"), yaw = robin().dof_of("neck_yaw");
+  q[a1] += 0.2;
+  q[yaw] += 0.2;
+  w.set_targets(q, Eigen::VectorXd::Zero(q.size()));
+  for (int s = 0; s < 240; ++s) w.step();
+  EXPECT_NEAR(w.joint_positions()[a1], q[a1], 0.01) << "the right arm woke and followed";
+  EXPECT_NEAR(w.joint_positions()[yaw], q[yaw], 0.01) << "the head woke and followed";
+  // a leg asleep on the rack, knocked up off it at 1 m/s: it rises ~5 cm and falls back
+  const double z0 = w.leg_pose(3).translation().z();
+  w.push_leg(3, Eigen::Vector3d(0, 0, 0.3));
+  double top = z0;
+  for (int s = 0; s < 60; ++s) {
+    w.step();
+    top = std::max(top, w.leg_pose(3).translation().z());
+  }
+  EXPECT_GT(top - z0, 0.03) << "the pushed leg flew";
+  // the arm grasps leg 0 after all this rest and lifts it
+  const task::TaskVocabulary tv = task::TaskVocabulary::paper();
+  ASSERT_FALSE(pw.execute(tv.vocab().find_action("object")).failed);
+  ASSERT_TRUE(pw.execute(tv.vocab().find_action("close")).effect.grasped);
+  const Eigen::Vector3d grasped = w.leg_pose(0).translation();
+  ASSERT_FALSE(pw.execute(tv.vocab().find_action("human")).failed);
+  EXPECT_GT((w.leg_pose(0).translation() - grasped).norm(), 0.1) << "the held leg went along";
+  const Eigen::Isometry3d want = w.link_pose(robin().link("left_sdh_palm")) * w.held_offset();
+  EXPECT_LT((want.translation() - w.leg_pose(0).translation()).norm(), 0.005);
+}
+
+// issue 16: the massless leaf frames are no Bullet links: their poses are their parent's
+// times the fixed joint, and agree with the model's forward kinematics
+TEST(SimWorld, LeafFramesFollowTheirParents) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  for (int s = 0; s < 120; ++s) w.step();
+  const auto X = robin().link_poses(w.joint_positions());
+  for (const char* frame : {"left_grasp", "left_sdh_f1_tip", "left_eye_camera", "right_eye_camera"}) {
+    const int l = robin().link(frame);
+    EXPECT_LT((w.link_pose(l).translation() - X[l].translation()).norm(), 1e-5) << frame;
+    EXPECT_LT((w.link_pose(l).linear() - X[l].linear()).norm(), 1e-5) << frame;
   }
 }
 
