@@ -205,7 +205,13 @@ struct GestureDetector::Model {
 struct GestureDetector::Scratch {
   std::mutex busy;
   // full-frame images, reallocated only when the frame size changes
-  cv::Mat z_mm, hsv, skin, range, valid, cut, depth_max, depth_min, labels, mask;
+  cv::Mat z_mm, mask;
+  cv::Mat depth_max, depth_min, smooth;  // the depth-jump cut, at full resolution
+  // the candidates, told apart at half the resolution
+  cv::Mat bgr_half, z_half, smooth_half, skin_half, cut_half, labels, half_buf[3];
+  // the chosen one's box at full resolution
+  cv::Mat skin_box, cut_box, box_labels, box_stats, box_centroids, box_buf[3];
+  std::vector<int> votes;
   cv::Mat z;  // the depth in metres: the caller's image or z_mm converted
   // hand-sized ones (the candidate's neighbourhood, the hand's box)
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
@@ -274,28 +280,48 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   obs.mask = s.mask;
 
   // skin: hue red to orange-yellow, saturated but not fully (Robin's orange arm is more),
-  // from very light to very dark; with depth in range
-  cv::cvtColor(bgr, s.hsv, cv::COLOR_BGR2HSV);
-  cv::inRange(s.hsv, cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), s.skin);
-  cv::inRange(s.hsv, cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), s.range);
-  cv::bitwise_or(s.skin, s.range, s.skin);
-  cv::inRange(z, 1e-3, opt.max_depth_m, s.valid);
-  cv::bitwise_and(s.skin, s.valid, s.skin);
-  // cut at depth jumps (an object's outline): 3x3 max - min beyond 3 cm
+  // from very light to very dark; with depth in range (the buffers: HSV, the second hue
+  // range, the depth in range; one set for each size of image they are used at)
+  const auto skin_of = [&](const cv::Mat& colour, const cv::Mat& depth, cv::Mat* buf,
+                           cv::Mat& out) {
+    cv::cvtColor(colour, buf[0], cv::COLOR_BGR2HSV);
+    cv::inRange(buf[0], cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), out);
+    cv::inRange(buf[0], cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), buf[1]);
+    cv::bitwise_or(out, buf[1], out);
+    cv::inRange(depth, 1e-3, opt.max_depth_m, buf[2]);
+    cv::bitwise_and(out, buf[2], out);
+  };
+  // cut at depth jumps (an object's outline): 3x3 max - min beyond 3 cm, at full resolution
   cv::dilate(z, s.depth_max, s.k3);
   cv::erode(z, s.depth_min, s.k3);
   cv::subtract(s.depth_max, s.depth_min, s.depth_max);
-  cv::compare(s.depth_max, 0.03, s.cut, cv::CMP_LE);
-  cv::bitwise_and(s.skin, s.cut, s.cut);
+  cv::compare(s.depth_max, 0.03, s.smooth, cv::CMP_LE);
+
+  // The candidates are told apart at half the resolution: every other pixel of every other
+  // row (nearest sampling, so no colour or depth is blended across an edge) of the colour,
+  // the depth and the depth-jump cut. What a half-resolution pixel says is exactly what the
+  // full-resolution one it samples says; the colour conversion and the connected components
+  // of the whole frame, most of the detector's time, see a quarter of the pixels. The chosen
+  // candidate is then found again at full resolution in its box.
+  constexpr int kHalf = 2;
+  const cv::Size half((bgr.cols + kHalf - 1) / kHalf, (bgr.rows + kHalf - 1) / kHalf);
+  cv::resize(bgr, s.bgr_half, half, 0, 0, cv::INTER_NEAREST);
+  cv::resize(z, s.z_half, half, 0, 0, cv::INTER_NEAREST);
+  cv::resize(s.smooth, s.smooth_half, half, 0, 0, cv::INTER_NEAREST);
+  const cv::Mat& zh = s.z_half;
+  skin_of(s.bgr_half, zh, s.half_buf, s.skin_half);
+  cv::bitwise_and(s.skin_half, s.smooth_half, s.cut_half);
 
   // candidates: skin blobs of a hand's metric size, held above the table; the nearest wins
+  // (areas in full-resolution pixels: each half-resolution pixel stands for kHalf^2)
   cv::Mat& labels = s.labels;
-  const int n = cv::connectedComponentsWithStats(s.cut, labels, s.stats, s.centroids, 8, CV_32S);
+  const int n =
+      cv::connectedComponentsWithStats(s.cut_half, labels, s.stats, s.centroids, 8, CV_32S);
   int best = -1;
   double best_z = 1e9;
   cv::Rect best_box;
   for (int l = 1; l < n; ++l) {
-    const int area = s.stats.at<int>(l, cv::CC_STAT_AREA);
+    const int area = s.stats.at<int>(l, cv::CC_STAT_AREA) * kHalf * kHalf;
     if (area < opt.min_hand_pixels / 2) continue;
     std::vector<float>& zs = s.zs;
     zs.clear();
@@ -304,7 +330,7 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
                        s.stats.at<int>(l, cv::CC_STAT_HEIGHT));
     for (int r = box.y; r < box.y + box.height; ++r)
       for (int c = box.x; c < box.x + box.width; ++c)
-        if (labels.at<int>(r, c) == l) zs.push_back(z.at<float>(r, c));
+        if (labels.at<int>(r, c) == l) zs.push_back(zh.at<float>(r, c));
     std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
     double zm = zs[zs.size() / 2];
     const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
@@ -315,8 +341,10 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
       // (its nearest 1 %, then the hand window of 12 cm either side from 3 cm before it)
       std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.end());
       zm = zs[zs.size() / 100] + 0.09;
-    }    const Vector3d p =
-        cam.unproject(s.centroids.at<double>(l, 0), s.centroids.at<double>(l, 1), zm);
+    }
+    // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
+    const Vector3d p = cam.unproject(kHalf * s.centroids.at<double>(l, 0),
+                                     kHalf * s.centroids.at<double>(l, 1), zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (opt.face_W && (p - *opt.face_W).norm() < opt.face_radius_m) continue;
     if (zm < best_z) {
@@ -327,13 +355,39 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   }
   if (best < 0) return;
 
-  // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth; all of it
-  // lies within the blob's box grown by 3 pixels, so the rest of the frame is not looked at
-  const cv::Rect roi = grown_rect(best_box, 3, bgr.size());
-  cv::compare(labels(roi), best, s.seed, cv::CMP_EQ);
+  // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth. The blob is
+  // found again at full resolution (the same skin and depth-jump cut, the full-resolution
+  // component that most overlaps the candidate), so that thin parts the coarser cut lost or
+  // split off, such as a pointing finger, are in it again. It is looked for in the
+  // candidate's box grown by a finger's length (8 cm at the candidate's depth), where all
+  // of the hand lies, so the rest of the frame is not looked at.
+  const int pad = 3 + static_cast<int>(std::ceil(0.08 * cam.fx / std::max(best_z, 0.1)));
+  const cv::Rect roi =
+      grown_rect(cv::Rect(best_box.x * kHalf, best_box.y * kHalf, best_box.width * kHalf,
+                          best_box.height * kHalf),
+                 pad, bgr.size());
+  const cv::Mat z_roi = z(roi);
+  skin_of(bgr(roi), z_roi, s.box_buf, s.skin_box);
+  cv::bitwise_and(s.skin_box, s.smooth(roi), s.cut_box);
+  const int nb = cv::connectedComponentsWithStats(s.cut_box, s.box_labels, s.box_stats,
+                                                  s.box_centroids, 8, CV_32S);
+  // the votes of the candidate's half-resolution pixels for the full-resolution components
+  std::vector<int>& votes = s.votes;
+  votes.assign(static_cast<std::size_t>(nb), 0);
+  for (int r = best_box.y; r < best_box.y + best_box.height; ++r)
+    for (int c = best_box.x; c < best_box.x + best_box.width; ++c) {
+      if (labels.at<int>(r, c) != best) continue;
+      const int fr = r * kHalf - roi.y, fc = c * kHalf - roi.x;
+      if (fr >= 0 && fc >= 0 && fr < roi.height && fc < roi.width)
+        ++votes[static_cast<std::size_t>(s.box_labels.at<int>(fr, fc))];
+    }
+  votes[0] = 0;
+  const int blob = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  if (votes[static_cast<std::size_t>(blob)] == 0) return;
+  cv::compare(s.box_labels, blob, s.seed, cv::CMP_EQ);
   cv::dilate(s.seed, s.grown, s.k7);
-  cv::inRange(z(roi), best_z - 0.12, best_z + 0.12, s.near);
-  cv::bitwise_and(s.skin(roi), s.near, s.hand);
+  cv::inRange(z_roi, best_z - 0.12, best_z + 0.12, s.near);
+  cv::bitwise_and(s.skin_box, s.near, s.hand);
   cv::bitwise_and(s.hand, s.grown, s.hand);
   // keep the largest connected part
   const int m = cv::connectedComponentsWithStats(s.hand, s.hand_labels, s.hand_stats,
