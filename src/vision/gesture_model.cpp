@@ -1,0 +1,105 @@
+// The gesture detector's classifier (docs/vision.md): a random forest over the features of
+// gesture_detector.cpp, trained deterministically, and its model file (OpenCV FileStorage,
+// refused when it was made for other features).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "vision/detector_model.h"
+#include "vision/gesture_detector.h"
+
+namespace vision {
+
+using namespace detail;
+
+int GestureDetector::feature_size() { return kFeatures; }
+
+bool GestureDetector::trained() const {
+  return model_ && model_->trees && model_->trees->isTrained();
+}
+
+void GestureDetector::train(const std::vector<std::vector<float>>& features,
+                            const std::vector<int>& labels) {
+  if (features.size() != labels.size() || features.empty())
+    throw std::invalid_argument("vision: training needs as many labels as feature vectors (> 0)");
+  cv::Mat X(static_cast<int>(features.size()), kFeatures, CV_32F);
+  cv::Mat y(static_cast<int>(labels.size()), 1, CV_32S);
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    if (static_cast<int>(features[i].size()) != kFeatures)
+      throw std::invalid_argument("vision: a feature vector of the wrong length");
+    if (labels[i] < 0 || labels[i] >= kGestures)
+      throw std::invalid_argument("vision: a label outside 0..5");
+    std::copy(features[i].begin(), features[i].end(), X.ptr<float>(static_cast<int>(i)));
+    y.at<int>(static_cast<int>(i)) = labels[i];
+  }
+  auto trees = cv::ml::RTrees::create();
+  trees->setMaxDepth(14);
+  trees->setMinSampleCount(2);
+  trees->setRegressionAccuracy(0);
+  trees->setUseSurrogates(false);
+  trees->setMaxCategories(kGestures);
+  trees->setCVFolds(0);
+  trees->setCalculateVarImportance(false);
+  trees->setActiveVarCount(0);
+  trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, kTrees, 0));
+  // RTrees draws its bootstrap samples and variable subsets from OpenCV's thread-local RNG:
+  // seeded here, the same samples give the same forest
+  cv::setRNGSeed(20240606);
+  trees->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
+  model_ = std::make_unique<Model>();
+  model_->trees = trees;
+}
+
+void GestureDetector::save(const std::string& file) const {
+  if (!trained()) throw ModelError(file + ": no trained model to save");
+  try {
+    cv::FileStorage fs(file, cv::FileStorage::WRITE);
+    if (!fs.isOpened()) throw ModelError(file + ": cannot be written");
+    fs << "tag" << kModelTag;
+    fs << "feature_version" << kFeatureVersion;
+    fs << "feature_size" << kFeatures;
+    fs << "classes"
+       << "[";
+    for (const char* n : kNames) fs << n;
+    fs << "]";
+    fs << "classifier"
+       << "{";
+    model_->trees->write(fs);
+    fs << "}";
+    fs.release();
+  } catch (const cv::Exception& e) {
+    throw ModelError(file + ": cannot be written: " + e.what());
+  }
+}
+
+GestureDetector GestureDetector::load(const std::string& file, DetectorOptions options) {
+  if (std::filesystem::is_directory(file))
+    throw ModelError(file + ": is a folder, expected a model file");
+  if (!std::filesystem::is_regular_file(file)) throw ModelError(file + ": no such model file");
+  GestureDetector d(options);
+  try {
+    cv::FileStorage fs(file, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw ModelError(file + ": not a readable model (OpenCV FileStorage)");
+    std::string tag;
+    fs["tag"] >> tag;
+    if (tag != kModelTag) throw ModelError(file + ": not a pilsim gesture detector model");
+    int version = 0, size = 0;
+    fs["feature_version"] >> version;
+    fs["feature_size"] >> size;
+    if (version != kFeatureVersion || size != kFeatures)
+      throw ModelError(file + ": a model of feature version " + std::to_string(version) + " (" +
+                       std::to_string(size) + " features); this detector needs version " +
+                       std::to_string(kFeatureVersion) + " (" + std::to_string(kFeatures) + ")");
+    auto trees = cv::ml::RTrees::create();
+    trees->read(fs["classifier"]);
+    if (!trees->isTrained() || trees->getVarCount() != kFeatures)
+      throw ModelError(file + ": the classifier is missing or broken");
+    d.model_ = std::make_unique<Model>();
+    d.model_->trees = trees;
+  } catch (const cv::Exception& e) {
+    throw ModelError(file + ": not a readable model: " + e.what());
+  }
+  return d;
+}
+
+}  // namespace vision
