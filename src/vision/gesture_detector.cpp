@@ -3,29 +3,17 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <mutex>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ml.hpp>
+
+#include "vision/detector_model.h"
 
 namespace vision {
+using namespace detail;
 namespace {
 
 using Eigen::Vector3d;
-
-constexpr const char* kNames[kGestures] = {"pointing", "give_me",  "grasp",
-                                           "release",  "thumb_up", "thumb_down"};
-// the model file's tag and the features' version: a model of other features is refused
-constexpr const char* kModelTag = "pilsim_gesture_detector";
-constexpr int kFeatureVersion = 2;
-
-// the feature grid: kGrid x kGrid cells over a square of kWindow metres across the line of
-// sight, centred on the hand, world up at the top
-constexpr int kGrid = 12;
-constexpr double kWindow = 0.30;
-constexpr int kGlobal = 16;
-constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
 
 // the finger of a pointing hand: points this far from the palm centre (m)
 constexpr double kFingerRadius = 0.075;
@@ -34,8 +22,6 @@ constexpr double kMaxPoints = 5000.0;
 // a hand is at most this long; a longer blob has the forearm in it (a skin-like sleeve)
 constexpr double kMaxHandExtent = 0.24;
 constexpr double kKeepHand = 0.21;
-// the forest's size
-constexpr int kTrees = 100;
 
 // the depth in metres: the image itself when it is CV_32FC1, else converted into `buf`
 cv::Mat depth_in_metres(const cv::Mat& depth, cv::Mat& buf) {
@@ -198,14 +184,16 @@ std::optional<Eigen::Vector3d> median_point(const cv::Mat& depth_m, const cv::Ma
   return cam.unproject(su / n, sv / n, zs[zs.size() / 2]);
 }
 
-struct GestureDetector::Model {
-  cv::Ptr<cv::ml::RTrees> trees;
-};
-
 struct GestureDetector::Scratch {
   std::mutex busy;
   // full-frame images, reallocated only when the frame size changes
-  cv::Mat z_mm, hsv, skin, range, valid, cut, depth_max, depth_min, labels, mask;
+  cv::Mat z_mm, mask;
+  cv::Mat depth_max, depth_min, smooth;  // the depth-jump cut, at full resolution
+  // the candidates, told apart at half the resolution
+  cv::Mat bgr_half, z_half, smooth_half, skin_half, cut_half, labels, half_buf[3];
+  // the chosen one's box at full resolution
+  cv::Mat skin_box, cut_box, box_labels, box_stats, box_centroids, box_buf[3];
+  std::vector<int> votes;
   cv::Mat z;  // the depth in metres: the caller's image or z_mm converted
   // hand-sized ones (the candidate's neighbourhood, the hand's box)
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
@@ -218,17 +206,11 @@ struct GestureDetector::Scratch {
   HandObservation obs;
 };
 
-int GestureDetector::feature_size() { return kFeatures; }
-
 GestureDetector::GestureDetector(DetectorOptions options)
     : options_(options), scratch_(std::make_unique<Scratch>()) {}
 GestureDetector::~GestureDetector() = default;
 GestureDetector::GestureDetector(GestureDetector&&) noexcept = default;
 GestureDetector& GestureDetector::operator=(GestureDetector&&) noexcept = default;
-
-bool GestureDetector::trained() const {
-  return model_ && model_->trees && model_->trees->isTrained();
-}
 
 // runs f on the detector's scratch, or on a fresh one while another thread holds it (or the
 // detector was moved from)
@@ -274,28 +256,48 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   obs.mask = s.mask;
 
   // skin: hue red to orange-yellow, saturated but not fully (Robin's orange arm is more),
-  // from very light to very dark; with depth in range
-  cv::cvtColor(bgr, s.hsv, cv::COLOR_BGR2HSV);
-  cv::inRange(s.hsv, cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), s.skin);
-  cv::inRange(s.hsv, cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), s.range);
-  cv::bitwise_or(s.skin, s.range, s.skin);
-  cv::inRange(z, 1e-3, opt.max_depth_m, s.valid);
-  cv::bitwise_and(s.skin, s.valid, s.skin);
-  // cut at depth jumps (an object's outline): 3x3 max - min beyond 3 cm
+  // from very light to very dark; with depth in range (the buffers: HSV, the second hue
+  // range, the depth in range; one set for each size of image they are used at)
+  const auto skin_of = [&](const cv::Mat& colour, const cv::Mat& depth, cv::Mat* buf,
+                           cv::Mat& out) {
+    cv::cvtColor(colour, buf[0], cv::COLOR_BGR2HSV);
+    cv::inRange(buf[0], cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), out);
+    cv::inRange(buf[0], cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), buf[1]);
+    cv::bitwise_or(out, buf[1], out);
+    cv::inRange(depth, 1e-3, opt.max_depth_m, buf[2]);
+    cv::bitwise_and(out, buf[2], out);
+  };
+  // cut at depth jumps (an object's outline): 3x3 max - min beyond 3 cm, at full resolution
   cv::dilate(z, s.depth_max, s.k3);
   cv::erode(z, s.depth_min, s.k3);
   cv::subtract(s.depth_max, s.depth_min, s.depth_max);
-  cv::compare(s.depth_max, 0.03, s.cut, cv::CMP_LE);
-  cv::bitwise_and(s.skin, s.cut, s.cut);
+  cv::compare(s.depth_max, 0.03, s.smooth, cv::CMP_LE);
+
+  // The candidates are told apart at half the resolution: every other pixel of every other
+  // row (nearest sampling, so no colour or depth is blended across an edge) of the colour,
+  // the depth and the depth-jump cut. What a half-resolution pixel says is exactly what the
+  // full-resolution one it samples says; the colour conversion and the connected components
+  // of the whole frame, most of the detector's time, see a quarter of the pixels. The chosen
+  // candidate is then found again at full resolution in its box.
+  constexpr int kHalf = 2;
+  const cv::Size half((bgr.cols + kHalf - 1) / kHalf, (bgr.rows + kHalf - 1) / kHalf);
+  cv::resize(bgr, s.bgr_half, half, 0, 0, cv::INTER_NEAREST);
+  cv::resize(z, s.z_half, half, 0, 0, cv::INTER_NEAREST);
+  cv::resize(s.smooth, s.smooth_half, half, 0, 0, cv::INTER_NEAREST);
+  const cv::Mat& zh = s.z_half;
+  skin_of(s.bgr_half, zh, s.half_buf, s.skin_half);
+  cv::bitwise_and(s.skin_half, s.smooth_half, s.cut_half);
 
   // candidates: skin blobs of a hand's metric size, held above the table; the nearest wins
+  // (areas in full-resolution pixels: each half-resolution pixel stands for kHalf^2)
   cv::Mat& labels = s.labels;
-  const int n = cv::connectedComponentsWithStats(s.cut, labels, s.stats, s.centroids, 8, CV_32S);
+  const int n =
+      cv::connectedComponentsWithStats(s.cut_half, labels, s.stats, s.centroids, 8, CV_32S);
   int best = -1;
   double best_z = 1e9;
   cv::Rect best_box;
   for (int l = 1; l < n; ++l) {
-    const int area = s.stats.at<int>(l, cv::CC_STAT_AREA);
+    const int area = s.stats.at<int>(l, cv::CC_STAT_AREA) * kHalf * kHalf;
     if (area < opt.min_hand_pixels / 2) continue;
     std::vector<float>& zs = s.zs;
     zs.clear();
@@ -304,7 +306,7 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
                        s.stats.at<int>(l, cv::CC_STAT_HEIGHT));
     for (int r = box.y; r < box.y + box.height; ++r)
       for (int c = box.x; c < box.x + box.width; ++c)
-        if (labels.at<int>(r, c) == l) zs.push_back(z.at<float>(r, c));
+        if (labels.at<int>(r, c) == l) zs.push_back(zh.at<float>(r, c));
     std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
     double zm = zs[zs.size() / 2];
     const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
@@ -315,8 +317,10 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
       // (its nearest 1 %, then the hand window of 12 cm either side from 3 cm before it)
       std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.end());
       zm = zs[zs.size() / 100] + 0.09;
-    }    const Vector3d p =
-        cam.unproject(s.centroids.at<double>(l, 0), s.centroids.at<double>(l, 1), zm);
+    }
+    // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
+    const Vector3d p = cam.unproject(kHalf * s.centroids.at<double>(l, 0),
+                                     kHalf * s.centroids.at<double>(l, 1), zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (opt.face_W && (p - *opt.face_W).norm() < opt.face_radius_m) continue;
     if (zm < best_z) {
@@ -327,13 +331,39 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   }
   if (best < 0) return;
 
-  // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth; all of it
-  // lies within the blob's box grown by 3 pixels, so the rest of the frame is not looked at
-  const cv::Rect roi = grown_rect(best_box, 3, bgr.size());
-  cv::compare(labels(roi), best, s.seed, cv::CMP_EQ);
+  // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth. The blob is
+  // found again at full resolution (the same skin and depth-jump cut, the full-resolution
+  // component that most overlaps the candidate), so that thin parts the coarser cut lost or
+  // split off, such as a pointing finger, are in it again. It is looked for in the
+  // candidate's box grown by a finger's length (8 cm at the candidate's depth), where all
+  // of the hand lies, so the rest of the frame is not looked at.
+  const int pad = 3 + static_cast<int>(std::ceil(0.08 * cam.fx / std::max(best_z, 0.1)));
+  const cv::Rect roi =
+      grown_rect(cv::Rect(best_box.x * kHalf, best_box.y * kHalf, best_box.width * kHalf,
+                          best_box.height * kHalf),
+                 pad, bgr.size());
+  const cv::Mat z_roi = z(roi);
+  skin_of(bgr(roi), z_roi, s.box_buf, s.skin_box);
+  cv::bitwise_and(s.skin_box, s.smooth(roi), s.cut_box);
+  const int nb = cv::connectedComponentsWithStats(s.cut_box, s.box_labels, s.box_stats,
+                                                  s.box_centroids, 8, CV_32S);
+  // the votes of the candidate's half-resolution pixels for the full-resolution components
+  std::vector<int>& votes = s.votes;
+  votes.assign(static_cast<std::size_t>(nb), 0);
+  for (int r = best_box.y; r < best_box.y + best_box.height; ++r)
+    for (int c = best_box.x; c < best_box.x + best_box.width; ++c) {
+      if (labels.at<int>(r, c) != best) continue;
+      const int fr = r * kHalf - roi.y, fc = c * kHalf - roi.x;
+      if (fr >= 0 && fc >= 0 && fr < roi.height && fc < roi.width)
+        ++votes[static_cast<std::size_t>(s.box_labels.at<int>(fr, fc))];
+    }
+  votes[0] = 0;
+  const int blob = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  if (votes[static_cast<std::size_t>(blob)] == 0) return;
+  cv::compare(s.box_labels, blob, s.seed, cv::CMP_EQ);
   cv::dilate(s.seed, s.grown, s.k7);
-  cv::inRange(z(roi), best_z - 0.12, best_z + 0.12, s.near);
-  cv::bitwise_and(s.skin(roi), s.near, s.hand);
+  cv::inRange(z_roi, best_z - 0.12, best_z + 0.12, s.near);
+  cv::bitwise_and(s.skin_box, s.near, s.hand);
   cv::bitwise_and(s.hand, s.grown, s.hand);
   // keep the largest connected part
   const int m = cv::connectedComponentsWithStats(s.hand, s.hand_labels, s.hand_stats,
@@ -548,90 +578,6 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
     }
   }
   return det;
-}
-
-void GestureDetector::train(const std::vector<std::vector<float>>& features,
-                            const std::vector<int>& labels) {
-  if (features.size() != labels.size() || features.empty())
-    throw std::invalid_argument("vision: training needs as many labels as feature vectors (> 0)");
-  cv::Mat X(static_cast<int>(features.size()), kFeatures, CV_32F);
-  cv::Mat y(static_cast<int>(labels.size()), 1, CV_32S);
-  for (std::size_t i = 0; i < features.size(); ++i) {
-    if (static_cast<int>(features[i].size()) != kFeatures)
-      throw std::invalid_argument("vision: a feature vector of the wrong length");
-    if (labels[i] < 0 || labels[i] >= kGestures)
-      throw std::invalid_argument("vision: a label outside 0..5");
-    std::copy(features[i].begin(), features[i].end(), X.ptr<float>(static_cast<int>(i)));
-    y.at<int>(static_cast<int>(i)) = labels[i];
-  }
-  auto trees = cv::ml::RTrees::create();
-  trees->setMaxDepth(14);
-  trees->setMinSampleCount(2);
-  trees->setRegressionAccuracy(0);
-  trees->setUseSurrogates(false);
-  trees->setMaxCategories(kGestures);
-  trees->setCVFolds(0);
-  trees->setCalculateVarImportance(false);
-  trees->setActiveVarCount(0);
-  trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, kTrees, 0));
-  // RTrees draws its bootstrap samples and variable subsets from OpenCV's thread-local RNG:
-  // seeded here, the same samples give the same forest
-  cv::setRNGSeed(20240606);
-  trees->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
-  model_ = std::make_unique<Model>();
-  model_->trees = trees;
-}
-
-void GestureDetector::save(const std::string& file) const {
-  if (!trained()) throw ModelError(file + ": no trained model to save");
-  try {
-    cv::FileStorage fs(file, cv::FileStorage::WRITE);
-    if (!fs.isOpened()) throw ModelError(file + ": cannot be written");
-    fs << "tag" << kModelTag;
-    fs << "feature_version" << kFeatureVersion;
-    fs << "feature_size" << kFeatures;
-    fs << "classes"
-       << "[";
-    for (const char* n : kNames) fs << n;
-    fs << "]";
-    fs << "classifier"
-       << "{";
-    model_->trees->write(fs);
-    fs << "}";
-    fs.release();
-  } catch (const cv::Exception& e) {
-    throw ModelError(file + ": cannot be written: " + e.what());
-  }
-}
-
-GestureDetector GestureDetector::load(const std::string& file, DetectorOptions options) {
-  if (std::filesystem::is_directory(file))
-    throw ModelError(file + ": is a folder, expected a model file");
-  if (!std::filesystem::is_regular_file(file)) throw ModelError(file + ": no such model file");
-  GestureDetector d(options);
-  try {
-    cv::FileStorage fs(file, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw ModelError(file + ": not a readable model (OpenCV FileStorage)");
-    std::string tag;
-    fs["tag"] >> tag;
-    if (tag != kModelTag) throw ModelError(file + ": not a pilsim gesture detector model");
-    int version = 0, size = 0;
-    fs["feature_version"] >> version;
-    fs["feature_size"] >> size;
-    if (version != kFeatureVersion || size != kFeatures)
-      throw ModelError(file + ": a model of feature version " + std::to_string(version) + " (" +
-                       std::to_string(size) + " features); this detector needs version " +
-                       std::to_string(kFeatureVersion) + " (" + std::to_string(kFeatures) + ")");
-    auto trees = cv::ml::RTrees::create();
-    trees->read(fs["classifier"]);
-    if (!trees->isTrained() || trees->getVarCount() != kFeatures)
-      throw ModelError(file + ": the classifier is missing or broken");
-    d.model_ = std::make_unique<Model>();
-    d.model_->trees = trees;
-  } catch (const cv::Exception& e) {
-    throw ModelError(file + ": not a readable model: " + e.what());
-  }
-  return d;
 }
 
 }  // namespace vision
