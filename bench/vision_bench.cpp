@@ -7,8 +7,9 @@
 // frees the frame, so the detector runs against a heap that other allocations come and go
 // in. Only the detect() call is timed (manual time), as eval-detector times it.
 // BM_VisionDetectSameFrames runs the detector over frames kept in memory. The frames are
-// rendered in a child process: this benchmark once rendered them in its own process, and the
-// renderer's and the world's allocations above the detector's on the heap kept glibc from
+// rendered by `pilsim dataset` in a process of its own (not a fork of this one, which hung
+// after the render benchmarks had started the GL driver's threads): this benchmark once
+// rendered them in its own process, and the renderer's and the world's allocations above the detector's on the heap kept glibc from
 // trimming it between frames, which hid what eval-detector paid (4 ms against 35 ms).
 // Both report the median and 95th percentile per frame (frame_median_ms, frame_p95_ms), the
 // figures eval-detector prints, beside Google Benchmark's mean. PILSIM_BENCH_DATASET=DIR runs
@@ -17,6 +18,7 @@
 //   build/pilsim_bench --benchmark_filter=Vision --benchmark_repetitions=10
 //     --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,7 +40,7 @@
 
 namespace {
 
-// the frames, rendered in a child process and written as a dataset holds them, so that this
+// the frames, rendered by another process and written as a dataset holds them, so that this
 // process's heap holds no renderer, GL driver or simulated world: as in eval-detector, what
 // lives on the heap between frames is the detector and the frame being read
 struct Frames {
@@ -91,47 +93,27 @@ struct Frames {
     }
   }
 
+  // `pilsim dataset` (beside this program) renders them: a new process (fork and exec), not
+  // a fork of this one, whose GL driver threads (when the render benchmarks ran first) a
+  // forked child would inherit stopped, holding their locks
   void render_frames() {
-    std::filesystem::create_directories(dir);
-    const std::filesystem::path cam_file = dir / "cameras.txt";
-    const pid_t child = ::fork();
-    if (child == 0) {
-      int status = 1;
-      try {
-        app::GestureScene scene{app::Scenario{}};
-        std::ofstream out(cam_file);
-        out.precision(17);
-        for (int i = 0; i < kFrames; ++i) {
-          const auto s = scene.sample(77, i, perception::Split::held_out, perception::SensorSpec{});
-          const vision::PinholeCamera c = perception::pinhole(s.view.camera);
-          cv::imwrite((dir / (std::to_string(i) + "_rgb.png")).string(), s.view.frame.rgb);
-          cv::imwrite((dir / (std::to_string(i) + "_depth.png")).string(),
-                      render::depth_to_mm16(s.view.frame.depth));
-          out << c.fx << " " << c.fy << " " << c.cx << " " << c.cy;
-          for (int r = 0; r < 4; ++r)
-            for (int k = 0; k < 4; ++k) out << " " << c.X_WC.matrix()(r, k);
-          out << "\n";
-        }
-        status = out ? 0 : 1;
-      } catch (const std::exception& e) {
-        std::cerr << "vision bench: " << e.what() << "\n";
-      }
-      ::_exit(status);
-    }
+    const std::filesystem::path pilsim =
+        std::filesystem::read_symlink("/proc/self/exe").parent_path() / "pilsim";
+    const std::string out = dir.string(), n = std::to_string(kFrames);
+    std::vector<std::string> args{pilsim.string(), "dataset",  "--out",    out,  "--n", n,
+                                  "--seed",        "77",       "--split", "held_out", "-q"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t child = -1;
+    if (::posix_spawn(&child, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
+      throw std::runtime_error("vision bench: cannot start " + pilsim.string());
     int status = 1;
     ::waitpid(child, &status, 0);
-    if (child < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      throw std::runtime_error("vision bench: rendering the frames failed");
-    std::ifstream in(cam_file);
-    for (int i = 0; i < kFrames; ++i) {
-      vision::PinholeCamera c;
-      in >> c.fx >> c.fy >> c.cx >> c.cy;
-      for (int r = 0; r < 4; ++r)
-        for (int k = 0; k < 4; ++k) in >> c.X_WC.matrix()(r, k);
-      cams.push_back(c);
-      rgb_png.push_back((dir / (std::to_string(i) + "_rgb.png")).string());
-      depth_png.push_back((dir / (std::to_string(i) + "_depth.png")).string());
-    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      throw std::runtime_error("vision bench: " + pilsim.string() + " dataset failed");
+    read_dataset(dir);
+    own_dir = true;
   }
   ~Frames() {
     if (own_dir) std::filesystem::remove_all(dir);
