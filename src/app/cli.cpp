@@ -333,6 +333,9 @@ int main(int argc, char** argv) {
   view_sc->add_option("--size", view_size, "window size WxH (default 1280x800)");
   view_sc->add_option("--frames", va.frames, "run N frames, then close (scripted; 0: until closed)")
       ->check(CLI::Range(0, 10000000));
+  view_sc->add_flag("--realtime", va.realtime,
+                    "with --frames: play as a window does (the episode never waited for), to "
+                    "measure the frame rate while it plays");
   view_sc->add_option("--screenshot", va.screenshot, "save the last frame's window image (PNG)");
   view_sc->add_option("--keys", va.keys, "scripted keys FRAME:KEY,... (e.g. 0:3,5:d,9:space)");
   view_sc->add_option("--report", va.report, "write a JSON summary of the panels at the end");

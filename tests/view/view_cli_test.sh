@@ -16,6 +16,21 @@ file "$tmp/shot.png" 2>/dev/null | grep -q "1024 x 640" || [ ! -x "$(command -v 
 grep -q '"frames": 4' "$tmp/report.json" || fail "report: $(head -c 300 "$tmp/report.json")"
 grep -q "pilsim view: 4 frames" "$tmp/stdout" || fail "summary: $(cat "$tmp/stdout")"
 
+# --realtime (issue 16): the window plays as an open one does, never waiting for the episode:
+# 40 frames go by in much less than 40 pauses' time, and the scene is drawn again only when a
+# new pause shows something new (the rest of the frames blit the last image)
+"$pilsim" view "$tmp/one.json" --frames 40 --realtime --report "$tmp/rt.json" -q \
+  2> "$tmp/err" || fail "view --realtime exited $?: $(cat "$tmp/err")"
+python3 - "$tmp/rt.json" "$tmp/report.json" <<'PY' || fail "realtime report: $(head -c 300 "$tmp/rt.json")"
+import json, sys
+rt, scripted = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert rt["frames"] == 40, rt["frames"]
+assert rt["scene_draws"] < rt["frames"], rt["scene_draws"]           # not one draw per frame
+assert scripted["scene_draws"] == scripted["frames"], scripted["scene_draws"]  # scripted: every frame a pause
+PY
+"$pilsim" view "$tmp/one.json" --realtime 2> "$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- "--realtime: expected --frames" "$tmp/err" || fail "--realtime alone: $rc $(cat "$tmp/err")"
+
 # the camera perception (the scenario's): the keyed gesture is what the detector saw
 printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera"}' > "$tmp/camera.json"
 "$pilsim" view "$tmp/camera.json" --frames 2 --keys 0:3 --report "$tmp/camera_report.json" -q \

@@ -258,6 +258,8 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
   const auto keys = parse_keys(a.keys);
   if (a.width < 320 || a.height < 240 || a.width > 8192 || a.height > 8192)
     throw InputError("--size: expected a window of 320x240 to 8192x8192");
+  if (a.realtime && a.frames <= 0)
+    throw InputError("--realtime: expected --frames N as well (an open window plays in real time)");
   Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
   if (a.noise_scale >= 0) sc.camera.sensor.noise_scale = a.noise_scale;
   SessionOptions so;
@@ -352,7 +354,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       for (const std::string& k : input.keys) apply_key(k, ui, rep.orbit, session);
       input.keys.clear();
 
-      if (a.frames > 0) {
+      if (a.frames > 0 && !a.realtime) {
         // scripted: one pause per frame while playing, waited for, so runs repeat exactly
         session.wait_idle();
         if (ui.playing || ui.step) {

@@ -40,6 +40,9 @@ struct ViewArgs {
   std::optional<std::uint64_t> seed;
   int width = 1280, height = 800;
   int frames = 0;            // 0: until the window is closed; else scripted, N frames
+  // with frames: play as an interactive window does (the episode let go every 0.8 s / speed,
+  // never waited for) instead of one pause per frame; measures the frame rate while playing
+  bool realtime = false;
   std::string screenshot;    // the last frame's window image (PNG)
   std::string keys;          // scripted keys: "FRAME:KEY,..." e.g. "0:3,4:d,9:space"
   std::string report;        // a JSON summary of the run and the panels at the end
