@@ -120,6 +120,21 @@ std::vector<SweepEpisode> SweepGrid::cells() const {
   return out;
 }
 
+SweepGrid grid_of(const SweepOptions& opt, const std::string& scenario) {
+  SweepGrid grid;
+  grid.scenario = scenario;
+  grid.world = opt.world;
+  grid.perception = opt.perception;
+  grid.methods = opt.methods;
+  grid.rates = opt.rates;
+  grid.noise_scales = opt.noise_scales;
+  grid.reps = opt.reps;
+  grid.seed = opt.seed;
+  grid.shard_k = opt.shard_k;
+  grid.shard_n = opt.shard_n;
+  return grid;
+}
+
 std::string episodes_dir(const std::string& out) { return (fs::path(out) / "episodes").string(); }
 
 std::string episode_file_name(const SweepEpisode& e) {

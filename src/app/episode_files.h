@@ -31,6 +31,9 @@ struct SweepGrid {
   std::vector<SweepEpisode> cells() const;
 };
 
+// the grid a sweep's options run (the scenario file as given is `scenario`)
+SweepGrid grid_of(const SweepOptions& opt, const std::string& scenario = "");
+
 // the episode files' folder under a sweep's output folder
 std::string episodes_dir(const std::string& out);
 // the file name of an episode: METHOD_dRATE_rREP.json ("pil2_d0.600_r07.json"), or in a

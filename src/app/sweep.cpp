@@ -94,13 +94,7 @@ void run_parallel(std::size_t n, int jobs, bool progress,
 }
 
 SweepResult run_sweep(const Scenario& sc, const SweepOptions& opt) {
-  SweepGrid grid;
-  grid.methods = opt.methods;
-  grid.rates = opt.rates;
-  grid.noise_scales = opt.noise_scales;
-  grid.reps = opt.reps;
-  grid.seed = opt.seed;
-  const std::vector<SweepEpisode> cells = grid.cells();
+  const std::vector<SweepEpisode> cells = grid_of(opt).cells();
   SweepResult out;
   for (size_t i = 0; i < cells.size(); ++i)
     if (static_cast<int>(i % static_cast<size_t>(opt.shard_n)) == opt.shard_k - 1)

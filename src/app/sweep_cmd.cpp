@@ -204,17 +204,7 @@ int cmd_sweep(const SweepArgs& a) {
   const bool files = a.world != "symbolic" || a.perception != "oracle" || opt.shard_n > 1 ||
                      opt.resume;
   if (files) opt.episodes_dir = episodes_dir(a.out);
-  SweepGrid grid;
-  grid.scenario = file;
-  grid.world = opt.world;
-  grid.perception = opt.perception;
-  grid.methods = opt.methods;
-  grid.rates = opt.rates;
-  grid.noise_scales = opt.noise_scales;
-  grid.reps = opt.reps;
-  grid.seed = opt.seed;
-  grid.shard_k = opt.shard_k;
-  grid.shard_n = opt.shard_n;
+  const SweepGrid grid = grid_of(opt, file);
   {
     const std::size_t n = grid.cells().size();
     const std::size_t mine = n / opt.shard_n + (n % opt.shard_n > std::size_t(opt.shard_k - 1));
