@@ -13,7 +13,7 @@ pilsim_unit_test(test_pil
   pil/association_table_test.cpp pil/anticipation_test.cpp pil/table1_replay_test.cpp
   pil/correction_test.cpp pil/policies_test.cpp)
 pilsim_unit_test(test_task task/table_assembly_test.cpp)
-pilsim_unit_test(test_robot robot/kinematics_test.cpp)
+pilsim_unit_test(test_robot robot/kinematics_test.cpp robot/dynamics_test.cpp)
 target_link_libraries(test_robot PRIVATE robot)
 target_compile_definitions(test_robot PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pilsim_unit_test(test_sim sim/sim_world_test.cpp)

@@ -18,9 +18,11 @@ LWR_LIMIT = [170, 120, 170, 120, 170, 120, 170]
 LWR_SPEED = [110, 110, 128, 128, 204, 184, 184]
 LWR_EFFORT = [176, 176, 100, 100, 100, 38, 38]
 
-# SDH-2: finger bases on a 66 mm circle 74.5 mm above the palm; links 86.5 and 68.5 mm
+# SDH-2: finger bases on the corners of a 66 mm equilateral triangle (circumradius 38.1 mm)
+# 74.5 mm above the palm; each proximal axis 16.5 mm above its base; links 86.5 and 68.5 mm
 SDH_BASE_Z = 0.0745
-SDH_RADIUS = 0.033
+SDH_RADIUS = 0.066 / math.sqrt(3.0)
+SDH_KNUCKLE = 0.0165
 SDH_PROX = 0.0865
 SDH_DIST = 0.0685
 SDH_SPEED = 90.0
@@ -129,8 +131,9 @@ def arm(side, y_sign):
                   xyz="%s %s %s" % (f(x), f(y), f(SDH_BASE_Z)), rpy="0 0 %s" % f(yaw),
                   axis=axis, lower=0, upper=90 * D, velocity=SDH_SPEED * D, effort=5,
                   mimic=mimic)
-        link(base, mass=0.05, model=("ball", 0.012))
-        joint(fp + "proximal_joint", "revolute", base, fp + "proximal", axis="0 1 0",
+        link(base, "sdh_knuckle.glb", mass=0.05, model=("cyl", 0.0125, SDH_KNUCKLE))
+        joint(fp + "proximal_joint", "revolute", base, fp + "proximal",
+              xyz="0 0 %s" % f(SDH_KNUCKLE), axis="0 1 0",
               lower=-90 * D, upper=90 * D, velocity=SDH_SPEED * D, effort=5)
         link(fp + "proximal", "sdh_proximal.glb", mass=0.1, model=("cyl", 0.01, SDH_PROX))
         joint(fp + "distal_joint", "revolute", fp + "proximal", fp + "distal",

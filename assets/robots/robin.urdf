@@ -112,16 +112,18 @@
   </link>
   <joint name="left_sdh_knuckle" type="revolute">
     <parent link="left_sdh_palm"/><child link="left_sdh_f1_base"/>
-    <origin xyz="0.0165 0.0285788383249 0.0745" rpy="0 0 4.18879020479"/>
+    <origin xyz="0.0190525588833 0.033 0.0745" rpy="0 0 4.18879020479"/>
     <axis xyz="0 0 -1"/>
     <limit lower="0" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>
   <link name="left_sdh_f1_base">
-    <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="2.88e-06" ixy="0" ixz="0" iyy="2.88e-06" iyz="0" izz="2.88e-06"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.00825"/><mass value="0.05"/><inertia ixx="3.0875e-06" ixy="0" ixz="0" iyy="3.0875e-06" iyz="0" izz="3.90625e-06"/></inertial>
   </link>
   <joint name="left_sdh_f1_proximal_joint" type="revolute">
     <parent link="left_sdh_f1_base"/><child link="left_sdh_f1_proximal"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.57079632679" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>
@@ -149,14 +151,16 @@
   </link>
   <joint name="left_sdh_f2_base_joint" type="fixed">
     <parent link="left_sdh_palm"/><child link="left_sdh_f2_base"/>
-    <origin xyz="-0.033 0 0.0745" rpy="0 0 6.28318530718"/>
+    <origin xyz="-0.0381051177665 0 0.0745" rpy="0 0 6.28318530718"/>
   </joint>
   <link name="left_sdh_f2_base">
-    <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="2.88e-06" ixy="0" ixz="0" iyy="2.88e-06" iyz="0" izz="2.88e-06"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.00825"/><mass value="0.05"/><inertia ixx="3.0875e-06" ixy="0" ixz="0" iyy="3.0875e-06" iyz="0" izz="3.90625e-06"/></inertial>
   </link>
   <joint name="left_sdh_f2_proximal_joint" type="revolute">
     <parent link="left_sdh_f2_base"/><child link="left_sdh_f2_proximal"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.57079632679" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>
@@ -184,17 +188,19 @@
   </link>
   <joint name="left_sdh_f3_knuckle" type="revolute">
     <parent link="left_sdh_palm"/><child link="left_sdh_f3_base"/>
-    <origin xyz="0.0165 -0.0285788383249 0.0745" rpy="0 0 2.09439510239"/>
+    <origin xyz="0.0190525588833 -0.033 0.0745" rpy="0 0 2.09439510239"/>
     <axis xyz="0 0 1"/>
     <limit lower="0" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
     <mimic joint="left_sdh_knuckle" multiplier="1" offset="0"/>
   </joint>
   <link name="left_sdh_f3_base">
-    <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="2.88e-06" ixy="0" ixz="0" iyy="2.88e-06" iyz="0" izz="2.88e-06"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.00825"/><mass value="0.05"/><inertia ixx="3.0875e-06" ixy="0" ixz="0" iyy="3.0875e-06" iyz="0" izz="3.90625e-06"/></inertial>
   </link>
   <joint name="left_sdh_f3_proximal_joint" type="revolute">
     <parent link="left_sdh_f3_base"/><child link="left_sdh_f3_proximal"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.57079632679" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>
@@ -323,16 +329,18 @@
   </link>
   <joint name="right_sdh_knuckle" type="revolute">
     <parent link="right_sdh_palm"/><child link="right_sdh_f1_base"/>
-    <origin xyz="0.0165 0.0285788383249 0.0745" rpy="0 0 4.18879020479"/>
+    <origin xyz="0.0190525588833 0.033 0.0745" rpy="0 0 4.18879020479"/>
     <axis xyz="0 0 -1"/>
     <limit lower="0" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>
   <link name="right_sdh_f1_base">
-    <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="2.88e-06" ixy="0" ixz="0" iyy="2.88e-06" iyz="0" izz="2.88e-06"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.00825"/><mass value="0.05"/><inertia ixx="3.0875e-06" ixy="0" ixz="0" iyy="3.0875e-06" iyz="0" izz="3.90625e-06"/></inertial>
   </link>
   <joint name="right_sdh_f1_proximal_joint" type="revolute">
     <parent link="right_sdh_f1_base"/><child link="right_sdh_f1_proximal"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.57079632679" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>
@@ -360,14 +368,16 @@
   </link>
   <joint name="right_sdh_f2_base_joint" type="fixed">
     <parent link="right_sdh_palm"/><child link="right_sdh_f2_base"/>
-    <origin xyz="-0.033 0 0.0745" rpy="0 0 6.28318530718"/>
+    <origin xyz="-0.0381051177665 0 0.0745" rpy="0 0 6.28318530718"/>
   </joint>
   <link name="right_sdh_f2_base">
-    <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="2.88e-06" ixy="0" ixz="0" iyy="2.88e-06" iyz="0" izz="2.88e-06"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.00825"/><mass value="0.05"/><inertia ixx="3.0875e-06" ixy="0" ixz="0" iyy="3.0875e-06" iyz="0" izz="3.90625e-06"/></inertial>
   </link>
   <joint name="right_sdh_f2_proximal_joint" type="revolute">
     <parent link="right_sdh_f2_base"/><child link="right_sdh_f2_proximal"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.57079632679" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>
@@ -395,17 +405,19 @@
   </link>
   <joint name="right_sdh_f3_knuckle" type="revolute">
     <parent link="right_sdh_palm"/><child link="right_sdh_f3_base"/>
-    <origin xyz="0.0165 -0.0285788383249 0.0745" rpy="0 0 2.09439510239"/>
+    <origin xyz="0.0190525588833 -0.033 0.0745" rpy="0 0 2.09439510239"/>
     <axis xyz="0 0 1"/>
     <limit lower="0" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
     <mimic joint="right_sdh_knuckle" multiplier="1" offset="0"/>
   </joint>
   <link name="right_sdh_f3_base">
-    <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="2.88e-06" ixy="0" ixz="0" iyy="2.88e-06" iyz="0" izz="2.88e-06"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://pilsim/assets/meshes/sdh_knuckle.glb"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.00825"/><mass value="0.05"/><inertia ixx="3.0875e-06" ixy="0" ixz="0" iyy="3.0875e-06" iyz="0" izz="3.90625e-06"/></inertial>
   </link>
   <joint name="right_sdh_f3_proximal_joint" type="revolute">
     <parent link="right_sdh_f3_base"/><child link="right_sdh_f3_proximal"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.57079632679" upper="1.57079632679" velocity="1.57079632679" effort="5"/>
   </joint>

@@ -291,6 +291,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
                          {"physics_steps", static_cast<double>(phys->sim->steps())},
                          {"contacts_robot_table", phys->sim->contacts_robot_table()},
                          {"contacts_robot_user", phys->sim->contacts_robot_user()},
+                         {"contacts_robot_self", phys->sim->contacts_robot_self()},
                          {"plan_queries", phys->world->plan_stats().queries},
                          {"plan_searches", phys->world->plan_stats().searches},
                          {"plan_failures", phys->world->plan_stats().failures},
@@ -298,6 +299,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
                          {"plan_replans", phys->world->plan_stats().replans},
                          {"motions_blocked", phys->world->plan_stats().blocked},
                          {"max_tracking_error_rad", phys->world->max_tracking_error()},
+                         {"max_external_torque_share", phys->world->max_external_torque_share()},
                          {"nt_plan_s", phys->world->nt_plan_s()},
                          {"nt_exec_s", phys->world->nt_exec_s()}};
     const physical::HandoverStats& h = phys->world->handover_stats();

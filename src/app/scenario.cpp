@@ -311,7 +311,8 @@ const std::vector<std::string>& world_metric_names() {
       "handovers_failed", "placements_failed",    "legs_dropped",        "legs_regrasped",
       "legs_knocked",     "palms_moved_away",     "plan_searches",       "plan_failures",
       "plan_queries",     "contacts_robot_table", "contacts_robot_user", "motions_blocked",
-      "grip_slips",       "user_drops"};
+      "grip_slips",       "user_drops",           "max_external_torque_share",
+      "contacts_robot_self"};
   return k;
 }
 

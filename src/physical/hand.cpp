@@ -36,7 +36,7 @@ std::vector<Eigen::Isometry3d> PhysicalWorld::grasp_poses(const Eigen::Isometry3
   // the table is grasped with the frame at least 60 mm above its centre
   const auto& sc = sim_.scene();
   const bool low = c.z() < sc.table_height + sc.rack_height;
-  const double d0 = low ? std::max(options_.grasp_depth, 0.06) : options_.grasp_depth;
+  const double d0 = low ? std::max(options_.grasp_depth, 0.0765) : options_.grasp_depth;
   for (const double depth : {d0, d0 + 0.01, d0 + 0.02})
     out.push_back(at(c + Eigen::Vector3d(0, 0, depth) + R.col(0) * kGraspShiftX, R));
   return out;

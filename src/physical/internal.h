@@ -15,10 +15,12 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kOpenProximal = -0.3, kOpenDistal = 0.3;
 // the leg sits midway between finger 2 and fingers 1 and 3 when the hand is this far along
 // the palm's x from it (finger 2 is on the palm's -x side, 1 and 3 on its +x side)
-inline constexpr double kGraspShiftX = 0.0147;
+inline constexpr double kGraspShiftX = 0.016;
 inline constexpr double kClosedProximal = 0.9, kClosedDistal = 0.8;
 // spread wide, the fingertips upright 82 mm from the palm's axis: for a leg lying on the table
 inline constexpr double kWideProximal = -0.6, kWideDistal = 0.6;
+// an external torque above a joint's limit for this many physics steps in a row stops the arm
+inline constexpr int kTorqueSteps = 4;
 // a stretch whose rest is blocked by a change of the scene is planned again at most so often
 inline constexpr int kMaxReplans = 3;
 // a leg or the user's hand that moved this far since a route was checked: check it again
@@ -38,6 +40,12 @@ class WallTimer {
   double& sum_;
   std::chrono::steady_clock::time_point t0_;
 };
+
+inline std::string fixed1(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", x);
+  return b;
+}
 
 inline std::string rad(double x) {
   char b[32];

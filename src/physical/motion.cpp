@@ -3,6 +3,7 @@
 #include "physical/physical_world.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "robot/inverse_kinematics.h"
@@ -143,6 +144,8 @@ PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
   const plan::TimedPath p(st.path, vmax_, amax_);
   const long n = std::lround(std::ceil(p.duration() / sim_.dt() - 1e-9));
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(full.size());
+  Eigen::VectorXd qd_before = Eigen::VectorXd::Zero(arm_.size());
+  std::array<double, kTorqueSteps> recent{};  // the last steps' external torque shares
   double t = 0.0;
   for (long s = 1; s <= n; ++s) {
     // the scene moved since this stretch was checked: is the rest of it still free?
@@ -170,12 +173,34 @@ PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
     sim_.set_targets(full, qd);
     if (options_.on_arm_step) options_.on_arm_step(r.q, r.qd);
     sim_.step();
+    // what the joint torque sensors read beyond what the model needs for the motion: a
+    // torque above a joint's limit for kTorqueSteps steps in a row is something the arm ran
+    // into (one step or two above it: the weight of a leg just lifted, a motor waking). The
+    // model's acceleration is the one the motors were asked for in this step (the
+    // reference's velocity change: the trapezoid's own jumps at its phase changes)
+    Eigen::VectorXd qdd = Eigen::VectorXd::Zero(full.size());
+    arm_.scatter((r.qd - qd_before) / sim_.dt(), qdd);
+    qd_before = r.qd;
+    const Eigen::VectorXd ext = external_torques(qd, qdd);
+    int hit_joint = 0;
+    const double share = (ext.cwiseAbs().array() / torque_limit_.array()).maxCoeff(&hit_joint);
+    // what the last kTorqueSteps steps all read
+    recent[static_cast<size_t>(s % kTorqueSteps)] = share;
+    const double sustained = s >= kTorqueSteps ? *std::min_element(recent.begin(), recent.end())
+                                               : 0.0;
+    max_external_share_ = std::max(max_external_share_, sustained);
+    std::string stop;
+    if (options_.external_torque_share > 0.0 && sustained > 1.0)
+      stop = "an external torque of " + fixed1(ext[hit_joint]) + " N m at " +
+             arm_.joint_name(hit_joint) + " (its limit " + fixed1(torque_limit_[hit_joint]) + ")";
     // the motors track the reference: a joint far behind it means something holds the arm
     const Eigen::VectorXd err = arm_.gather(sim_.joint_positions()) - r.q;
     int worst = 0;
     const double e = err.cwiseAbs().maxCoeff(&worst);
     max_tracking_error_ = std::max(max_tracking_error_, e);
-    if (e > options_.tracking_limit_rad) {
+    if (stop.empty() && e > options_.tracking_limit_rad)
+      stop = arm_.joint_name(worst) + " was " + rad(e) + " rad off its path";
+    if (!stop.empty()) {
       // stop where the arm is and hold it there
       const Eigen::VectorXd here = sim_.joint_positions();
       arm_.scatter(arm_.gather(here), full);
@@ -183,8 +208,8 @@ PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
       hold(0.2);
       ++plan_stats_.blocked;
       const auto hit = sim_.collision_at(sim_.targets());
-      why = "blocked while moving: " + arm_.joint_name(worst) + " was " + rad(e) +
-            " rad off its path" + (hit ? " (" + *hit + ")" : "") + "; the arm stopped there";
+      why = "blocked while moving: " + stop + (hit ? " (" + *hit + ")" : "") +
+            "; the arm stopped there";
       return Tracked::blocked;
     }
     if (sim_.held_leg() >= 0) {
@@ -229,6 +254,17 @@ bool PhysicalWorld::follow(std::vector<Stretch>& route, std::string& why) {
     hold(0.1);
   }
   return true;
+}
+
+Eigen::VectorXd PhysicalWorld::external_torques(const Eigen::VectorXd& qd,
+                                                const Eigen::VectorXd& qdd) const {
+  robot::PointLoad leg;
+  if (sim_.held_leg() >= 0)
+    leg = {palm_link_, sim_.held_offset().translation(), sim_.scene().leg_mass};
+  const Eigen::Vector3d g(0.0, 0.0, -sim_.scene().physics.gravity);
+  const Eigen::VectorXd model =
+      sim_.model().inverse_dynamics(sim_.joint_positions(), qd, qdd, g, leg);
+  return arm_.gather(sim_.motor_torques() - model);
 }
 
 Eigen::Isometry3d PhysicalWorld::hand_pose_at(const Eigen::Vector3d& p) const {

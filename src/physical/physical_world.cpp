@@ -49,11 +49,14 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
   // the arm's limits: the usable range, 10 deg inside the hard one; speeds from the model
   vmax_.resize(arm_.size());
   amax_.resize(arm_.size());
+  torque_limit_.resize(arm_.size());
   for (int i = 0; i < arm_.size(); ++i) {
     const auto& l = arm_.limits(i);
     usable_.emplace_back(l.lower + 10.0 * kPi / 180.0, l.upper - 10.0 * kPi / 180.0, l.velocity);
     vmax_[i] = l.velocity * options_.speed_scale;
     amax_[i] = l.velocity / options_.accel_time_s * options_.speed_scale;
+    const double effort = m.dof(arm_.dofs()[i]).effort;
+    torque_limit_[i] = options_.external_torque_share * (effort > 0.0 ? effort : 100.0);
   }
   {
     std::string root = options_.asset_root;
@@ -81,7 +84,8 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
       r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q), o);
     return r;
   };
-  const robot::IkResult left = rest(arm_, Eigen::Vector3d(0.8, 0.3, 0.97));
+  // (the grasp frame, high enough that the open fingertips clear the legs on the rack)
+  const robot::IkResult left = rest(arm_, Eigen::Vector3d(0.8, 0.3, 0.99));
   robot::Chain right(m, m.link_name(m.root()), "right_grasp");
   const robot::IkResult r = rest(right, Eigen::Vector3d(0.3, -0.62, 1.08));
   if (!left.reached) throw std::invalid_argument("the left arm's rest pose: " + left.message);

@@ -54,9 +54,9 @@ struct OutcomeStats {
 
 struct PhysicalOptions {
   double speed_scale = 0.5;        // share of the joints' speed limits used
-  double grasp_depth = 0.04;       // leg centre below the grasp frame (m)
+  double grasp_depth = 0.0565;     // leg centre below the grasp frame (m)
   double approach_height = 0.08;   // approach poses above the goal (m)
-  double handover_height = 0.085;  // leg centre above the user's palm (m)
+  double handover_height = 0.09;   // leg centre above the user's palm (m)
   double place_height = 0.03;      // a leg put down is let go this high above the table (m)
   double slip_tolerance = 0.01;    // a held leg that moved this far in the hand slipped (m)
   // motions are checked so densely that no point of the arm, the hand or a held leg moves
@@ -69,6 +69,10 @@ struct PhysicalOptions {
   double accel_time_s = 0.25;
   // a joint this far from its reference while the arm moves means it is blocked (rad)
   double tracking_limit_rad = 0.05;
+  // an external torque above this share of a joint's rated torque (its URDF effort) while
+  // the arm moves means it ran into something: it stops (the LWR's collision detection, from
+  // its joint torque sensors against the model); <= 0: off
+  double external_torque_share = 0.2;
   // while the arm moves, the rest of its route is checked again whenever a leg or the user's
   // hand moved, and planned anew when it is no longer free (off: for tests, an obstacle the
   // checks do not see)
@@ -174,6 +178,13 @@ class PhysicalWorld final : public task::World {
   double nt_exec_s() const { return nt_exec_s_; }
   // the largest joint tracking error seen during arm motions (rad)
   double max_tracking_error() const { return max_tracking_error_; }
+  // the left arm's external torques now (N m per chain joint): what its joint torque sensors
+  // read beyond what the model (the URDF's masses and a held leg) needs to move at qd, qdd
+  // (model dofs; zero: to hold still)
+  Eigen::VectorXd external_torques(const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const;
+  // the largest external torque seen during arm motions, as a share of its joint's limit
+  // (PhysicalOptions::external_torque_share); above 1 a motion was called blocked
+  double max_external_torque_share() const { return max_external_share_; }
   // the arm's speed and acceleration limits in use (rad/s, rad/s^2)
   const Eigen::VectorXd& speed_limits() const { return vmax_; }
   const Eigen::VectorXd& acceleration_limits() const { return amax_; }
@@ -302,6 +313,8 @@ class PhysicalWorld final : public task::World {
   mutable long checks_ = 0;  // collision and margin checks made (blocked_at), all so far
   double nt_plan_s_ = 0.0, nt_exec_s_ = 0.0;
   double max_tracking_error_ = 0.0;
+  double max_external_share_ = 0.0;
+  Eigen::VectorXd torque_limit_;            // per arm joint: an external torque above is a hit
   Eigen::VectorXd vmax_, amax_;             // the arm's limits in use
   std::vector<robot::JointLimits> usable_;  // the arm's usable range
   std::unique_ptr<UserClearance> clearance_;

@@ -52,6 +52,13 @@ struct LinkGeometry {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
 };
 
+// a mass the robot carries (a held object), at point p_L of link `link`; mass 0: none
+struct PointLoad {
+  int link = -1;
+  Eigen::Vector3d p_L = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+};
+
 class RobotModel {
  public:
   // reads and checks a URDF; throws ModelError naming the file and what is wrong
@@ -74,6 +81,18 @@ class RobotModel {
   Eigen::VectorXd zero() const { return Eigen::VectorXd::Zero(num_dofs()); }
   // X_WL of every link for positions q (size num_dofs()); the root is at the world origin
   std::vector<Eigen::Isometry3d> link_poses(const Eigen::VectorXd& q) const;
+  // inverse dynamics (dynamics.cpp): the torque each dof's joint must apply (N m, about its
+  // axis) for the robot at q, qd to accelerate at qdd under gravity g, with the URDF's
+  // masses, centres of mass and inertias and a load it carries; a mimic joint's torque
+  // counts for its dof times its multiplier
+  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                   const Eigen::VectorXd& qdd, const Eigen::Vector3d& g,
+                                   const PointLoad& load = {}) const;
+  // what holds the robot still at q
+  Eigen::VectorXd gravity_torques(const Eigen::VectorXd& q, const Eigen::Vector3d& g,
+                                  const PointLoad& load = {}) const {
+    return inverse_dynamics(q, zero(), zero(), g, load);
+  }
   // the position of joint j given q (mimic joints follow their dof)
   double joint_position(const Joint& j, const Eigen::VectorXd& q) const;
   // the joints on the path from link `base` down to link `tip` (base must be an ancestor)

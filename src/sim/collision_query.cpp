@@ -122,7 +122,8 @@ std::optional<std::string> SimWorld::collision_at(const Eigen::VectorXd& q,
     btCollisionObject* probe = impl_->probes[probe_index++].get();
     // (the arm's base is fixed to the torso: q does not move it)
     if (!acting_link(l) || model_.parent(l) == model_.root()) continue;
-    probe->setWorldTransform(bt(X_WL[l]));
+    // (the probe's shape is the collider's, in Bullet's centre-of-mass link frame)
+    probe->setWorldTransform(bt(X_WL[l] * link_ref_[l].X_BL.inverse()));
     hit.probe = probe;
     hit.found = nullptr;
     hit.allowed = &self_allowed_[l];

@@ -70,28 +70,30 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     const int parent = j.parent_link == root ? -1 : up.link;
     btMultiBody* mb = parts_[part];
     const int i = next_link[part]++;
-    // the URDF's inertia, taken about the link origin, where Bullet's link frame and so its
-    // centre of mass sit (the parallel axis theorem); the centre of mass itself stays on
-    // the joint's frame (see docs/physical.md)
+    // Bullet's link frame is the link's centre of mass (the URDF's inertial origin), turned
+    // as the URDF's link frame; the inertia is the URDF's, about that centre (issue 18). Its
+    // axes are the link's: the URDF's inertial frames are not turned and its products of
+    // inertia are zero (tools/gen_robin_urdf.py), so the diagonal is the whole tensor
     const robot::LinkGeometry& g = model_.geometry(j.child_link);
     const double mass = std::max(0.02, g.mass);
-    const Eigen::Vector3d c = g.X_LI.translation();
-    Eigen::Matrix3d I = g.X_LI.linear() * g.inertia * g.X_LI.linear().transpose();
-    I += g.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    const Eigen::Vector3d c = g.mass > 0.0 ? Eigen::Vector3d(g.X_LI.translation())
+                                           : Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d I = g.X_LI.linear() * g.inertia * g.X_LI.linear().transpose();
     const Eigen::Vector3d d = I.diagonal().cwiseMax(1e-6);
     const btVector3 inertia(btScalar(d.x()), btScalar(d.y()), btScalar(d.z()));
     const btQuaternion rot = bt(Eigen::Quaterniond(j.X_PJ.linear())).inverse();
-    const btVector3 offset = bt(Eigen::Vector3d(j.X_PJ.translation()));
+    // from the parent's centre of mass (the torso's: its origin) to this joint, and on to
+    // this link's centre of mass
+    const btVector3 offset = bt(Eigen::Vector3d(up.X_BL * j.X_PJ.translation()));
     if (j.type == robot::Joint::Type::revolute)
-      mb->setupRevolute(i, btScalar(mass), inertia, parent, rot, bt(j.axis), offset,
-                        btVector3(0, 0, 0), true);
+      mb->setupRevolute(i, btScalar(mass), inertia, parent, rot, bt(j.axis), offset, bt(c), true);
     else
-      mb->setupFixed(i, btScalar(mass), inertia, parent, rot, offset, btVector3(0, 0, 0), true);
-    link_ref_[j.child_link] = LinkRef{part, i, Eigen::Isometry3d::Identity()};
+      mb->setupFixed(i, btScalar(mass), inertia, parent, rot, offset, bt(c), true);
+    // the URDF link frame in Bullet's (centre-of-mass) link frame
+    link_ref_[j.child_link] = LinkRef{part, i, Eigen::Isometry3d(Eigen::Translation3d(-c))};
   }
   for (btMultiBody* mb : parts_) {
     mb->finalizeMultiDof();
-    mb->setHasSelfCollision(false);
     mb->setLinearDamping(btScalar(0.04));
     mb->setAngularDamping(btScalar(0.04));
     mb->setSleepThreshold(btScalar(kPartSleepSpeed2));
@@ -102,8 +104,6 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
   // colliders from the links' meshes (convex hulls), in the robot's group; the torso is the
   // first branch's base collider
   link_colliders_.assign(model_.num_links(), nullptr);
-  link_shapes_.assign(model_.num_links(), nullptr);
-  link_shape_offset_.assign(model_.num_links(), Eigen::Isometry3d::Identity());
   for (int l = 0; l < model_.num_links(); ++l) {
     const robot::LinkGeometry& g = model_.geometry(l);
     if (g.mesh.empty()) continue;
@@ -121,7 +121,6 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     else
       mb->getLink(r.link).m_collider = c;
     link_colliders_[l] = c;
-    link_shapes_[l] = shape;
     auto probe = std::make_unique<btCollisionObject>();
     probe->setCollisionShape(shape);
     impl_->probes.push_back(std::move(probe));
@@ -144,6 +143,18 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     }
   update_robot_transforms(true);
   find_allowed_self_contacts();
+  // the physics' self-collision: the pairs the planner checks (each branch a multibody of its
+  // own; Bullet's check within one, the torso's with the left arm's, needs self-collision on)
+  for (int l = 0; l < model_.num_links(); ++l) {
+    if (!link_colliders_[l] || !acting_link(l) || model_.parent(l) == model_.root()) continue;
+    for (const btCollisionObject* o : self_obstacles_) {
+      const auto& allowed = self_allowed_[l];
+      if (std::find(allowed.begin(), allowed.end(), o) != allowed.end()) continue;
+      impl_->self_filter.pairs.insert({link_colliders_[l], o});
+      impl_->self_filter.pairs.insert({o, link_colliders_[l]});
+    }
+  }
+  for (btMultiBody* mb : parts_) mb->setHasSelfCollision(true);
 
   // a position motor per revolute joint; mimic joints follow their dof
   const double dt = 1.0 / scene_.physics.rate_hz;
@@ -175,9 +186,10 @@ int SimWorld::collides_with(int model_link) const {
   // the torso stands fixed among fixed things: only what moves can touch it; the right arm and
   // the head hold their poses above the table and cannot reach the floor: the floor plane's
   // pairs with them (every link's, its box being infinite) were work for nothing (issue 16)
-  if (model_link == model_.root()) return kLeg | kUser | kQuery;
-  if (!acting_link(model_link)) return kStatic | kLeg | kUser | kQuery;
-  return kStatic | kLeg | kUser | kFloor | kQuery;
+  // (robot pairs: only those of the self-collision filter, sim_world_impl.h)
+  if (model_link == model_.root()) return kRobot | kLeg | kUser | kQuery;
+  if (!acting_link(model_link)) return kRobot | kStatic | kLeg | kUser | kQuery;
+  return kRobot | kStatic | kLeg | kUser | kFloor | kQuery;
 }
 
 void SimWorld::update_robot_transforms(bool colliders) {
@@ -248,6 +260,14 @@ double SimWorld::motor_max_torque(int dof) const {
     if (m.own_dof && m.dof == dof)
       return static_cast<double>(m.motor->getMaxAppliedImpulse()) * scene_.physics.rate_hz;
   return 0.0;
+}
+
+Eigen::VectorXd SimWorld::motor_torques() const {
+  Eigen::VectorXd tau = model_.zero();
+  for (const Motor& m : motors_)
+    if (m.own_dof)
+      tau[m.dof] = static_cast<double>(m.motor->getAppliedImpulse(0)) * scene_.physics.rate_hz;
+  return tau;
 }
 
 }  // namespace sim

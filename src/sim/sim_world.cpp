@@ -235,19 +235,26 @@ void SimWorld::regrip_if_slipped() {
 }
 
 void SimWorld::count_contacts() {
-  bool table = false, user = false;
+  bool table = false, user = false, self = false;
   auto& d = impl_->dispatcher;
   for (int m = 0; m < d.getNumManifolds(); ++m) {
     const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-    bool touching = false;
-    for (int k = 0; k < pm->getNumContacts(); ++k)
-      if (pm->getContactPoint(k).getDistance() < btScalar(-0.001)) touching = true;
-    if (!touching) continue;
+    // deeper than 1 mm: not a resting or grazing touch (with the table or the user); Robin's
+    // links against each other: any contact (they never rest on each other)
+    bool touching = false, contact = false;
+    for (int k = 0; k < pm->getNumContacts(); ++k) {
+      const btScalar depth = pm->getContactPoint(k).getDistance();
+      if (depth < btScalar(-0.001)) touching = true;
+      if (depth < btScalar(0)) contact = true;
+    }
+    if (!contact) continue;
     const btCollisionObject* a = pm->getBody0();
     const btCollisionObject* b = pm->getBody1();
     const bool ra = btMultiBodyLinkCollider::upcast(a) != nullptr;
     const bool rb = btMultiBodyLinkCollider::upcast(b) != nullptr;
-    if (ra == rb) continue;
+    // two robot colliders: only the self-collision pairs make manifolds (sim_world_impl.h)
+    if (ra && rb) self = true;
+    if (ra == rb || !touching) continue;
     const btCollisionObject* other = ra ? b : a;
     for (const auto& s : statics_) {
       if (s.body != other) continue;
@@ -260,6 +267,7 @@ void SimWorld::count_contacts() {
   }
   contacts_table_ += table;
   contacts_user_ += user;
+  contacts_self_ += self;
 }
 
 Eigen::Isometry3d SimWorld::leg_pose(int i) const { return eig(legs_.at(i)->getWorldTransform()); }

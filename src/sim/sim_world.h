@@ -54,6 +54,9 @@ class SimWorld {
 
   // the most torque the motor of model dof `dof` applies (N m; its URDF effort), 0 if none
   double motor_max_torque(int dof) const;
+  // the torque each model dof's motor applied in the last step (N m, about the joint's axis;
+  // a branch that sleeps applies none); what a joint torque sensor of the LWR 4+ reads
+  Eigen::VectorXd motor_torques() const;
   // joint motors: targets for every model dof (positions, velocities)
   void set_targets(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   const Eigen::VectorXd& targets() const { return target_q_; }
@@ -117,6 +120,8 @@ class SimWorld {
   // unplanned contacts seen so far (steps with a contact)
   int contacts_robot_table() const { return contacts_table_; }
   int contacts_robot_user() const { return contacts_user_; }
+  // steps in which the acting arm touched Robin's torso, neck, head or right arm
+  int contacts_robot_self() const { return contacts_self_; }
 
   // every body's pose: the robot's links, legs, table, racks, table top, user's hand
   std::vector<BodyPose> snapshot() const;
@@ -147,7 +152,8 @@ class SimWorld {
   std::unique_ptr<Impl> impl_;
   // Robin in Bullet: a fixed-base multibody per branch of the torso (robot_parts.cpp); where
   // each model link is: its branch, its Bullet link (-1 the base, -2 none) and its frame in
-  // that link's frame (not the identity for a massless leaf frame, which has no link)
+  // that link's frame (Bullet's link frames sit at the centres of mass; a massless leaf
+  // frame has no link of its own and is its parent's times the fixed joint)
   struct LinkRef {
     int part = 0, link = -2;
     Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
@@ -170,8 +176,6 @@ class SimWorld {
   std::vector<bool> leg_fixed_;
   std::vector<Static> statics_;
   std::vector<btCollisionObject*> link_colliders_;  // per model link, or null
-  std::vector<btCollisionShape*> link_shapes_;
-  std::vector<Eigen::Isometry3d> link_shape_offset_;  // X_LG of the collider
   std::vector<const btCollisionObject*> self_obstacles_;  // robot links not of the acting arm
   // per model link of the acting arm: the robot links it may touch (find_allowed_self_contacts)
   std::vector<std::vector<const btCollisionObject*>> self_allowed_;
@@ -183,7 +187,7 @@ class SimWorld {
   std::optional<std::vector<BodyPose>> user_hand_shape_;
   Eigen::Isometry3d X_LLeg_ = Eigen::Isometry3d::Identity();
   long steps_ = 0;
-  int contacts_table_ = 0, contacts_user_ = 0;
+  int contacts_table_ = 0, contacts_user_ = 0, contacts_self_ = 0;
   int grip_slips_ = 0;
   int user_drops_ = 0;
 };

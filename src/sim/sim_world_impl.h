@@ -25,6 +25,8 @@
 #include <cstdio>
 
 #include <memory>
+#include <set>
+#include <utility>
 #include <vector>
 
 namespace sim {
@@ -64,6 +66,22 @@ inline Eigen::Isometry3d translation(double x, double y, double z) {
 
 }  // namespace detail
 
+// Robin's self-collision in the physics (issue 18): of the pairs of robot colliders, only the
+// acting (left) arm's links against the torso, neck, head and right arm collide, less those
+// an allowed-collision list lets touch (find_allowed_self_contacts); every other pair
+// follows the collision groups as Bullet's default does
+struct SelfCollisionFilter : btOverlapFilterCallback {
+  std::set<std::pair<const void*, const void*>> pairs;  // both orders
+  bool needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy* b) const override {
+    if (!(a->m_collisionFilterGroup & b->m_collisionFilterMask) ||
+        !(b->m_collisionFilterGroup & a->m_collisionFilterMask))
+      return false;
+    if (!(a->m_collisionFilterGroup & detail::kRobot) || !(b->m_collisionFilterGroup & detail::kRobot))
+      return true;
+    return pairs.count({a->m_clientObject, b->m_clientObject}) > 0;
+  }
+};
+
 struct SimWorld::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
@@ -84,8 +102,10 @@ struct SimWorld::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> probes;  // per model link, for queries
   std::unique_ptr<btCollisionObject> leg_probe;
   std::unique_ptr<MeshLibrary> meshes;  // owns the hull shapes: lives as long as the world
+  SelfCollisionFilter self_filter;
   Impl() {
     world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+    world->getPairCache()->setOverlapFilterCallback(&self_filter);
   }
   template <class T>
   T* keep(std::unique_ptr<T> p, std::vector<std::unique_ptr<T>>& into) {

@@ -127,6 +127,10 @@ TEST(PhysicalEpisode, ThreeTablesEndWithEveryLegInASocket) {
   EXPECT_EQ(r.sim.contacts_robot_user(), 0);
   EXPECT_EQ(r.sim.contacts_robot_table(), 0);
   EXPECT_EQ(r.world.plan_stats().blocked, 0);
+  // issue 18: the inverse-dynamics model explains the free motions' joint torques (a leg
+  // carried included), far below the collision threshold, so nothing free is taken for a hit
+  EXPECT_LT(r.world.max_external_torque_share(), 0.5);
+  EXPECT_GT(r.world.max_external_torque_share(), 0.0);
 }
 
 Eigen::Isometry3d at(const Eigen::Vector3d& p) {
@@ -211,6 +215,10 @@ TEST(PhysicalWorld, AnObstacleTheChecksDoNotSeeBlocksTheArmWhichStopsAndReportsI
   ASSERT_TRUE(out.failed);
   EXPECT_NE(out.message.find("blocked while moving"), std::string::npos) << out.message;
   EXPECT_EQ(r.world.plan_stats().blocked, 1);
+  // issue 18: the joint torque sensors felt it (an external torque above a fifth of a joint's
+  // rating) before any joint fell 0.05 rad behind: the arm stopped pressing, not stalled
+  EXPECT_NE(out.message.find("an external torque of"), std::string::npos) << out.message;
+  EXPECT_LT(r.world.max_tracking_error(), 0.05);
   EXPECT_EQ(r.world.task().describe(), before) << "a failed action changes nothing of the task";
   // it ran into the hand and stopped there, touching it
   physical::UserClearance c(robin(), r.scene, PILSIM_SOURCE_DIR, 0.0);

@@ -73,6 +73,35 @@ TEST(SimWorld, EachMotorIsCappedAtItsJointsUrdfEffort) {
     EXPECT_NEAR(w.motor_max_torque(d), m.dof(d).effort, 1e-4) << m.dof(d).name;
 }
 
+// issue 18, item 4: Bullet's links carry the URDF's centres of mass and inertias, so the
+// torques that hold the arm still are the ones the URDF's masses give (the LWR's joint
+// torque sensors read them; PhysicalWorld's collision detection subtracts them). With the
+// centres of mass on the joints, as before, A2 held about half the weight's moment
+TEST(SimWorld, TheMotorsHoldTheArmWithTheTorquesOfTheUrdfsCentresOfMass) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  const auto& m = robin();
+  // the right arm and the head at their rest, the left arm held out sideways, elbow and
+  // wrist bent, touching nothing
+  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  Eigen::VectorXd q = w.targets();
+  const double pose[7] = {0.4, -1.1, 0.3, 0.9, 0.2, -0.6, 0.0};
+  for (int a = 0; a < 7; ++a) q[m.dof_of("left_a" + std::to_string(a + 1))] = pose[a];
+  ASSERT_FALSE(w.collision_at(q).has_value()) << *w.collision_at(q);
+  w.reset_joints(q);
+  for (int s = 0; s < 240; ++s) w.step();
+  const Eigen::VectorXd held = w.motor_torques();
+  const Eigen::VectorXd want = m.gravity_torques(w.joint_positions(), {0, 0, -9.81});
+  double largest = 0.0;
+  for (int a = 1; a <= 7; ++a) {
+    const int d = m.dof_of("left_a" + std::to_string(a));
+    largest = std::max(largest, std::abs(want[d]));
+    EXPECT_NEAR(held[d], want[d], 0.3 + 0.02 * std::abs(want[d])) << "A" << a;
+  }
+  // the shoulder carries the weight of arm and hand: tens of newton metres
+  EXPECT_GT(largest, 20.0);
+}
+
 // issue 18, item 3: the grasp holds what friction and grip force hold (tens of newtons, it
 // was a 4.8 kN weld): a leg jerked hard slips in the hand, a gentle push does not
 TEST(SimWorld, AHeldLegSlipsWhenJerkedHarderThanTheGripHolds) {
@@ -167,6 +196,57 @@ TEST(SimWorld, LeafFramesFollowTheirParents) {
     EXPECT_LT((w.link_pose(l).translation() - X[l].translation()).norm(), 1e-5) << frame;
     EXPECT_LT((w.link_pose(l).linear() - X[l].linear()).norm(), 1e-5) << frame;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// issue 18, item 1, in the physics: the acting arm driven straight into Robin's own body (no
+// planner to stop it) is stopped by it, as a real arm is; it passed through before
+TEST(SimWorld, TheLeftArmDrivenIntoRobinsBodyIsStoppedByIt) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  const Eigen::VectorXd rest = w.targets();
+  ASSERT_FALSE(w.collision_at(rest).has_value());
+  // the nearest single-joint turn from the rest that puts the arm into the torso, neck or
+  // head, and 0.3 rad further on
+  const auto& m = robin();
+  Eigen::VectorXd inside;
+  std::string what;
+  for (double d = 0.05; d <= 3.0 && what.empty(); d += 0.05)
+    for (const char* joint : {"left_a1", "left_a2", "left_a4", "left_a6"})
+      for (double sign : {1.0, -1.0}) {
+        Eigen::VectorXd q = rest;
+        const int dof = m.dof_of(joint);
+        q[dof] = m.dof(dof).limits.clamp(q[dof] + sign * d);
+        const auto hit = w.collision_at(q);
+        if (what.empty() && hit &&
+            (hit->find("torso") != std::string::npos || hit->find("neck") != std::string::npos ||
+             hit->find("head") != std::string::npos)) {
+          what = *hit;
+          q[dof] = m.dof(dof).limits.clamp(q[dof] + sign * 0.3);
+          inside = q;
+        }
+      }
+  ASSERT_FALSE(what.empty()) << "no turn folds the arm into Robin's body";
+  SCOPED_TRACE(what);
+  // driven there in 2 s, then held at the target for 1 s
+  const Eigen::VectorXd v = (inside - rest) / 2.0;
+  for (int s = 1; s <= 3 * 240; ++s) {
+    const double t = std::min(1.0, s / 480.0);
+    w.set_targets(rest + t * (inside - rest), s <= 480 ? v : Eigen::VectorXd(m.zero()));
+    w.step();
+  }
+  EXPECT_GT(w.contacts_robot_self(), 0);
+  // it stopped at the body: far from its target, not inside the body beyond the contact
+  EXPECT_GT((w.joint_positions() - inside).cwiseAbs().maxCoeff(), 0.1);
+  const auto now = w.collision_at(w.joint_positions());
+  EXPECT_FALSE(now && (now->find("torso") != std::string::npos ||
+                       now->find("neck") != std::string::npos ||
+                       now->find("head") != std::string::npos))
+      << *now;
 }
 
 }  // namespace

@@ -112,7 +112,7 @@ MeshAsset lwr_link7() {
 }
 
 // the SDH-2 palm: a grey housing with a black top plate whose face (z = 0.0745) carries the
-// three finger bases on a 66 mm circle
+// three finger bases on the corners of a 66 mm equilateral triangle (circumradius 38.1 mm)
 MeshAsset sdh_palm() {
   const Material housing{"sdh_grey", {0.45, 0.46, 0.48}, 0.5};
   const Material plate{"sdh_black", {0.10, 0.10, 0.11}, 0.6};
@@ -123,6 +123,14 @@ MeshAsset sdh_palm() {
 
 // a finger joint's housing: a sphere on the joint, whatever its axis
 TriMesh knuckle(double r) { return sphere(r, kHandSegments); }
+
+// a finger's base: the knuckle housing from the palm's face up to the proximal axis, 16.5 mm
+// above it (fingers 1 and 3 turn about its axis)
+MeshAsset sdh_knuckle() {
+  const Material joint{"sdh_dark", {0.22, 0.22, 0.24}, 0.5};
+  return {"sdh_knuckle", {{"housing", joint, rounded_cylinder(0.0125, 0.0, 0.0165, 0.002,
+                                                               kRingSegments, 1)}}};
+}
 
 MeshAsset sdh_proximal() {
   const Material link{"sdh_grey", {0.45, 0.46, 0.48}, 0.5};
@@ -190,6 +198,7 @@ std::vector<MeshAsset> robot_meshes() {
   for (int i = 1; i <= 6; ++i) v.push_back(lwr_link(i));
   v.push_back(lwr_link7());
   v.push_back(sdh_palm());
+  v.push_back(sdh_knuckle());
   v.push_back(sdh_proximal());
   v.push_back(sdh_distal());
   v.push_back(kit_neck());
