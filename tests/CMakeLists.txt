@@ -91,7 +91,8 @@ foreach(scene ${SCENES})
 endforeach()
 
 # the renderer, headless (EGL device or Mesa surfaceless): DISPLAY is unset on purpose
-add_executable(test_render render/render_test.cpp render/outcome_images_test.cpp)
+add_executable(test_render render/render_test.cpp render/outcome_images_test.cpp
+  render/targets_test.cpp)
 target_link_libraries(test_render PRIVATE pilsim_app perception render physical GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_render PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PILSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -3,7 +3,7 @@
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(assimp REQUIRED)
 include(GNUInstallDirs)
-add_library(render context.cpp camera.cpp renderer.cpp gl_check.cpp image_io.cpp)
+add_library(render context.cpp camera.cpp renderer.cpp targets.cpp gl_check.cpp image_io.cpp)
 target_link_libraries(render PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenGL::OpenGL OpenGL::EGL
   PRIVATE assimp::assimp)
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR}/src SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

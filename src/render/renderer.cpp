@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 
 #include "render/gl.h"
 #include "render/gl_object.h"
+#include "render/targets.h"
 
 namespace render {
 namespace fs = std::filesystem;
@@ -133,6 +135,7 @@ struct Renderer::Part {
 
 struct Renderer::Mesh {
   std::vector<Part> parts;
+  double radius = 0;  // the farthest vertex from the mesh's origin (for the draw order)
   ~Mesh() {
     for (Part& p : parts) {
       glDeleteVertexArrays(1, &p.vao);
@@ -142,6 +145,8 @@ struct Renderer::Mesh {
   }
   void add(const std::vector<Vertex>& v, const std::vector<unsigned>& idx,
            const Eigen::Vector3d& colour, double roughness) {
+    for (const Vertex& x : v)
+      radius = std::max(radius, Eigen::Vector3d(x.p[0], x.p[1], x.p[2]).norm());
     Part p;
     p.colour = colour;
     p.roughness = roughness;
@@ -275,11 +280,8 @@ std::string find_shader_dir() {
 }
 
 struct Renderer::Targets {
-  GlFramebuffer fbo, shadow_fbo;
-  GlTexture colour, depth, id, shadow;
-  GlRenderbuffer depth_rb;
-  int width = 0, height = 0;
-  int shadow_size = 0;  // the shadow texture's side as allocated
+  std::vector<OffscreenTarget> images;  // the last drawn first
+  std::vector<ShadowMap> shadows;       // the last used first
 };
 
 Renderer::Renderer(std::string asset_root, std::string shader_dir, RenderOptions options)
@@ -296,45 +298,16 @@ Renderer::~Renderer() {
 }
 
 void Renderer::ensure_shadow_map() {
-  Targets& t = *targets_;
   const int S = options_.shadow_map_size;
-  if (t.shadow && S == t.shadow_size) return;
-  GLint max_size = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  if (S < 1 || S > max_size)
-    throw RenderError("shadow_map_size " + std::to_string(S) + ": outside 1.." +
-                      std::to_string(max_size) + " (this context's GL_MAX_TEXTURE_SIZE)");
-  // made aside and moved in once complete: a throw leaves the old map, or none, and no names
-  GlTexture tex = GlTexture::make();
-  glBindTexture(GL_TEXTURE_2D, tex.get());
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, S, S, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
-               nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  GlFramebuffer fbo = GlFramebuffer::make();
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, tex.get(), 0);
-  glDrawBuffer(GL_NONE);
-  glReadBuffer(GL_NONE);
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderError("the shadow-map framebuffer (" + std::to_string(S) + "x" +
-                      std::to_string(S) + ") is incomplete");
-  check_gl("the shadow map");
-  t.shadow = std::move(tex);
-  t.shadow_fbo = std::move(fbo);
-  t.shadow_size = S;
+  front_of(
+      targets_->shadows, [S](const ShadowMap& m) { return m.size == S; },
+      [S] { return make_shadow_map(S); }, &shadow_maps_made_);
 }
 
 int Renderer::shadow_map_texture_size() const {
   GLint bound = 0, side = 0;
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
-  glBindTexture(GL_TEXTURE_2D, targets_->shadow.get());
+  glBindTexture(GL_TEXTURE_2D, targets_->shadows.front().texture.get());
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &side);
   glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
   return side;
@@ -404,45 +377,21 @@ const Renderer::Mesh& Renderer::mesh(const std::string& name) {
 }
 
 void Renderer::ensure_targets(int width, int height) {
-  Targets& t = *targets_;
-  if (width == t.width && height == t.height && t.fbo) return;
-  auto texture = [&](GLenum internal, GLenum format, GLenum type) {
-    GlTexture tex = GlTexture::make();
-    glBindTexture(GL_TEXTURE_2D, tex.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), width, height, 0, format, type,
-                 nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    return tex;
-  };
-  // made aside and moved in once complete (the old ones go then)
-  GlTexture colour = texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
-  GlTexture depth = texture(GL_R32F, GL_RED, GL_FLOAT);
-  GlTexture id = texture(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
-  GlRenderbuffer depth_rb = GlRenderbuffer::make();
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-  GlFramebuffer fbo = GlFramebuffer::make();
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour.get(), 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, depth.get(), 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, id.get(), 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb.get());
-  const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glDrawBuffers(3, bufs);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    throw RenderError("the offscreen framebuffer (" + std::to_string(width) + "x" +
-                      std::to_string(height) + ") is incomplete");
-  }
-  check_gl("the offscreen framebuffer");
-  t.fbo = std::move(fbo);
-  t.colour = std::move(colour);
-  t.depth = std::move(depth);
-  t.id = std::move(id);
-  t.depth_rb = std::move(depth_rb);
-  t.width = width;
-  t.height = height;
+  const bool colour_only = options_.colour_only;
+  front_of(
+      targets_->images,
+      [&](const OffscreenTarget& t) {
+        return t.width == width && t.height == height && t.colour_only == colour_only;
+      },
+      [&] { return make_offscreen_target(width, height, colour_only); }, &targets_made_);
+}
+
+int Renderer::drawn_width() const {
+  return targets_->images.empty() ? 0 : targets_->images.front().width;
+}
+
+int Renderer::drawn_height() const {
+  return targets_->images.empty() ? 0 : targets_->images.front().height;
 }
 
 namespace {
@@ -453,7 +402,8 @@ Eigen::Matrix4f model_matrix(const Body& b) {
 }  // namespace
 
 void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp) {
-  const int S = targets_->shadow_size;
+  ShadowMap& map = targets_->shadows.front();
+  const int S = map.size;
   // the map depends only on the casters, their poses and the light: a view of an unchanged
   // scene (another camera, the same instant) reuses it
   std::vector<float> key(light_vp.data(), light_vp.data() + 16);
@@ -467,13 +417,13 @@ void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4
     const Eigen::Matrix4f M = model_matrix(b);
     key.insert(key.end(), M.data(), M.data() + 16);
   }
-  if (key == shadow_key_) {
+  if (key == map.drawn_from) {
     ++shadow_reused_;
     return;
   }
-  shadow_key_ = std::move(key);
+  map.drawn_from = std::move(key);
   ++shadow_passes_;
-  glBindFramebuffer(GL_FRAMEBUFFER, targets_->shadow_fbo.get());
+  glBindFramebuffer(GL_FRAMEBUFFER, map.fbo.get());
   glViewport(0, 0, S, S);
   glClear(GL_DEPTH_BUFFER_BIT);
   glUseProgram(shadow_->id);
@@ -488,6 +438,27 @@ void Renderer::shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4
   }
 }
 
+std::vector<std::size_t> Renderer::near_to_far(const std::vector<Body>& bodies,
+                                               const Camera& camera) {
+  // by the farthest a body reaches along the view (its origin's depth plus its mesh's radius,
+  // scaled): what is near and small first, the floor and the tables after. The rasterizer
+  // tests depth before it shades, so a pixel hidden by what was drawn before is not shaded
+  // (llvmpipe skips a block of pixels all of which fail); the picture is the same
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const Body& b = bodies[i];
+    const double reach = mesh(b.mesh).radius * b.scale.cwiseAbs().maxCoeff();
+    order.emplace_back((X_CW * b.X_WB.translation()).z() + reach, i);
+  }
+  std::stable_sort(order.begin(), order.end());
+  std::vector<std::size_t> out;
+  out.reserve(order.size());
+  for (const auto& [key, i] : order) out.push_back(i);
+  return out;
+}
+
 void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera, Shading shading) {
   for (const Body& b : bodies) mesh(b.mesh);  // load (and fail) before drawing anything
   ensure_shadow_map();
@@ -500,7 +471,8 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera, Shadi
   const Eigen::Matrix4f light_vp = light_view_projection(options_.light);
   if (lit) shadow_pass(bodies, light_vp);
 
-  const Targets& t = *targets_;
+  const OffscreenTarget& t = targets_->images.front();
+  const ShadowMap& shadow = targets_->shadows.front();
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
   glViewport(0, 0, t.width, t.height);
   const Eigen::Vector3d& bg = options_.background;
@@ -510,8 +482,10 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera, Shadi
   const GLuint zero_u[] = {0, 0, 0, 0};
   const GLfloat one = 1.0f;
   glClearBufferfv(GL_COLOR, 0, colour);
-  glClearBufferfv(GL_COLOR, 1, zero_f);
-  glClearBufferuiv(GL_COLOR, 2, zero_u);
+  if (!t.colour_only) {
+    glClearBufferfv(GL_COLOR, 1, zero_f);
+    glClearBufferuiv(GL_COLOR, 2, zero_u);
+  }
   glClearBufferfv(GL_DEPTH, 0, &one);
 
   Program& P = *scene_;
@@ -523,11 +497,11 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera, Shadi
   P.set("u_light_colour", options_.light.colour);
   P.set("u_ambient", options_.light.ambient);
   P.set("u_camera_pos", Eigen::Vector3d(camera.X_WC.translation()));
-  P.set("u_shadow_texel", 1.0f / static_cast<float>(t.shadow_size));
+  P.set("u_shadow_texel", 1.0f / static_cast<float>(shadow.size));
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, t.shadow.get());
+  glBindTexture(GL_TEXTURE_2D, shadow.texture.get());
   P.set_int("u_shadow_map", 0);
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
+  for (const std::size_t i : near_to_far(bodies, camera)) {
     const Body& b = bodies[i];
     const Eigen::Matrix4f M = model_matrix(b);
     P.set("u_model", M);
@@ -551,19 +525,22 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera, Shadi
 Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera, Shading shading) {
   draw(bodies, camera, shading);
   Frame f;
-  const int W = targets_->width, H = targets_->height;
+  const OffscreenTarget& t = targets_->images.front();
+  const int W = t.width, H = t.height;
   cv::Mat rgba(H, W, CV_8UC4);
-  f.depth.create(H, W, CV_32FC1);
-  f.ids.create(H, W, CV_32SC1);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   if (shading == Shading::lit) {
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
   }
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, f.depth.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT2);
-  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, f.ids.data);
+  if (!t.colour_only) {
+    f.depth.create(H, W, CV_32FC1);
+    f.ids.create(H, W, CV_32SC1);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, f.depth.data);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, f.ids.data);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("reading the frame back");
   // OpenGL's rows run bottom up
@@ -572,18 +549,24 @@ Frame Renderer::render(const std::vector<Body>& bodies, const Camera& camera, Sh
     cv::flip(rgba, flipped, 0);
     cv::cvtColor(flipped, f.rgb, cv::COLOR_RGBA2BGR);
   }
-  cv::flip(f.depth, f.depth, 0);
-  cv::flip(f.ids, f.ids, 0);
+  if (!t.colour_only) {
+    cv::flip(f.depth, f.depth, 0);
+    cv::flip(f.ids, f.ids, 0);
+  }
   f.names.reserve(bodies.size());
   for (const Body& b : bodies) f.names.push_back(b.name);
   return f;
 }
 
 void Renderer::blit(int x, int y, int width, int height) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_->fbo.get());
+  if (targets_->images.empty()) return;  // nothing drawn yet
+  const OffscreenTarget& t = targets_->images.front();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo.get());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glBlitFramebuffer(0, 0, targets_->width, targets_->height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
-                    GL_LINEAR);
+  // the same size copies pixel for pixel; a reduced image is scaled up with a linear filter
+  const GLenum filter = t.width == width && t.height == height ? GL_NEAREST : GL_LINEAR;
+  glBlitFramebuffer(0, 0, t.width, t.height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
+                    filter);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }
 

@@ -54,9 +54,14 @@ struct RenderOptions {
   Light light;
   Eigen::Vector3d background{0.80, 0.83, 0.86};  // sRGB
   // the shadow map's side in texels, 1 to the context's GL_MAX_TEXTURE_SIZE; a change through
-  // Renderer::options() takes effect at the next draw (the map is reallocated). 1024 since
-  // issue 16 (2048 before): a software rasterizer's fill rate, 4.3 mm texels over the scene
+  // Renderer::options() takes effect at the next draw. The maps of the last two sizes are
+  // kept, each with what it was drawn from, so a change back neither allocates nor redraws
+  // an unchanged scene's map. 1024 since issue 16 (2048 before): a software rasterizer's
+  // fill rate, 4.3 mm texels over the scene
   int shadow_map_size = 1024;
+  // the offscreen image holds the colour alone (no linear depth, no ids): for a window that
+  // blits it and never reads them back; render() then returns Frame::rgb only
+  bool colour_only = false;
 };
 
 class Renderer {
@@ -74,11 +79,16 @@ class Renderer {
   // size the context cannot hold, or an error the GL context reports
   Frame render(const std::vector<Body>& bodies, const Camera& camera,
                Shading shading = Shading::lit);
-  // draws into the offscreen framebuffer without reading back; then blit() copies its colour
-  // into the framebuffer bound for drawing (the viewer's window) at the given rectangle
+  // draws into the offscreen framebuffer of the camera's size without reading back; then
+  // blit() copies the last drawn image's colour into the framebuffer bound for drawing (the
+  // viewer's window) at the given rectangle, scaled (linear filter) when the sizes differ.
+  // The framebuffers of the last two sizes drawn are kept (a draw at either allocates nothing)
   void draw(const std::vector<Body>& bodies, const Camera& camera,
             Shading shading = Shading::lit);
   void blit(int x, int y, int width, int height) const;
+  // the size of the image the last draw made (0 x 0 before the first)
+  int drawn_width() const;
+  int drawn_height() const;
 
   const RenderOptions& options() const { return options_; }
   RenderOptions& options() { return options_; }
@@ -90,6 +100,9 @@ class Renderer {
   // since the last one (the map was still right)
   int shadow_passes() const { return shadow_passes_; }
   int shadow_passes_reused() const { return shadow_reused_; }
+  // offscreen framebuffers and shadow maps allocated so far (a size drawn again reuses its own)
+  int targets_allocated() const { return targets_made_; }
+  int shadow_maps_allocated() const { return shadow_maps_made_; }
 
  private:
   struct Part;
@@ -97,19 +110,22 @@ class Renderer {
   struct Program;
   struct Targets;
   const Mesh& mesh(const std::string& name);
-  // (re)allocates the shadow map when options_.shadow_map_size differs from the texture's
+  // puts the shadow map of options_.shadow_map_size first (made when it is not kept)
   void ensure_shadow_map();
+  // puts the offscreen framebuffer of this size first (made when it is not kept)
   void ensure_targets(int width, int height);
   void shadow_pass(const std::vector<Body>& bodies, const Eigen::Matrix4f& light_vp);
-  // what the shadow map was drawn from: each caster's mesh and model matrix, the light
-  std::vector<float> shadow_key_;
+  // the order the scene pass draws the bodies in (indices into bodies)
+  std::vector<std::size_t> near_to_far(const std::vector<Body>& bodies, const Camera& camera);
   int shadow_passes_ = 0, shadow_reused_ = 0;
+  int targets_made_ = 0, shadow_maps_made_ = 0;
 
   std::string asset_root_;
   RenderOptions options_;
   std::unique_ptr<Program> scene_, shadow_;
   std::map<std::string, std::unique_ptr<Mesh>> meshes_;
-  // the GL objects of the offscreen framebuffer and the shadow map (owning handles)
+  // the GL objects of the offscreen framebuffers and the shadow maps (owning handles), the
+  // last used first (render/targets.h)
   std::unique_ptr<Targets> targets_;
 };
 

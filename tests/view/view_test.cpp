@@ -64,6 +64,43 @@ bool has_prefix(const std::vector<loop::DetectedSign>& detected, const pil::Voca
 
 const std::string kDefault = std::string(PILSIM_SOURCE_DIR) + "/assets/scenes/table_assembly.json";
 
+// the robot's pixels in the middle of a screenshot (between the panels on the left and
+// those on the right) against a headless render of the same camera, the same scene (the start
+// pose, Robin still) and the same cue: how many there are, how many differ from the
+// background, and how many match the render's colour within 24
+struct RobotPixels {
+  int robot = 0, differs_from_bg = 0, matches_render = 0;
+};
+
+RobotPixels robot_pixels(const cv::Mat& shot, const ViewReport& rep, const std::string& scenario) {
+  const app::Scenario sc = app::load_scenario(scenario);
+  auto phys = app::make_physical(sc, nullptr);
+  std::vector<render::Body> bodies = perception::to_bodies(phys->sim->snapshot());
+  const Cue cue = make_cue(*phys->sim, phys->world->task(), sc.vocab.vocab().ready_gaze(), -1,
+                           false);
+  highlight_target(cue, bodies);
+  for (auto& b : cue_bodies(cue)) bodies.push_back(b);
+  auto ctx = render::HeadlessContext::create();
+  render::Renderer r(app::asset_root());
+  const render::Frame f = r.render(bodies, rep.camera);
+  std::set<std::string> links;
+  for (int l = 0; l < phys->model.num_links(); ++l) links.insert(phys->model.link_name(l));
+  const int x0 = 410, x1 = rep.width - 440;
+  const cv::Vec3b bg(static_cast<uchar>(0.86 * 255 + 0.5), static_cast<uchar>(0.83 * 255 + 0.5),
+                     static_cast<uchar>(0.80 * 255 + 0.5));
+  RobotPixels out;
+  for (int v = 0; v < f.ids.rows; ++v)
+    for (int u = x0; u < x1; ++u) {
+      const int id = f.ids.at<int>(v, u);
+      if (id <= 0 || !links.count(f.names[id - 1])) continue;
+      ++out.robot;
+      const cv::Vec3b s = shot.at<cv::Vec3b>(v, u), g = f.rgb.at<cv::Vec3b>(v, u);
+      if (cv::norm(cv::Vec3i(s) - cv::Vec3i(bg)) > 30) ++out.differs_from_bg;
+      if (cv::norm(cv::Vec3i(s) - cv::Vec3i(g)) < 24) ++out.matches_render;
+    }
+  return out;
+}
+
 }  // namespace
 
 // the screenshot shows the scene, and the robot's pixels where an ids render of the same
@@ -86,34 +123,8 @@ TEST(Viewer, ScreenshotShowsTheRobotWhereItIs) {
   cv::meanStdDev(shot, mean, sd);
   EXPECT_GT(sd[0] + sd[1] + sd[2], 30.0) << "the screenshot is blank";
 
-  // the same scene rendered headless with the viewer's camera
-  const app::Scenario sc = app::load_scenario(a.scenario);
-  auto phys = app::make_physical(sc, nullptr);
-  std::vector<render::Body> bodies = perception::to_bodies(phys->sim->snapshot());
-  const Cue cue = make_cue(*phys->sim, phys->world->task(), sc.vocab.vocab().ready_gaze(), -1,
-                           false);
-  highlight_target(cue, bodies);
-  for (auto& b : cue_bodies(cue)) bodies.push_back(b);
-  auto ctx = render::HeadlessContext::create();
-  render::Renderer r(app::asset_root());
-  const render::Frame f = r.render(bodies, rep.camera);
-  std::set<std::string> links;
-  for (int l = 0; l < phys->model.num_links(); ++l) links.insert(phys->model.link_name(l));
-
-  // the middle of the window, between the panels on the left and those on the right
-  const int x0 = 410, x1 = rep.width - 440;
-  const cv::Vec3b bg(static_cast<uchar>(0.86 * 255 + 0.5), static_cast<uchar>(0.83 * 255 + 0.5),
-                     static_cast<uchar>(0.80 * 255 + 0.5));
-  int robot = 0, differs_from_bg = 0, matches_render = 0;
-  for (int v = 0; v < f.ids.rows; ++v)
-    for (int u = x0; u < x1; ++u) {
-      const int id = f.ids.at<int>(v, u);
-      if (id <= 0 || !links.count(f.names[id - 1])) continue;
-      ++robot;
-      const cv::Vec3b s = shot.at<cv::Vec3b>(v, u), g = f.rgb.at<cv::Vec3b>(v, u);
-      if (cv::norm(cv::Vec3i(s) - cv::Vec3i(bg)) > 30) ++differs_from_bg;
-      if (cv::norm(cv::Vec3i(s) - cv::Vec3i(g)) < 24) ++matches_render;
-    }
+  const RobotPixels px = robot_pixels(shot, rep, a.scenario);
+  const int robot = px.robot, differs_from_bg = px.differs_from_bg, matches_render = px.matches_render;
   ASSERT_GT(robot, 2000) << "the robot is not in the middle of the view";
   EXPECT_GT(differs_from_bg, 0.95 * robot);
   EXPECT_GT(matches_render, 0.95 * robot) << matches_render << " of " << robot;
@@ -397,4 +408,90 @@ TEST(Viewer, AnIdleWindowDoesNotSpin) {
   EXPECT_EQ(rep.frames, 13);
   EXPECT_GT(rep.seconds, 2.0) << rep.fps << " fps";
   EXPECT_LT(rep.fps, 6.5);
+}
+
+// issue 16: a view that changes frame after frame is drawn reduced, a change after a still
+// spell at full size at once, and a reduced image sharp once the view has rested kSettleS
+TEST(ViewerPacing, AMovingViewIsDrawnReducedAndSharpOnceItRests) {
+  SceneDrawInput in;
+  in.changed = true;
+  in.now_s = 5.0;
+  EXPECT_EQ(scene_draw(in), SceneDraw::full);  // the first change after a still spell
+  in.changed_before = true;
+  EXPECT_EQ(scene_draw(in), SceneDraw::reduced);  // orbiting: it changed on the frame before
+  in.changed_before = false;
+  in.last_change_s = 5.0 - 0.05;
+  EXPECT_EQ(scene_draw(in), SceneDraw::reduced);  // playing at speed 16: a pause every 0.05 s
+  in.last_change_s = 5.0 - 0.2;
+  EXPECT_EQ(scene_draw(in), SceneDraw::full);  // at speed 4, a pause every 0.2 s
+  in.rest = true;
+  in.changed_before = true;
+  EXPECT_EQ(scene_draw(in), SceneDraw::full);  // a scripted run's last frame
+  in = SceneDrawInput{};
+  in.now_s = 5.0;
+  in.last_change_s = 5.0 - 0.1;
+  in.shown_reduced = true;
+  EXPECT_EQ(scene_draw(in), SceneDraw::keep);  // not rested long enough
+  in.last_change_s = 5.0 - kSettleS;
+  EXPECT_EQ(scene_draw(in), SceneDraw::full);  // rested: sharpened
+  in.shown_reduced = false;
+  EXPECT_EQ(scene_draw(in), SceneDraw::keep);  // already sharp: only blitted
+  // an interactive window that waits for events wakes in time to sharpen
+  PaceInput p;
+  p.quiet_frames = 5;
+  p.sharpen_in_s = 0.07;
+  EXPECT_DOUBLE_EQ(idle_wait_s(p), 0.07);
+}
+
+// issue 16: the camera orbits for five frames (left arrow at frames 1-5), then rests. The
+// moving frames are drawn at half the width and height, the frame 0.2 s (six scripted frames)
+// after the last move at full size; the resting screenshot is the full render of the viewer's
+// camera, and a screenshot taken while moving is the same scene, scaled up from a reduced image
+TEST(Viewer, AnOrbitingViewIsDrawnReducedAndSharpAtRest) {
+  const fs::path d = tmp_dir("orbit");
+  ViewArgs a;
+  a.scenario = one_table(d);
+  a.frames = 16;
+  a.paused = true;  // only the camera moves
+  a.keys = "1:left,2:left,3:left,4:left,5:left";
+  a.screenshot = (d / "rest.png").string();
+  a.quiet = true;
+  const ViewReport rest = run_viewer(a, kDefault);
+  EXPECT_EQ(rest.draw_log, "Frrrrr.....F....");
+  EXPECT_EQ(rest.reduced_draws, 5);
+  EXPECT_EQ(rest.image_width, rest.width);  // the image shown at the end is the full one
+  EXPECT_EQ(rest.image_height, rest.height);
+
+  a.frames = 5;  // stop while moving, and keep the last frame as the motion drew it
+  a.rest_at_last_frame = false;
+  a.screenshot = (d / "moving.png").string();
+  const ViewReport moving = run_viewer(a, kDefault);
+  EXPECT_EQ(moving.draw_log, "Frrrr");
+  EXPECT_EQ(moving.image_width, moving.width / kReducedDivisor);
+  EXPECT_EQ(moving.image_height, moving.height / kReducedDivisor);
+  a.rest_at_last_frame = true;  // the same run's last frame drawn at rest
+  a.screenshot = (d / "stopped.png").string();
+  EXPECT_EQ(run_viewer(a, kDefault).draw_log, "FrrrF");
+
+  const cv::Mat r = cv::imread((d / "rest.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat m = cv::imread((d / "moving.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat st = cv::imread((d / "stopped.png").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(r.empty() || m.empty() || st.empty());
+  ASSERT_EQ(m.size(), st.size());
+  const RobotPixels sharp = robot_pixels(r, rest, a.scenario);
+  ASSERT_GT(sharp.robot, 2000) << "the robot is not in the middle of the view";
+  EXPECT_GT(sharp.matches_render, 0.95 * sharp.robot) << sharp.matches_render << " of " << sharp.robot;
+  const RobotPixels stopped = robot_pixels(st, moving, a.scenario);
+  EXPECT_GT(stopped.matches_render, 0.95 * stopped.robot);
+  // moving: the robot where it is, its edges softer (half the pixels across, scaled up)
+  const RobotPixels blurred = robot_pixels(m, moving, a.scenario);
+  EXPECT_GT(blurred.differs_from_bg, 0.9 * blurred.robot);
+  EXPECT_GT(blurred.matches_render, 0.6 * blurred.robot);
+  EXPECT_LT(blurred.matches_render, stopped.matches_render);
+  // the same view either way: the two differ little on the whole, most near edges
+  cv::Mat diff;
+  cv::absdiff(m, st, diff);
+  const cv::Scalar md = cv::mean(diff);
+  EXPECT_LT(md[0] + md[1] + md[2], 12.0);
+  EXPECT_GT(md[0] + md[1] + md[2], 0.05) << "the moving frame was not reduced";
 }

@@ -208,6 +208,9 @@ nlohmann::json report_json(const ViewReport& r, const pil::Vocabulary& v) {
   j["height"] = r.height;
   j["gl"] = r.gl;
   j["scene_draws"] = r.scene_draws;
+  j["reduced_draws"] = r.reduced_draws;
+  j["draw_log"] = r.draw_log;
+  j["scene_image"] = {r.image_width, r.image_height};
   const Eigen::Vector3d e = r.orbit.eye();
   j["camera"] = {{"eye", {e.x(), e.y(), e.z()}},
                  {"target", {r.orbit.target.x(), r.orbit.target.y(), r.orbit.target.z()}},
@@ -316,13 +319,19 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
     ImGuiDown imgui_down;
     rep.gl = render::describe_current_gl();
     if (!a.quiet) std::cerr << "pilsim view: " << rep.gl << "\n";
-    render::RenderOptions small;
-    small.shadow_map_size = 1024;
-    render::Renderer main_view(asset_root()), inset_view(asset_root(), "", small);
+    // the main view is only blitted, never read back: its image holds the colour alone
+    render::RenderOptions window_image;
+    window_image.colour_only = true;
+    render::Renderer main_view(asset_root(), "", window_image), inset_view(asset_root());
     // the scene is drawn again only when it changed (a new pause, the camera moved, the
-    // window resized); otherwise the last offscreen image is blitted again
+    // window resized); otherwise the last offscreen image is blitted again. While the view
+    // moves it is drawn reduced, and sharp once it rests (scene_draw, window_pacing.h): the
+    // renderer keeps both sizes' framebuffers and shadow maps, so neither is reallocated
     std::tuple<int, double, double, double, Eigen::Vector3d, bool, int, int> drawn{
         -1, 0, 0, 0, Eigen::Vector3d::Zero(), false, 0, 0};
+    const int full_shadow_map = main_view.options().shadow_map_size;
+    double last_change_s = -1e9;
+    bool shown_reduced = false, changed_before = false;
     int inset_drawn = -1;
     const int inset_w = 320, inset_h = 240;
     const render::Intrinsics Kin =
@@ -395,12 +404,36 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       }
       const auto key = std::make_tuple(p.pauses, rep.orbit.yaw, rep.orbit.pitch,
                                        rep.orbit.distance, rep.orbit.target, ui.show_cue, fbw, fbh);
-      if (key != drawn) {
-        main_view.draw(scene, rep.camera);
+      const bool last = a.frames > 0 && frame + 1 == a.frames;
+      SceneDrawInput sd;
+      sd.changed = key != drawn;
+      // a scripted run (not --realtime) counts frames of 1/30 s, so a script draws the same
+      // frames reduced every time; a window and --realtime go by the clock
+      sd.now_s = a.frames > 0 && !a.realtime
+                     ? frame / 30.0
+                     : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      sd.last_change_s = last_change_s;
+      sd.shown_reduced = shown_reduced;
+      sd.changed_before = changed_before;
+      sd.rest = last && a.rest_at_last_frame;
+      const SceneDraw how = scene_draw(sd);
+      if (sd.changed) last_change_s = sd.now_s;
+      changed_before = sd.changed;
+      if (how != SceneDraw::keep) {
+        shown_reduced = how == SceneDraw::reduced;
+        const int d = shown_reduced ? kReducedDivisor : 1;
+        main_view.options().shadow_map_size = shown_reduced ? kReducedShadowMap : full_shadow_map;
+        main_view.draw(scene, shown_reduced ? rep.orbit.camera(std::max(fbw / d, 1),
+                                                               std::max(fbh / d, 1))
+                                            : rep.camera);
         drawn = key;
         ++rep.scene_draws;
+        rep.reduced_draws += shown_reduced;
         changed = true;
       }
+      rep.draw_log += how == SceneDraw::keep ? '.' : shown_reduced ? 'r' : 'F';
+      rep.image_width = main_view.drawn_width();
+      rep.image_height = main_view.drawn_height();
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
       glClearColor(0, 0, 0, 1);
@@ -425,7 +458,6 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
-      const bool last = a.frames > 0 && frame + 1 == a.frames;
       if (last && !a.screenshot.empty()) {
         cv::Mat rgb(fbh, fbw, CV_8UC3);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -443,6 +475,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       changed = changed || input.events != events_seen;
       events_seen = input.events;
       pace.quiet_frames = changed ? 0 : pace.quiet_frames + 1;
+      pace.sharpen_in_s = shown_reduced ? std::max(0.0, kSettleS - (sd.now_s - last_change_s)) : -1;
       rep.panel = p;
       rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       rep.frames = frame + 1;

@@ -55,6 +55,9 @@ struct ViewArgs {
   double speed = 1.0;
   double noise_scale = -1;   // the head camera's sensor noise scale (< 0: the scenario's)
   bool quiet = false;
+  // a scripted run's last frame is drawn at rest (the full-size image, as a window shows
+  // once the view stops); false keeps it as the motion drew it (to look at a reduced image)
+  bool rest_at_last_frame = true;
 };
 
 struct ViewReport {
@@ -62,6 +65,10 @@ struct ViewReport {
   double seconds = 0;  // wall-clock time of the frame loop
   double fps = 0;
   int scene_draws = 0;  // frames whose 3D scene was drawn anew (not only blitted again)
+  int reduced_draws = 0;  // of those, drawn reduced while the view moved (window_pacing.h)
+  // frame by frame: 'F' the scene drawn at full size, 'r' reduced, '.' the last image kept
+  std::string draw_log;
+  int image_width = 0, image_height = 0;  // the scene image the last frame showed
   int width = 0, height = 0;  // the framebuffer
   std::string gl;             // GL_VERSION | GL_RENDERER
   render::Camera camera;      // the main view's camera at the last frame

@@ -1,7 +1,8 @@
 // How the viewer's window is laid out and paced, as plain functions of what the window
 // reports (header only, no GLFW or ImGui): the screen coordinates ImGui places panels in
-// against the framebuffer pixels GL draws in (HiDPI), and how long the loop may sleep in
-// glfwWaitEventsTimeout when nothing changes (an idle or minimised window does not spin).
+// against the framebuffer pixels GL draws in (HiDPI), how long the loop may sleep in
+// glfwWaitEventsTimeout when nothing changes (an idle or minimised window does not spin),
+// and whether the scene is drawn reduced while the view moves or sharp once it rests.
 #pragma once
 
 #include <algorithm>
@@ -47,16 +48,52 @@ struct PaceInput {
   int quiet_frames = 0;      // frames in a row that drew nothing new and had no input
   bool playing = false;      // the episode plays: the worker may move on by itself
   bool worker_busy = false;  // the worker is between pauses
+  // a reduced image is shown and is to be drawn sharp in this many seconds (< 0: none is)
+  double sharpen_in_s = -1;
 };
 
 // seconds to wait for events before the next frame (0: poll and go on at once). A few quiet
 // frames are drawn at full rate (ImGui settles hovers and animations over them); then the
-// loop wakes for input, or often enough to see the worker's next pause
+// loop wakes for input, often enough to see the worker's next pause, and in time to draw a
+// reduced image sharp (scene_draw below)
 inline double idle_wait_s(const PaceInput& p) {
   if (p.minimised) return 0.25;
   if (p.quiet_frames < 3) return 0.0;
-  if (p.playing || p.worker_busy) return 1.0 / 30.0;
-  return 0.25;
+  const double wait = p.playing || p.worker_busy ? 1.0 / 30.0 : 0.25;
+  // a view that stopped moving is sharpened when it is due, not up to 0.25 s later
+  return p.sharpen_in_s >= 0 ? std::min(wait, p.sharpen_in_s) : wait;
+}
+
+// how the main view's scene is drawn this frame (issue 16). On a software rasterizer a full
+// draw at 1280x800 takes about 50 ms, too long for 30 frames per second when the view
+// changes every frame (the camera orbits, the episode plays at speed 16). A view that changed
+// on the frame before too, or again within kMotionS of its last change, is moving: it is
+// drawn reduced (half the width and height, a coarser shadow map) and scaled up. A change after a still spell is drawn at full
+// size at once (playing at speed 4 or less, a click), and a reduced image is drawn again at
+// full size once the view has rested kSettleS, so a view that stops is sharp.
+enum class SceneDraw { keep, reduced, full };
+
+inline constexpr double kMotionS = 0.1;  // changes closer than this are motion
+inline constexpr double kSettleS = 0.2;  // a reduced image is sharpened after this still
+inline constexpr int kReducedDivisor = 2;    // a reduced image: width / 2 x height / 2
+inline constexpr int kReducedShadowMap = 512;  // and its shadow map's side (full: 1024)
+
+struct SceneDrawInput {
+  bool changed = false;        // the scene or the camera differ from the image shown
+  double now_s = 0;            // the loop's clock (a scripted run counts frames of 1/30 s)
+  double last_change_s = -1e9; // when the view last changed before this frame
+  bool changed_before = false; // it changed on the frame before as well
+  bool shown_reduced = false;  // the image shown now is a reduced one
+  bool rest = false;           // the view rests now whatever the clock says (a run's last frame)
+};
+
+inline SceneDraw scene_draw(const SceneDrawInput& in) {
+  const double still = in.now_s - in.last_change_s;
+  const bool moving = in.changed_before || still < kMotionS;
+  if (in.changed) return !in.rest && moving ? SceneDraw::reduced : SceneDraw::full;
+  // (a scripted run's clock counts thirtieths: 1e-9 keeps 6/30 s from falling short of 0.2)
+  if (in.shown_reduced && (in.rest || still + 1e-9 >= kSettleS)) return SceneDraw::full;
+  return SceneDraw::keep;
 }
 
 }  // namespace app::view
