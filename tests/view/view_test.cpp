@@ -424,6 +424,9 @@ TEST(ViewerPacing, AMovingViewIsDrawnReducedAndSharpOnceItRests) {
   EXPECT_EQ(scene_draw(in), SceneDraw::reduced);  // playing at speed 16: a pause every 0.05 s
   in.last_change_s = 5.0 - 0.2;
   EXPECT_EQ(scene_draw(in), SceneDraw::full);  // at speed 4, a pause every 0.2 s
+  in.changes_soon = true;  // at speed 8 the next pause is due in 0.1 s: it cannot rest
+  EXPECT_EQ(scene_draw(in), SceneDraw::reduced);
+  in.changes_soon = false;
   in.rest = true;
   in.changed_before = true;
   EXPECT_EQ(scene_draw(in), SceneDraw::full);  // a scripted run's last frame

@@ -374,7 +374,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       } else {
         const auto now = std::chrono::steady_clock::now();
         const double since = std::chrono::duration<double>(now - last_release).count();
-        if ((ui.step || (ui.playing && since >= 0.8 / ui.speed)) && session.idle() &&
+        if ((ui.step || (ui.playing && since >= kReleaseEveryS / ui.speed)) && session.idle() &&
             session.at_pause()) {
           session.release();
           last_release = now;
@@ -415,6 +415,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       sd.last_change_s = last_change_s;
       sd.shown_reduced = shown_reduced;
       sd.changed_before = changed_before;
+      sd.changes_soon = ui.playing && kReleaseEveryS / ui.speed < kSettleS;
       sd.rest = last && a.rest_at_last_frame;
       const SceneDraw how = scene_draw(sd);
       if (sd.changed) last_change_s = sd.now_s;
@@ -431,7 +432,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
         rep.reduced_draws += shown_reduced;
         changed = true;
       }
-      rep.draw_log += how == SceneDraw::keep ? '.' : shown_reduced ? 'r' : 'F';
+      if (a.frames > 0) rep.draw_log += how == SceneDraw::keep ? '.' : shown_reduced ? 'r' : 'F';
       rep.image_width = main_view.drawn_width();
       rep.image_height = main_view.drawn_height();
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

@@ -66,7 +66,8 @@ struct ViewReport {
   double fps = 0;
   int scene_draws = 0;  // frames whose 3D scene was drawn anew (not only blitted again)
   int reduced_draws = 0;  // of those, drawn reduced while the view moved (window_pacing.h)
-  // frame by frame: 'F' the scene drawn at full size, 'r' reduced, '.' the last image kept
+  // frame by frame in a scripted run (--frames): 'F' the scene drawn at full size, 'r'
+  // reduced, '.' the last image kept (blitted again)
   std::string draw_log;
   int image_width = 0, image_height = 0;  // the scene image the last frame showed
   int width = 0, height = 0;  // the framebuffer

@@ -67,12 +67,15 @@ inline double idle_wait_s(const PaceInput& p) {
 // how the main view's scene is drawn this frame (issue 16). On a software rasterizer a full
 // draw at 1280x800 takes about 50 ms, too long for 30 frames per second when the view
 // changes every frame (the camera orbits, the episode plays at speed 16). A view that changed
-// on the frame before too, or again within kMotionS of its last change, is moving: it is
-// drawn reduced (half the width and height, a coarser shadow map) and scaled up. A change after a still spell is drawn at full
+// on the frame before too, or again within kMotionS of its last change, or that is due to
+// change again before it could rest (the episode plays at more than speed 4: a pause every
+// 0.8 s / speed), is moving: it is drawn reduced (half the width and height, a coarser
+// shadow map) and scaled up. A change after a still spell is drawn at full
 // size at once (playing at speed 4 or less, a click), and a reduced image is drawn again at
 // full size once the view has rested kSettleS, so a view that stops is sharp.
 enum class SceneDraw { keep, reduced, full };
 
+inline constexpr double kReleaseEveryS = 0.8;  // playing lets the episode go once per this / speed
 inline constexpr double kMotionS = 0.1;  // changes closer than this are motion
 inline constexpr double kSettleS = 0.2;  // a reduced image is sharpened after this still
 inline constexpr int kReducedDivisor = 2;    // a reduced image: width / 2 x height / 2
@@ -83,13 +86,14 @@ struct SceneDrawInput {
   double now_s = 0;            // the loop's clock (a scripted run counts frames of 1/30 s)
   double last_change_s = -1e9; // when the view last changed before this frame
   bool changed_before = false; // it changed on the frame before as well
+  bool changes_soon = false;   // it is due to change again within kSettleS (playing fast)
   bool shown_reduced = false;  // the image shown now is a reduced one
   bool rest = false;           // the view rests now whatever the clock says (a run's last frame)
 };
 
 inline SceneDraw scene_draw(const SceneDrawInput& in) {
   const double still = in.now_s - in.last_change_s;
-  const bool moving = in.changed_before || still < kMotionS;
+  const bool moving = in.changed_before || in.changes_soon || still < kMotionS;
   if (in.changed) return !in.rest && moving ? SceneDraw::reduced : SceneDraw::full;
   // (a scripted run's clock counts thirtieths: 1e-9 keeps 6/30 s from falling short of 0.2)
   if (in.shown_reduced && (in.rest || still + 1e-9 >= kSettleS)) return SceneDraw::full;
