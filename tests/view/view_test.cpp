@@ -498,3 +498,19 @@ TEST(Viewer, AnOrbitingViewIsDrawnReducedAndSharpAtRest) {
   EXPECT_LT(md[0] + md[1] + md[2], 12.0);
   EXPECT_GT(md[0] + md[1] + md[2], 0.05) << "the moving frame was not reduced";
 }
+
+// issue 16: the head camera's inset follows the main view: drawn with the coarser shadow map
+// while the episode plays frame after frame, and drawn again with the full one when the main
+// view is sharpened at rest (paused at frame 3: its last change was frame 2, 0.2 s before 8)
+TEST(Viewer, TheInsetIsDrawnAgainSharpWhenTheViewRests) {
+  const fs::path d = tmp_dir("inset");
+  ViewArgs a;
+  a.scenario = one_table(d);
+  a.frames = 10;
+  a.keys = "3:space";
+  a.quiet = true;
+  const ViewReport r = run_viewer(a, kDefault);
+  EXPECT_EQ(r.draw_log, "Frr.....F.");
+  EXPECT_EQ(r.inset_log, "Fcc.....F.");
+  EXPECT_EQ(r.inset_draws, 4);
+}

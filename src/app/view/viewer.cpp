@@ -211,6 +211,8 @@ nlohmann::json report_json(const ViewReport& r, const pil::Vocabulary& v) {
   j["reduced_draws"] = r.reduced_draws;
   j["draw_log"] = r.draw_log;
   j["scene_image"] = {r.image_width, r.image_height};
+  j["inset_draws"] = r.inset_draws;
+  j["inset_log"] = r.inset_log;
   const Eigen::Vector3d e = r.orbit.eye();
   j["camera"] = {{"eye", {e.x(), e.y(), e.z()}},
                  {"target", {r.orbit.target.x(), r.orbit.target.y(), r.orbit.target.z()}},
@@ -333,6 +335,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
     double last_change_s = -1e9;
     bool shown_reduced = false, changed_before = false;
     int inset_drawn = -1;
+    bool inset_coarse = false;  // the inset was drawn with the moving view's coarser shadow map
     const int inset_w = 320, inset_h = 240;
     const render::Intrinsics Kin =
         render::Intrinsics::from_hfov(inset_w, inset_h, sc.camera.hfov_deg);
@@ -432,7 +435,7 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
         rep.reduced_draws += shown_reduced;
         changed = true;
       }
-      if (a.frames > 0) rep.draw_log += how == SceneDraw::keep ? '.' : shown_reduced ? 'r' : 'F';
+
       rep.image_width = main_view.drawn_width();
       rep.image_height = main_view.drawn_height();
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
@@ -442,10 +445,21 @@ ViewReport run_viewer(const ViewArgs& a, const std::string& default_scenario) {
       main_view.blit(0, 0, fbw, fbh);
       render::Camera head = pic.head;
       head.K = Kin;
-      if (inset_drawn != p.pauses) {
+      // the inset follows the main view: a coarser shadow map while the view moves, and drawn
+      // again with the full one when the main view is drawn sharp at rest
+      const bool inset_drawn_now =
+          inset_drawn != p.pauses || (inset_coarse && how == SceneDraw::full);
+      if (inset_drawn_now) {
+        inset_coarse = how == SceneDraw::reduced;
+        inset_view.options().shadow_map_size = inset_coarse ? kReducedShadowMap : full_shadow_map;
         inset_view.draw(pic.bodies, head);
+        ++rep.inset_draws;
         inset_drawn = p.pauses;
         changed = true;
+      }
+      if (a.frames > 0) {
+        rep.draw_log += how == SceneDraw::keep ? '.' : shown_reduced ? 'r' : 'F';
+        rep.inset_log += inset_drawn_now ? (inset_coarse ? 'c' : 'F') : '.';
       }
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
       inset_view.blit(L.blit_x, L.blit_y, L.blit_w, L.blit_h);

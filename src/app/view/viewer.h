@@ -70,6 +70,10 @@ struct ViewReport {
   // reduced, '.' the last image kept (blitted again)
   std::string draw_log;
   int image_width = 0, image_height = 0;  // the scene image the last frame showed
+  // the head camera's inset drawn anew, and frame by frame in a scripted run: 'c' with the
+  // moving view's coarser shadow map, 'F' with the full one, '.' the last image kept
+  int inset_draws = 0;
+  std::string inset_log;
   int width = 0, height = 0;  // the framebuffer
   std::string gl;             // GL_VERSION | GL_RENDERER
   render::Camera camera;      // the main view's camera at the last frame
