@@ -73,6 +73,7 @@ void BM_PhysicsStepArmMovingWithLeg(benchmark::State& st) {
   st.counters["sim_s_per_wall_s"] = benchmark::Counter(
       static_cast<double>(st.iterations()) / scene.physics.rate_hz, benchmark::Counter::kIsRate);
   st.counters["leg_held"] = w.held_leg() == 0;
+  st.counters["self_contact_steps"] = w.contacts_robot_self();
 }
 BENCHMARK(BM_PhysicsStepArmMovingWithLeg)
     ->ArgName("iterations")

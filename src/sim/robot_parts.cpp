@@ -116,8 +116,13 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     col->setCollisionShape(shape);
     btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
     w.addCollisionObject(c, kRobot, collides_with(l));
-    if (r.link < 0)
+    if (r.link < 0) {
+      // the torso stands fixed: a static collider, so that the acting arm's pairs with it
+      // (its self-collision) do not join the arm's simulation island with the branch whose
+      // base it is (which could then not sleep)
+      c->setCollisionFlags(c->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
       mb->setBaseCollider(c);
+    }
     else
       mb->getLink(r.link).m_collider = c;
     link_colliders_[l] = c;

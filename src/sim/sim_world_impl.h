@@ -82,6 +82,62 @@ struct SelfCollisionFilter : btOverlapFilterCallback {
   }
 };
 
+// Bullet joins two bodies' simulation islands when their bounding boxes overlap. Robin's
+// branches are multibodies of their own so that each may sleep (robot_parts.cpp); with the
+// self-collision pairs, the acting hand's box overlapping the right arm's would keep the
+// right arm awake and solved with it. This island manager joins two branches only when they
+// touch (a contact point between them), as Bullet does for everything else
+class RobinIslands : public btSimulationIslandManager {
+ public:
+  void updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) override {
+    // as btSimulationIslandManager's: an island tag per body that moves
+    int index = 0;
+    for (int i = 0; i < world->getCollisionObjectArray().size(); ++i) {
+      btCollisionObject* o = world->getCollisionObjectArray()[i];
+      if (!o->isStaticOrKinematicObject()) o->setIslandTag(index++);
+      o->setCompanionId(-1);
+      o->setHitFraction(btScalar(1));
+    }
+    initUnionFind(index);
+    btOverlappingPairCache* cache = world->getPairCache();
+    btBroadphasePair* pairs = cache->getOverlappingPairArrayPtr();
+    btManifoldArray manifolds;
+    for (int i = 0; i < cache->getNumOverlappingPairs(); ++i) {
+      const btBroadphasePair& p = pairs[i];
+      auto* a = static_cast<btCollisionObject*>(p.m_pProxy0->m_clientObject);
+      auto* b = static_cast<btCollisionObject*>(p.m_pProxy1->m_clientObject);
+      if (!a || !b || !a->mergesSimulationIslands() || !b->mergesSimulationIslands()) continue;
+      const auto* la = btMultiBodyLinkCollider::upcast(a);
+      const auto* lb = btMultiBodyLinkCollider::upcast(b);
+      if (la && lb && la->m_multiBody != lb->m_multiBody && !touching(p, manifolds)) continue;
+      getUnionFind().unite(a->getIslandTag(), b->getIslandTag());
+    }
+  }
+
+ private:
+  static bool touching(const btBroadphasePair& p, btManifoldArray& manifolds) {
+    if (!p.m_algorithm) return false;
+    manifolds.resize(0);
+    p.m_algorithm->getAllContactManifolds(manifolds);
+    for (int m = 0; m < manifolds.size(); ++m)
+      if (manifolds[m]->getNumContacts() > 0) return true;
+    return false;
+  }
+};
+
+// the dynamics world, with Robin's island manager
+class RobinDynamicsWorld : public btMultiBodyDynamicsWorld {
+ public:
+  RobinDynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s,
+                     btCollisionConfiguration* c)
+      : btMultiBodyDynamicsWorld(d, b, s, c) {
+    // the base class owns its island manager and frees it as Bullet allocated it
+    m_islandManager->~btSimulationIslandManager();
+    btAlignedFree(m_islandManager);
+    m_islandManager = new (btAlignedAlloc(sizeof(RobinIslands), 16)) RobinIslands();
+  }
+};
+
 struct SimWorld::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
@@ -104,7 +160,7 @@ struct SimWorld::Impl {
   std::unique_ptr<MeshLibrary> meshes;  // owns the hull shapes: lives as long as the world
   SelfCollisionFilter self_filter;
   Impl() {
-    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+    world = std::make_unique<RobinDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
     world->getPairCache()->setOverlapFilterCallback(&self_filter);
   }
   template <class T>
