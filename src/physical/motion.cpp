@@ -181,16 +181,19 @@ PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
     Eigen::VectorXd qdd = Eigen::VectorXd::Zero(full.size());
     arm_.scatter((r.qd - qd_before) / sim_.dt(), qdd);
     qd_before = r.qd;
-    const Eigen::VectorXd ext = external_torques(qd, qdd);
+    std::string stop;
+    const bool sensing = options_.external_torque_share > 0.0;
+    const Eigen::VectorXd ext =
+        sensing ? external_torques(qd, qdd) : Eigen::VectorXd::Zero(arm_.size());
     int hit_joint = 0;
-    const double share = (ext.cwiseAbs().array() / torque_limit_.array()).maxCoeff(&hit_joint);
+    const double share =
+        sensing ? (ext.cwiseAbs().array() / torque_limit_.array()).maxCoeff(&hit_joint) : 0.0;
     // what the last kTorqueSteps steps all read
     recent[static_cast<size_t>(s % kTorqueSteps)] = share;
     const double sustained = s >= kTorqueSteps ? *std::min_element(recent.begin(), recent.end())
                                                : 0.0;
     max_external_share_ = std::max(max_external_share_, sustained);
-    std::string stop;
-    if (options_.external_torque_share > 0.0 && sustained > 1.0)
+    if (sustained > 1.0)
       stop = "an external torque of " + fixed1(ext[hit_joint]) + " N m at " +
              arm_.joint_name(hit_joint) + " (its limit " + fixed1(torque_limit_[hit_joint]) + ")";
     // the motors track the reference: a joint far behind it means something holds the arm

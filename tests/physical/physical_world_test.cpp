@@ -237,6 +237,24 @@ TEST(PhysicalWorld, AnObstacleTheChecksDoNotSeeBlocksTheArmWhichStopsAndReportsI
   EXPECT_TRUE(r.world.execute(A("close")).effect.grasped);
 }
 
+// with the torque sensing off, the tracking error still stops the arm (later, pressing harder)
+TEST(PhysicalWorld, WithoutTorqueSensingTheTrackingErrorStillStopsTheArm) {
+  physical::PhysicalOptions o;
+  o.watch_scene = false;
+  o.external_torque_share = 0.0;
+  Rig* rig = nullptr;
+  o.after_planning = [&] {
+    if (rig && rig->sim.user_hand().translation().x() > 1.0) rig->sim.set_user_hand(in_the_way());
+  };
+  Rig r(o);
+  rig = &r;
+  const auto out = r.world.execute(A("object"));
+  ASSERT_TRUE(out.failed);
+  EXPECT_NE(out.message.find("rad off its path"), std::string::npos) << out.message;
+  EXPECT_EQ(r.world.max_external_torque_share(), 0.0);
+  EXPECT_GT(r.world.max_tracking_error(), 0.05);
+}
+
 TEST(PhysicalWorld, TheUsersHandMovedIntoThePathAfterPlanningIsAvoidedByReplanning) {
   physical::PhysicalOptions o;
   Rig* rig = nullptr;
