@@ -61,6 +61,17 @@ StartScene& start_scene() {
   return s;
 }
 
+// the start scene's bodies and a 320x240 overview camera on it, the context made first
+struct OverviewShot {
+  std::vector<render::Body> bodies;
+  render::Camera cam;
+};
+OverviewShot start_overview_320() {
+  context();
+  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
+  return {perception::to_bodies(start_scene().sim.snapshot()), perception::overview_camera(K)};
+}
+
 // the centroid of the pixels with instance id `id`, and how many there are
 std::pair<Eigen::Vector2d, int> centroid(const cv::Mat& ids, int id) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
@@ -373,11 +384,7 @@ std::pair<int, int> live_texture_and_framebuffer_names() {
 // only, so the map was sampled at the wrong scale): after a change the render is the one a
 // renderer made with that size gives, and the texture has that size
 TEST(Renderer, ShadowMapSizeChangedThroughOptionsResizesTheTexture) {
-  context();
-  StartScene& s = start_scene();
-  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
-  const auto bodies = perception::to_bodies(s.sim.snapshot());
-  const render::Camera cam = perception::overview_camera(K);
+  const auto [bodies, cam] = start_overview_320();
   render::Renderer r(PILSIM_SOURCE_DIR);
   const int default_size = render::RenderOptions{}.shadow_map_size;  // 1024 since issue 16
   EXPECT_EQ(r.shadow_map_texture_size(), default_size);
@@ -510,11 +517,7 @@ namespace {
 // issue 16: a geometry-only render (the self-filter's mask) gives the lit render's depth and
 // ids exactly, without a colour image and without drawing the shadow map
 TEST(Renderer, GeometryShadingGivesTheLitRendersDepthAndIds) {
-  context();
-  StartScene& s = start_scene();
-  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
-  const auto bodies = perception::to_bodies(s.sim.snapshot());
-  const render::Camera cam = perception::overview_camera(K);
+  const auto [bodies, cam] = start_overview_320();
   render::Renderer r(PILSIM_SOURCE_DIR);
   const render::Frame lit = r.render(bodies, cam);
   const int passes = r.shadow_passes() + r.shadow_passes_reused();
@@ -533,11 +536,7 @@ TEST(Renderer, GeometryShadingGivesTheLitRendersDepthAndIds) {
 // issue 16: the shadow map is drawn again only when a caster moved; a reused map gives the
 // picture a fresh renderer draws, and a moved caster's shadow moves with it
 TEST(Renderer, TheShadowMapIsReusedOnlyWhileNothingMoves) {
-  context();
-  StartScene& s = start_scene();
-  const auto K = render::Intrinsics::from_hfov(320, 240, 65.0);
-  auto bodies = perception::to_bodies(s.sim.snapshot());
-  const render::Camera cam = perception::overview_camera(K);
+  auto [bodies, cam] = start_overview_320();
   render::Renderer r(PILSIM_SOURCE_DIR);
   r.render(bodies, cam);
   const render::Frame again = r.render(bodies, cam);
