@@ -421,6 +421,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.physics.user_margin_m = ph.number("user_margin_m", sc.physics.user_margin_m);
   if (!(sc.physics.user_margin_m >= 0.0 && sc.physics.user_margin_m <= 0.1))
     ph.fail("user_margin_m", "a distance in [0, 0.1] m");
+  sc.physics.collision_torque_share =
+      ph.ranged("collision_torque_share", sc.physics.collision_torque_share, 0.0, 1.0,
+                "a share of a joint's rated torque in [0, 1]");
   ph.finish();
 
   JsonReader fa = r.object("faults");

@@ -73,6 +73,8 @@ struct Scenario {
     std::string planner = "rrt_connect";  // OMPL planner for moves whose straight path is blocked
     double plan_time_s = 1.0;             // time budget of one planning query
     double user_margin_m = 0.03;  // the arm keeps this far from the user's body and hand
+    // an external joint torque above this share of the joint's rating stops the arm (0: off)
+    double collision_torque_share = 0.2;
   } physics;
   // faults on purpose in the physical world (docs/scenario.md "faults"), drawn from the seed
   struct Faults {

@@ -62,6 +62,13 @@ TEST(Scenario, TheUserMarginOfThePhysicalWorld) {
                 .find("s.json: /physics/user_margin_m: expected a distance in [0, 0.1] m"),
             std::string::npos)
       << error_of({{"physics", {{"user_margin_m", -0.01}}}});
+  EXPECT_DOUBLE_EQ(
+      app::parse_scenario(json::object(), "x.json").physics.collision_torque_share, 0.2);
+  EXPECT_NE(error_of({{"physics", {{"collision_torque_share", 1.5}}}})
+                .find("s.json: /physics/collision_torque_share: expected a share of a joint's "
+                      "rated torque in [0, 1]"),
+            std::string::npos)
+      << error_of({{"physics", {{"collision_torque_share", 1.5}}}});
   EXPECT_NE(error_of({{"physics", {{"user_margin_m", "3 cm"}}}}).find("/physics/user_margin_m"),
             std::string::npos);
 }
