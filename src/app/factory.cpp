@@ -113,7 +113,7 @@ std::unique_ptr<Physical> make_physical(const Scenario& sc, std::ostream* dump, 
     // in a fresh process or after other episodes
     o.planner.seed = pil::Rng::derive(seed.value_or(sc.seed), "planner").next();
     o.user_margin_m = sc.physics.user_margin_m;
-    o.external_torque_share = sc.physics.collision_torque_share;
+    o.collision_torque_share = sc.physics.collision_torque_share;
     o.asset_root = root;
     if (modelled_planning_time) o.plan_check_cost_s = kPlanCheckCostS;
     o.faults.seed = pil::Rng::derive(seed.value_or(sc.seed), "faults").next();

@@ -182,7 +182,7 @@ PhysicalWorld::Tracked PhysicalWorld::track(Stretch& st, std::string& why) {
     arm_.scatter((r.qd - qd_before) / sim_.dt(), qdd);
     qd_before = r.qd;
     std::string stop;
-    const bool sensing = options_.external_torque_share > 0.0;
+    const bool sensing = options_.collision_torque_share > 0.0;
     const Eigen::VectorXd ext =
         sensing ? external_torques(qd, qdd) : Eigen::VectorXd::Zero(arm_.size());
     int hit_joint = 0;

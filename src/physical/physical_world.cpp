@@ -56,7 +56,7 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
     vmax_[i] = l.velocity * options_.speed_scale;
     amax_[i] = l.velocity / options_.accel_time_s * options_.speed_scale;
     const double effort = m.dof(arm_.dofs()[i]).effort;
-    torque_limit_[i] = options_.external_torque_share * (effort > 0.0 ? effort : 100.0);
+    torque_limit_[i] = options_.collision_torque_share * (effort > 0.0 ? effort : 100.0);
   }
   {
     std::string root = options_.asset_root;

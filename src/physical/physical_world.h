@@ -72,7 +72,7 @@ struct PhysicalOptions {
   // an external torque above this share of a joint's rated torque (its URDF effort) while
   // the arm moves means it ran into something: it stops (the LWR's collision detection, from
   // its joint torque sensors against the model); <= 0: off
-  double external_torque_share = 0.2;
+  double collision_torque_share = 0.2;
   // while the arm moves, the rest of its route is checked again whenever a leg or the user's
   // hand moved, and planned anew when it is no longer free (off: for tests, an obstacle the
   // checks do not see)
@@ -183,7 +183,7 @@ class PhysicalWorld final : public task::World {
   // (model dofs; zero: to hold still)
   Eigen::VectorXd external_torques(const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const;
   // the largest external torque seen during arm motions, as a share of its joint's limit
-  // (PhysicalOptions::external_torque_share); above 1 a motion was called blocked
+  // (PhysicalOptions::collision_torque_share); above 1 a motion was called blocked
   double max_external_torque_share() const { return max_external_share_; }
   // the arm's speed and acceleration limits in use (rad/s, rad/s^2)
   const Eigen::VectorXd& speed_limits() const { return vmax_; }

@@ -76,8 +76,8 @@ struct SelfCollisionFilter : btOverlapFilterCallback {
     if (!(a->m_collisionFilterGroup & b->m_collisionFilterMask) ||
         !(b->m_collisionFilterGroup & a->m_collisionFilterMask))
       return false;
-    if (!(a->m_collisionFilterGroup & detail::kRobot) || !(b->m_collisionFilterGroup & detail::kRobot))
-      return true;
+    using detail::kRobot;
+    if (!(a->m_collisionFilterGroup & kRobot) || !(b->m_collisionFilterGroup & kRobot)) return true;
     return pairs.count({a->m_clientObject, b->m_clientObject}) > 0;
   }
 };
@@ -89,7 +89,7 @@ struct SelfCollisionFilter : btOverlapFilterCallback {
 // touch (a contact point between them), as Bullet does for everything else
 class RobinIslands : public btSimulationIslandManager {
  public:
-  void updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) override {
+  void updateActivationState(btCollisionWorld* world, btDispatcher* /*dispatcher*/) override {
     // as btSimulationIslandManager's: an island tag per body that moves
     int index = 0;
     for (int i = 0; i < world->getCollisionObjectArray().size(); ++i) {

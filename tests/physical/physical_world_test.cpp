@@ -241,7 +241,7 @@ TEST(PhysicalWorld, AnObstacleTheChecksDoNotSeeBlocksTheArmWhichStopsAndReportsI
 TEST(PhysicalWorld, WithoutTorqueSensingTheTrackingErrorStillStopsTheArm) {
   physical::PhysicalOptions o;
   o.watch_scene = false;
-  o.external_torque_share = 0.0;
+  o.collision_torque_share = 0.0;
   Rig* rig = nullptr;
   o.after_planning = [&] {
     if (rig && rig->sim.user_hand().translation().x() > 1.0) rig->sim.set_user_hand(in_the_way());

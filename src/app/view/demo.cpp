@@ -105,7 +105,7 @@ void inset(cv::Mat& img, const cv::Mat& view, int top) {
               0.45 * std::max(1.0, img.cols / 960.0), cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
 }
 
-int band_height(const cv::Mat& img, double scale) {
+int band_height(const cv::Mat& /*img*/, double scale) {
   int base = 0;
   const int thick = scale > 0.6 ? 2 : 1;
   return cv::getTextSize("t", cv::FONT_HERSHEY_SIMPLEX, scale, thick, &base).height + base + 16;
