@@ -92,12 +92,12 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
   const double h = scene_.table_height;
   const Eigen::Vector3d c = scene_.table_center;
 
-  // the floor, and the table: a top and four legs (concave: decomposed into boxes)
-  add_static(
-      "floor", "",
-      impl_->keep<btCollisionShape>(
-          std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(0)), impl_->shapes),
-      Eigen::Isometry3d::Identity(), Eigen::Vector3d::Ones());
+  // the floor, and the table: a top and four legs (concave: decomposed into boxes). The floor
+  // is a slab 10 x 10 x 1 m with its top at z = 0, not an infinite plane: a plane's bounding
+  // box is infinite and paired it with every one of the acting arm's colliders, each pair a
+  // narrow-phase test every step although the arm never comes near the floor (issue 16)
+  add_static("floor", "", box(10.0, 10.0, 1.0), translation(0, 0, -0.5),
+             Eigen::Vector3d::Ones());
   {
     auto table = std::make_unique<btCompoundShape>();
     table->addChildShape(bt(translation(0, 0, h - 0.02)), box(0.8, kTableLength, 0.04));
@@ -138,6 +138,21 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
              translation(scene_.user_body.x(), scene_.user_body.y(), 0.75),
              Eigen::Vector3d::Ones());
   // whatever else the scenario puts on the work surface
+  auto cylinder_hull = [&](const Eigen::Vector3d& size) -> btCollisionShape* {
+    auto hull = std::make_unique<btConvexHullShape>();
+    constexpr int kSides = 32;
+    for (int end : {-1, 1})
+      for (int k = 0; k < kSides; ++k) {
+        const double a = 2.0 * M_PI * k / kSides;
+        hull->addPoint(btVector3(btScalar(size.x() / 2 * std::cos(a)),
+                                 btScalar(size.y() / 2 * std::sin(a)),
+                                 btScalar(end * size.z() / 2)),
+                       false);
+      }
+    hull->recalcLocalAabb();
+    hull->setMargin(btScalar(0.001));
+    return impl_->keep<btCollisionShape>(std::move(hull), impl_->shapes);
+  };
   for (const Obstacle& o : scene_.obstacles) {
     Eigen::Isometry3d X = translation(o.position.x(), o.position.y(), o.position.z());
     X.rotate(Eigen::AngleAxisd(o.yaw_rad, Eigen::Vector3d::UnitZ()));
@@ -146,22 +161,24 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
     btCollisionShape* shape =
         o.shape == Obstacle::Shape::box
             ? box(o.size.x(), o.size.y(), o.size.z())
-            : impl_->keep<btCollisionShape>(
-                  std::make_unique<btCylinderShapeZ>(btVector3(btScalar(o.size.x() / 2),
-                                                               btScalar(o.size.y() / 2),
-                                                               btScalar(o.size.z() / 2))),
-                  impl_->shapes);
+            : cylinder_hull(o.size);
     add_static((o.user ? "user_obstacle:" : "obstacle:") + o.name,
                o.shape == Obstacle::Shape::box ? "primitive:box" : "primitive:cylinder", shape, X,
                o.size);
   }
 
-  // legs: dynamic, hull of the leg mesh (which runs from z = 0 to the leg's length)
+  // legs: dynamic cylinders about the leg's centre (the mesh runs from its foot, z = 0, to the
+  // leg's length). Bullet's cylinder has an exact support function, where the hull of the
+  // mesh's 64 points in a one-child compound made every pair with a leg a compound pair and
+  // cost most of the narrow phase while Robin handles legs (issue 16: the arm-with-leg step
+  // 201 -> 162 us). Its margin lies inside its size, so it is the hull's size with the hull's
+  // 2 mm margin around it: r 0.022, the ends 2 mm beyond the leg's
   {
-    auto compound = std::make_unique<btCompoundShape>();
-    compound->addChildShape(bt(translation(0, 0, -scene_.leg_length / 2)),
-                            meshes.hull("assets/meshes/leg.glb", Eigen::Vector3d::Ones()));
-    leg_shape_ = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
+    constexpr double kMargin = 0.002;
+    auto cylinder = std::make_unique<btCylinderShapeZ>(
+        btVector3(btScalar(scene_.leg_radius + kMargin), btScalar(scene_.leg_radius + kMargin),
+                  btScalar(scene_.leg_length / 2 + kMargin)));
+    leg_shape_ = impl_->keep<btCollisionShape>(std::move(cylinder), impl_->shapes);
   }
   for (int i = 0; i < scene_.legs; ++i) {
     btVector3 inertia;
@@ -203,7 +220,9 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
     user_hand_->setCollisionFlags(user_hand_->getCollisionFlags() |
                                   btCollisionObject::CF_KINEMATIC_OBJECT);
     user_hand_->setActivationState(DISABLE_DEACTIVATION);
-    w.addRigidBody(user_hand_, kUser, kAll);
+    // it meets Robin, the legs and the planner's queries; its pairs with the user's body, the
+    // table and the floor (a kinematic body against static ones) were tests for nothing
+    w.addRigidBody(user_hand_, kUser, kRobot | kLeg | kQuery);
   }
 }
 
