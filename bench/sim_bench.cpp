@@ -79,6 +79,7 @@ BENCHMARK(BM_PhysicsStepArmMovingWithLeg)
     ->ArgName("iterations")
     ->Arg(50)
     ->Arg(20)
+    ->Arg(15)
     ->Arg(10)
     ->Unit(benchmark::kMicrosecond);
 

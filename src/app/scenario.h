@@ -68,7 +68,7 @@ struct Scenario {
   // the physical world (--world physical): simulation settings and arm speed
   struct Physics {
     double rate_hz = 240.0;
-    int solver_iterations = 20;  // measured for grasps and tracking: docs/performance.md
+    int solver_iterations = 15;  // measured for grasps and tracking: docs/performance.md
     double speed_scale = 0.5;  // share of the joints' speed limits the arm uses
     std::string planner = "rrt_connect";  // OMPL planner for moves whose straight path is blocked
     double plan_time_s = 1.0;             // time budget of one planning query

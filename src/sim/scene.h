@@ -11,7 +11,9 @@ namespace sim {
 
 struct PhysicsSettings {
   double rate_hz = 240.0;  // simulation steps per second
-  int solver_iterations = 20;  // 50 before issue 16: the same episodes (docs/performance.md)
+  // 50 before issue 16, 20 until the legs became cylinders; the fewest with which a grasp
+  // still slips as at 50 (the grasp rows reach their limit), the same episodes: performance.md
+  int solver_iterations = 15;
   // the most a grasp holds before the leg slides in the hand (N, and N m about the grip):
   // friction and the SDH-2's grip force, mu 0.5 x 3 fingers x ~27 N (robin-facts.md)
   double grasp_hold_n = 40.0;
