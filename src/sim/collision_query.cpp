@@ -28,7 +28,10 @@ void SimWorld::find_allowed_self_contacts() {
   };
   self_allowed_.assign(model_.num_links(), {});
   for (int l = 0; l < model_.num_links(); ++l)
-    if (link_colliders_[l] && !acting_link(l)) self_obstacles_.push_back(link_colliders_[l]);
+    if (link_colliders_[l] && !acting_link(l) &&
+        std::find(self_obstacles_.begin(), self_obstacles_.end(), link_colliders_[l]) ==
+            self_obstacles_.end())
+      self_obstacles_.push_back(link_colliders_[l]);  // (links merged into one body share one)
   for (int l = 0; l < model_.num_links(); ++l) {
     if (!link_colliders_[l] || !acting_link(l)) continue;
     int p = model_.parent(l);

@@ -2,10 +2,13 @@
 // left arm and hand, the right arm and hand, the neck and head) are dynamically independent:
 // a fixed base takes every reaction. Each branch is its own fixed-base btMultiBody, so a joint
 // motor's or a contact's constraint row spans only its branch's dofs (at most 15, not 35),
-// each branch is a simulation island of its own, and a branch at rest can sleep. Massless
-// leaf frames (grasp, fingertip and camera frames: no geometry, no inertia, no children) are
-// not Bullet links at all: their poses are their parent's times the fixed joint.
+// each branch is a simulation island of its own, and a branch at rest can sleep. Only
+// revolute joints make Bullet links: massless leaf frames (grasp, fingertip and camera frames)
+// are their parent's pose times the fixed joint, and links on fixed joints with geometry and
+// mass are merged into their parent's body (docs/architecture.md).
 #include <map>
+
+#include <Eigen/Eigenvalues>
 
 #include "sim/sim_world.h"
 #include "sim/sim_world_impl.h"
@@ -34,8 +37,13 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     return j.type != robot::Joint::Type::revolute && g.mesh.empty() && g.mass <= 0.0 &&
            !has_child[j.child_link];
   };
-  // the branch of each link (the torso's: -1), and the Bullet links per branch
-  std::vector<int> part_of(model_.num_links(), -1);
+  // the branch of each link (the torso's: -1), the Bullet links per branch (one per revolute
+  // joint), and the body each link is part of: a link on a fixed joint is merged into its
+  // parent's body (issue 16: the LWR's base into the torso, the SDH-2's palm and its fixed
+  // finger base into the arm's link 7, the neck's base into the torso), with X_OL its frame in
+  // that body's link frame
+  std::vector<int> part_of(model_.num_links(), -1), body_of(model_.num_links(), root);
+  std::vector<Eigen::Isometry3d> X_OL(model_.num_links(), Eigen::Isometry3d::Identity());
   std::vector<int> links_in_part;
   for (int ji : order) {
     const robot::Joint& j = model_.joints()[ji];
@@ -45,8 +53,37 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
       links_in_part.push_back(0);
     }
     part_of[j.child_link] = part;
-    if (!leaf_frame(j)) ++links_in_part[part];
+    if (j.type == robot::Joint::Type::revolute) {
+      ++links_in_part[part];
+      body_of[j.child_link] = j.child_link;
+    } else {
+      body_of[j.child_link] = body_of[j.parent_link];
+      X_OL[j.child_link] = X_OL[j.parent_link] * j.X_PJ;
+    }
   }
+  // each body's mass, centre of mass (in its link frame) and inertia about it, in its link
+  // frame's axes: the sum over the links merged into it (parallel axes)
+  std::vector<double> mass(model_.num_links(), 0.0);
+  std::vector<Eigen::Vector3d> com(model_.num_links(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Matrix3d> inertia(model_.num_links(), Eigen::Matrix3d::Zero());
+  for (int l = 0; l < model_.num_links(); ++l) {
+    const robot::LinkGeometry& g = model_.geometry(l);
+    if (g.mass <= 0.0) continue;
+    mass[body_of[l]] += g.mass;
+    com[body_of[l]] += g.mass * (X_OL[l] * g.X_LI.translation());
+  }
+  for (int l = 0; l < model_.num_links(); ++l)
+    if (mass[l] > 0.0) com[l] /= mass[l];
+  for (int l = 0; l < model_.num_links(); ++l) {
+    const robot::LinkGeometry& g = model_.geometry(l);
+    if (g.mass <= 0.0) continue;
+    const int b = body_of[l];
+    const Eigen::Matrix3d R = X_OL[l].linear() * g.X_LI.linear();
+    const Eigen::Vector3d d = X_OL[l] * g.X_LI.translation() - com[b];
+    inertia[b] += R * g.inertia * R.transpose() +
+                  g.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+
   link_ref_.assign(model_.num_links(), LinkRef{});
   link_ref_[root] = LinkRef{0, -1, Eigen::Isometry3d::Identity()};
   for (int n : links_in_part) {
@@ -57,40 +94,50 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
   }
   std::vector<int> next_link(parts_.size(), 0);
 
-  // one multibody link per URDF joint, parents first; link frames = URDF link frames
+  // one multibody link per revolute joint, parents first
   for (int ji : order) {
     const robot::Joint& j = model_.joints()[ji];
     const int part = part_of[j.child_link];
     const LinkRef& up = link_ref_.at(j.parent_link);
-    if (leaf_frame(j)) {
-      link_ref_[j.child_link] = LinkRef{up.part, up.link, up.X_BL * j.X_PJ};
+    if (j.type != robot::Joint::Type::revolute) {
+      // a leaf frame, or a link merged into its parent's body (on a branch's base: the torso)
+      link_ref_[j.child_link] = LinkRef{part, up.link, up.X_BL * j.X_PJ};
       continue;
     }
-    // the parent is the torso (each branch's base) or a link of the same branch
-    const int parent = j.parent_link == root ? -1 : up.link;
     btMultiBody* mb = parts_[part];
     const int i = next_link[part]++;
-    // Bullet's link frame is the link's centre of mass (the URDF's inertial origin), turned
-    // as the URDF's link frame; the inertia is the URDF's, about that centre (issue 18). Its
-    // axes are the link's: the URDF's inertial frames are not turned and its products of
-    // inertia are zero (tools/gen_robin_urdf.py), so the diagonal is the whole tensor
-    const robot::LinkGeometry& g = model_.geometry(j.child_link);
-    const double mass = std::max(0.02, g.mass);
-    const Eigen::Vector3d c = g.mass > 0.0 ? Eigen::Vector3d(g.X_LI.translation())
-                                           : Eigen::Vector3d::Zero();
-    const Eigen::Matrix3d I = g.X_LI.linear() * g.inertia * g.X_LI.linear().transpose();
-    const Eigen::Vector3d d = I.diagonal().cwiseMax(1e-6);
-    const btVector3 inertia(btScalar(d.x()), btScalar(d.y()), btScalar(d.z()));
-    const btQuaternion rot = bt(Eigen::Quaterniond(j.X_PJ.linear())).inverse();
-    // from the parent's centre of mass (the torso's: its origin) to this joint, and on to
-    // this link's centre of mass
-    const btVector3 offset = bt(Eigen::Vector3d(up.X_BL * j.X_PJ.translation()));
-    if (j.type == robot::Joint::Type::revolute)
-      mb->setupRevolute(i, btScalar(mass), inertia, parent, rot, bt(j.axis), offset, bt(c), true);
-    else
-      mb->setupFixed(i, btScalar(mass), inertia, parent, rot, offset, bt(c), true);
-    // the URDF link frame in Bullet's (centre-of-mass) link frame
-    link_ref_[j.child_link] = LinkRef{part, i, Eigen::Isometry3d(Eigen::Translation3d(-c))};
+    // Bullet's link frame is the body's centre of mass, on its principal axes, with its inertia
+    // about it (issue 18). A URDF link alone is on its own axes (its inertial frames are not
+    // turned and have no products of inertia, tools/gen_robin_urdf.py); a body of merged links
+    // has products of inertia (the finger base 4 cm off link 7's axis: 6 % of the diagonal),
+    // and its frame turns onto their principal axes
+    const double m = std::max(0.02, mass[j.child_link]);
+    const Eigen::Vector3d c = com[j.child_link];
+    const Eigen::Matrix3d& I_L = inertia[j.child_link];
+    Eigen::Matrix3d R_LB = Eigen::Matrix3d::Identity();  // the Bullet frame's axes
+    Eigen::Vector3d d = I_L.diagonal();
+    Eigen::Matrix3d off = I_L;
+    off.diagonal().setZero();
+    if (off.cwiseAbs().maxCoeff() > 1e-9 * std::max(1e-12, d.maxCoeff())) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig_I(I_L);
+      R_LB = eig_I.eigenvectors();
+      if (R_LB.determinant() < 0.0) R_LB.col(2) = -R_LB.col(2);
+      d = eig_I.eigenvalues();
+    }
+    d = d.cwiseMax(1e-6);
+    const btVector3 I(btScalar(d.x()), btScalar(d.y()), btScalar(d.z()));
+    // from the parent's Bullet frame (the torso's: its origin) to this joint, and on to this
+    // body's centre of mass, in Bullet's frame of this link
+    const Eigen::Isometry3d X_BJ = up.X_BL * j.X_PJ;
+    const btQuaternion rot = bt(Eigen::Quaterniond(X_BJ.linear() * R_LB)).inverse();
+    const btVector3 offset = bt(Eigen::Vector3d(X_BJ.translation()));
+    mb->setupRevolute(i, btScalar(m), I, up.link, rot, bt(Eigen::Vector3d(R_LB.transpose() * j.axis)),
+                      offset, bt(Eigen::Vector3d(R_LB.transpose() * c)), true);
+    // the URDF link frame in Bullet's (centre-of-mass, principal-axes) link frame
+    Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
+    X_BL.linear() = R_LB.transpose();
+    X_BL.translation() = -(R_LB.transpose() * c);
+    link_ref_[j.child_link] = LinkRef{part, i, X_BL};
   }
   for (btMultiBody* mb : parts_) {
     mb->finalizeMultiDof();
@@ -101,34 +148,55 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
     w.addMultiBody(mb);
   }
 
-  // colliders from the links' meshes (convex hulls), in the robot's group; the torso is the
-  // first branch's base collider
+  // colliders from the links' meshes (convex hulls), in the robot's group: one per Bullet
+  // link, a compound of the meshes of the links merged into it; on a branch's base (the torso,
+  // the arms' and the neck's bases), one static collider per link, the torso being the first
+  // branch's base collider. The planner's probes are one per link with a mesh
   link_colliders_.assign(model_.num_links(), nullptr);
+  std::map<std::pair<int, int>, btMultiBodyLinkCollider*> body_collider;
   for (int l = 0; l < model_.num_links(); ++l) {
     const robot::LinkGeometry& g = model_.geometry(l);
     if (g.mesh.empty()) continue;
     const LinkRef& r = link_ref_[l];
-    auto compound = std::make_unique<btCompoundShape>();
-    compound->addChildShape(bt(r.X_BL * g.X_LG), meshes.hull(g.mesh, g.scale));
-    btCollisionShape* shape = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
+    btConvexHullShape* hull = meshes.hull(g.mesh, g.scale);
+    auto own = std::make_unique<btCompoundShape>();
+    own->addChildShape(bt(r.X_BL * g.X_LG), hull);
+    btCollisionShape* own_shape = impl_->keep<btCollisionShape>(std::move(own), impl_->shapes);
+    auto probe = std::make_unique<btCollisionObject>();
+    probe->setCollisionShape(own_shape);
+    impl_->probes.push_back(std::move(probe));
     btMultiBody* mb = parts_[r.part];
-    auto col = std::make_unique<btMultiBodyLinkCollider>(mb, r.link);
-    col->setCollisionShape(shape);
+    if (r.link >= 0) {
+      if (auto it = body_collider.find({r.part, r.link}); it != body_collider.end()) {
+        // a link merged into a body that has a collider: its mesh joins the body's compound
+        static_cast<btCompoundShape*>(it->second->getCollisionShape())
+            ->addChildShape(bt(r.X_BL * g.X_LG), hull);
+        link_colliders_[l] = it->second;
+        continue;
+      }
+      auto compound = std::make_unique<btCompoundShape>();
+      compound->addChildShape(bt(r.X_BL * g.X_LG), hull);
+      btCollisionShape* shape = impl_->keep<btCollisionShape>(std::move(compound), impl_->shapes);
+      auto col = std::make_unique<btMultiBodyLinkCollider>(mb, r.link);
+      col->setCollisionShape(shape);
+      btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
+      w.addCollisionObject(c, kRobot, collides_with(l));
+      mb->getLink(r.link).m_collider = c;
+      body_collider[{r.part, r.link}] = c;
+      link_colliders_[l] = c;
+      continue;
+    }
+    // on the fixed base: static, so that the acting arm's pairs with it (its self-collision)
+    // do not join the arm's simulation island with the branch whose base it is (which could
+    // then not sleep)
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb, -1);
+    col->setCollisionShape(own_shape);
+    col->setWorldTransform(btTransform::getIdentity());
+    col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     btMultiBodyLinkCollider* c = impl_->keep(std::move(col), impl_->colliders);
     w.addCollisionObject(c, kRobot, collides_with(l));
-    if (r.link < 0) {
-      // the torso stands fixed: a static collider, so that the acting arm's pairs with it
-      // (its self-collision) do not join the arm's simulation island with the branch whose
-      // base it is (which could then not sleep)
-      c->setCollisionFlags(c->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-      mb->setBaseCollider(c);
-    }
-    else
-      mb->getLink(r.link).m_collider = c;
+    if (l == root) mb->setBaseCollider(c);
     link_colliders_[l] = c;
-    auto probe = std::make_unique<btCollisionObject>();
-    probe->setCollisionShape(shape);
-    impl_->probes.push_back(std::move(probe));
   }
   // Bullet solves a joint motor only in the simulation island of its link's or its parent's
   // collider: a motor between two links without geometry (the neck's roll and yaw, the eyes'

@@ -102,6 +102,48 @@ TEST(SimWorld, TheMotorsHoldTheArmWithTheTorquesOfTheUrdfsCentresOfMass) {
   EXPECT_GT(largest, 20.0);
 }
 
+// issue 16: the links on fixed joints are merged into their parents' Bullet bodies (the
+// SDH-2's palm and finger base into link 7), whose frames turn onto the merged body's principal
+// axes. A wrist swung fast, so that inertia and not gravity makes most of the torque, needs
+// what the URDF's masses, centres and inertias give, joint by joint
+TEST(SimWorld, AFastWristNeedsTheTorquesOfTheUrdfsInertias) {
+  sim::SceneSpec scene;
+  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  const auto& m = robin();
+  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  Eigen::VectorXd q0 = w.targets();
+  const double pose[7] = {0.4, -1.1, 0.3, 0.9, 0.2, -0.6, 0.0};
+  for (int a = 0; a < 7; ++a) q0[m.dof_of("left_a" + std::to_string(a + 1))] = pose[a];
+  w.reset_joints(q0);
+  const int a5 = m.dof_of("left_a5"), a6 = m.dof_of("left_a6"), a7 = m.dof_of("left_a7");
+  const double wt = 2.0 * M_PI * 1.5, amp = 0.5;
+  Eigen::VectorXd q = q0, qd = m.zero(), qdd = m.zero();
+  double worst = 0.0, largest_dynamic = 0.0;
+  for (int s = 0; s < 480; ++s) {
+    const double t = (s + 1) * w.dt();
+    for (int d : {a5, a6, a7}) {
+      q[d] = q0[d] + amp * std::sin(wt * t);
+      qd[d] = amp * wt * std::cos(wt * t);
+      qdd[d] = -amp * wt * wt * std::sin(wt * t);
+    }
+    w.set_targets(q, qd);
+    w.step();
+    if (s < 240) continue;  // past the start's transient
+    const Eigen::VectorXd tau = w.motor_torques();
+    const Eigen::VectorXd want = m.inverse_dynamics(w.joint_positions(), qd, qdd, {0, 0, -9.81});
+    const Eigen::VectorXd still = m.gravity_torques(w.joint_positions(), {0, 0, -9.81});
+    for (int d : {a5, a6, a7}) {
+      worst = std::max(worst, std::abs(tau[d] - want[d]) - 0.05 * std::abs(want[d]));
+      largest_dynamic = std::max(largest_dynamic, std::abs(want[d] - still[d]));
+    }
+  }
+  // inertia matters here: the swing's own torque (2.7 N m at A6) is ten times the tolerance
+  // below; and the motors apply what the model says within 0.25 N m and 5 % (0.16 N m
+  // measured, the arm's lag behind the swing's reference)
+  EXPECT_GT(largest_dynamic, 2.0);
+  EXPECT_LT(worst, 0.25);
+}
+
 // issue 18, item 3: the grasp holds what friction and grip force hold (tens of newtons, it
 // was a 4.8 kN weld): a leg jerked hard slips in the hand, a gentle push does not
 TEST(SimWorld, AHeldLegSlipsWhenJerkedHarderThanTheGripHolds) {
