@@ -29,14 +29,6 @@ void SimWorld::build_robot(MeshLibrary& meshes) {
   auto& w = *impl_->world;
   const auto& order = model_.joint_order();
   const int root = model_.root();
-  std::vector<bool> has_child(model_.num_links(), false);
-  for (int ji : order) has_child[model_.joints()[ji].parent_link] = true;
-  // a fixed joint to a frame without geometry, mass or children: no Bullet link
-  auto leaf_frame = [&](const robot::Joint& j) {
-    const robot::LinkGeometry& g = model_.geometry(j.child_link);
-    return j.type != robot::Joint::Type::revolute && g.mesh.empty() && g.mass <= 0.0 &&
-           !has_child[j.child_link];
-  };
   // the branch of each link (the torso's: -1), the Bullet links per branch (one per revolute
   // joint), and the body each link is part of: a link on a fixed joint is merged into its
   // parent's body (issue 16: the LWR's base into the torso, the SDH-2's palm and its fixed

@@ -16,14 +16,28 @@ const robot::RobotModel& robin() {
   return m;
 }
 
-TEST(SimWorld, LegsRestOnTheRack) {
+// the default scene as the physical world starts it: the arms at rest above the table, the
+// legs on the rack and the shelf
+struct Workcell {
   sim::SceneSpec scene;
-  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
-  // the physical world puts the arms at rest above the table
-  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  sim::SimWorld w{robin(), scene, PILSIM_SOURCE_DIR};
+  physical::PhysicalWorld pw{task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w};
+};
+
+// the joint targets with the left arm held out sideways, elbow and wrist bent, touching
+// nothing (the right arm and the head as they are)
+Eigen::VectorXd left_arm_held_out(Eigen::VectorXd q) {
+  const double pose[7] = {0.4, -1.1, 0.3, 0.9, 0.2, -0.6, 0.0};
+  for (int a = 0; a < 7; ++a) q[robin().dof_of("left_a" + std::to_string(a + 1))] = pose[a];
+  return q;
+}
+
+TEST(SimWorld, LegsRestOnTheRack) {
+  Workcell c;
+  auto& w = c.w;
   for (int s = 0; s < 240; ++s) w.step();
   for (int i = 0; i < w.num_legs(); ++i) {
-    const Eigen::Vector3d d = w.leg_pose(i).translation() - scene.leg_rest_pose(i).translation();
+    const Eigen::Vector3d d = w.leg_pose(i).translation() - c.scene.leg_rest_pose(i).translation();
     EXPECT_LT(d.norm(), 0.003) << "leg " << i << " moved " << d.transpose();
   }
 }
@@ -78,15 +92,11 @@ TEST(SimWorld, EachMotorIsCappedAtItsJointsUrdfEffort) {
 // torque sensors read them; PhysicalWorld's collision detection subtracts them). With the
 // centres of mass on the joints, as before, A2 held about half the weight's moment
 TEST(SimWorld, TheMotorsHoldTheArmWithTheTorquesOfTheUrdfsCentresOfMass) {
-  sim::SceneSpec scene;
-  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  Workcell c;
+  auto& w = c.w;
   const auto& m = robin();
-  // the right arm and the head at their rest, the left arm held out sideways, elbow and
-  // wrist bent, touching nothing
-  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
-  Eigen::VectorXd q = w.targets();
-  const double pose[7] = {0.4, -1.1, 0.3, 0.9, 0.2, -0.6, 0.0};
-  for (int a = 0; a < 7; ++a) q[m.dof_of("left_a" + std::to_string(a + 1))] = pose[a];
+  // the right arm and the head at their rest, the left arm held out
+  const Eigen::VectorXd q = left_arm_held_out(w.targets());
   ASSERT_FALSE(w.collision_at(q).has_value()) << *w.collision_at(q);
   w.reset_joints(q);
   for (int s = 0; s < 240; ++s) w.step();
@@ -107,13 +117,10 @@ TEST(SimWorld, TheMotorsHoldTheArmWithTheTorquesOfTheUrdfsCentresOfMass) {
 // axes. A wrist swung fast, so that inertia and not gravity makes most of the torque, needs
 // what the URDF's masses, centres and inertias give, joint by joint
 TEST(SimWorld, AFastWristNeedsTheTorquesOfTheUrdfsInertias) {
-  sim::SceneSpec scene;
-  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
+  Workcell c;
+  auto& w = c.w;
   const auto& m = robin();
-  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
-  Eigen::VectorXd q0 = w.targets();
-  const double pose[7] = {0.4, -1.1, 0.3, 0.9, 0.2, -0.6, 0.0};
-  for (int a = 0; a < 7; ++a) q0[m.dof_of("left_a" + std::to_string(a + 1))] = pose[a];
+  const Eigen::VectorXd q0 = left_arm_held_out(w.targets());
   w.reset_joints(q0);
   const int a5 = m.dof_of("left_a5"), a6 = m.dof_of("left_a6"), a7 = m.dof_of("left_a7");
   const double wt = 2.0 * M_PI * 1.5, amp = 0.5;
@@ -148,9 +155,8 @@ TEST(SimWorld, AFastWristNeedsTheTorquesOfTheUrdfsInertias) {
 // was a 4.8 kN weld): a leg jerked hard slips in the hand, a gentle push does not
 TEST(SimWorld, AHeldLegSlipsWhenJerkedHarderThanTheGripHolds) {
   for (double impulse : {0.02, 2.0}) {
-    sim::SceneSpec scene;
-    sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
-    physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+    Workcell c;
+    auto& w = c.w;
     const int palm = robin().link("left_sdh_palm");
     // put leg 0 in the hand where the grasp would hold it, lying level (as grasped from the
     // rack), clear of the rack below, and hold it there
@@ -192,9 +198,9 @@ namespace {
 // asked to move: a branch of Robin left at rest for 3 s follows a new target, a leg asleep on
 // the rack moves when pushed, and the leg the hand grasped after the rest moves with the arm
 TEST(SimWorld, WhatSleptAtRestMovesAgainWhenAskedOrTouched) {
-  sim::SceneSpec scene;
-  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
-  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  Workcell c;
+  auto& w = c.w;
+  auto& pw = c.pw;
   for (int s = 0; s < 3 * 240; ++s) w.step();  // > 2 s: the legs and the branches sleep
   // the right arm (it stands still in every episode) and the head, after their rest
   Eigen::VectorXd q = w.targets();
@@ -228,9 +234,8 @@ TEST(SimWorld, WhatSleptAtRestMovesAgainWhenAskedOrTouched) {
 // issue 16: the massless leaf frames are no Bullet links: their poses are their parent's
 // times the fixed joint, and agree with the model's forward kinematics
 TEST(SimWorld, LeafFramesFollowTheirParents) {
-  sim::SceneSpec scene;
-  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
-  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  Workcell c;
+  auto& w = c.w;
   for (int s = 0; s < 120; ++s) w.step();
   const auto X = robin().link_poses(w.joint_positions());
   for (const char* frame : {"left_grasp", "left_sdh_f1_tip", "left_eye_camera", "right_eye_camera"}) {
@@ -247,9 +252,8 @@ namespace {
 // issue 18, item 1, in the physics: the acting arm driven straight into Robin's own body (no
 // planner to stop it) is stopped by it, as a real arm is; it passed through before
 TEST(SimWorld, TheLeftArmDrivenIntoRobinsBodyIsStoppedByIt) {
-  sim::SceneSpec scene;
-  sim::SimWorld w(robin(), scene, PILSIM_SOURCE_DIR);
-  physical::PhysicalWorld pw(task::TableAssembly(task::TaskVocabulary::paper(), {3, 4, 2}), w);
+  Workcell c;
+  auto& w = c.w;
   const Eigen::VectorXd rest = w.targets();
   ASSERT_FALSE(w.collision_at(rest).has_value());
   // the nearest single-joint turn from the rest that puts the arm into the torso, neck or
