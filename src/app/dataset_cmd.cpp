@@ -26,6 +26,10 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kFormat = "pilsim-gestures-1";
+// training: a candidate with a point this near the true palm centre (m) is the hand; one
+// with none nearer than kClearOfThePalm is not a hand (between: left out)
+constexpr double kOnThePalm = 0.035;
+constexpr double kClearOfThePalm = 0.06;
 
 json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
@@ -437,19 +441,29 @@ int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario) 
   vision::GestureDetector det(opt);
   std::vector<std::vector<float>> X;
   std::vector<int> y;
-  int missed = 0;
+  int missed = 0, others = 0;
   for (const Labelled& it : d.items)
     for (std::size_t k = 0; k < scales.size(); ++k) {
       // each scale its own draws, apart from the evaluation's ("sensor/i")
       const auto [rgb, depth] = sensed_images(
           d, it, scales[k], spec, "sensor_train/" + std::to_string(it.index) + "/" + std::to_string(k));
-      const vision::HandObservation o = det.observe(rgb, depth, it.cam);
-      if (!o.found) {
-        ++missed;
-        continue;
+      // every candidate the detector looks at: the one on the palm is the hand and learns the
+      // gesture shown, one clear of it (a sleeve, a leg, the body) learns "not a hand"
+      bool hand = false;
+      for (const vision::HandObservation& o : det.observe_candidates(rgb, depth, it.cam)) {
+        double near = 1e9;
+        for (const Eigen::Vector3d& p : o.points_W) near = std::min(near, (p - it.truth.palm_W).norm());
+        if (near < kOnThePalm) {
+          X.push_back(o.features);
+          y.push_back(it.gesture);
+          hand = true;
+        } else if (near > kClearOfThePalm) {
+          X.push_back(o.features);
+          y.push_back(vision::GestureDetector::kNotAHand);
+          ++others;
+        }
       }
-      X.push_back(o.features);
-      y.push_back(it.gesture);
+      if (!hand) ++missed;
     }
   if (X.empty()) throw InputError(a.dir + ": no hand found in any sample");
   det.train(X, y);
@@ -467,8 +481,8 @@ int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario) 
     throw InputError(e.what());
   }
   if (!a.quiet)
-    std::cout << "  trained on " << X.size() << " samples (" << missed
-              << " without a hand found); wrote " << a.out << " (" << fs::file_size(out)
+    std::cout << "  trained on " << X.size() << " samples (" << others << " not a hand; "
+              << missed << " views without the hand found); wrote " << a.out << " (" << fs::file_size(out)
               << " bytes)\n";
   return 0;
 }

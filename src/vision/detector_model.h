@@ -5,6 +5,7 @@
 #pragma once
 
 #include <opencv2/ml.hpp>
+#include <vector>
 
 #include "vision/gesture_detector.h"
 
@@ -14,17 +15,40 @@ inline constexpr const char* kNames[kGestures] = {"pointing", "give_me",  "grasp
                                                   "release",  "thumb_up", "thumb_down"};
 // the model file's tag and the features' version: a model of other features is refused
 inline constexpr const char* kModelTag = "pilsim_gesture_detector";
-inline constexpr int kFeatureVersion = 2;
+inline constexpr int kFeatureVersion = 3;
 
 // the feature grid: kGrid x kGrid cells over a square of kWindow metres across the line of
 // sight, centred on the hand, world up at the top; then kGlobal shape values
 inline constexpr int kGrid = 12;
 inline constexpr double kWindow = 0.30;
-inline constexpr int kGlobal = 16;
+inline constexpr int kRays = 16;  // the reach of the hand from the palm's core, in directions
+inline constexpr int kGlobal = 16 + kRays + 3;
 inline constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
 
 // the forest's size
-inline constexpr int kTrees = 100;
+inline constexpr int kTrees = 150;
+inline constexpr int kMaxDepth = 20;
+inline constexpr int kNotAHand = GestureDetector::kNotAHand;
+
+// the hand's frame: at its centroid, the line of sight and world up across it
+struct Frame3 {
+  Eigen::Vector3d c;      // the hand's centroid
+  Eigen::Vector3d v;      // line of sight (camera to hand)
+  Eigen::Vector3d up;     // world up across the line of sight
+  Eigen::Vector3d right;  // v x up
+};
+Frame3 view_frame(const Eigen::Vector3d& c, const PinholeCamera& cam);
+// principal axes of points (columns by decreasing variance) and their standard deviations
+void pca(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& mean,
+         Eigen::Matrix3d& axes, Eigen::Vector3d& sd);
+// keeps the hand of a blob the forearm is joined to (hand_shape.cpp), in the points and mask
+void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam);
+// obs.features from the hand's points and mask; z: the depth (m); z_ref: the depth its
+// metric area is taken at (contours, hull, outline, dt: scratch)
+void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam,
+                   double z_ref, const DetectorOptions& opt,
+                   std::vector<std::vector<cv::Point>>& contours, std::vector<cv::Point>& hull,
+                   cv::Mat& outline, cv::Mat& dt);
 
 }  // namespace vision::detail
 

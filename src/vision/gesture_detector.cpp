@@ -1,6 +1,5 @@
 #include "vision/gesture_detector.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -19,9 +18,6 @@ using Eigen::Vector3d;
 constexpr double kFingerRadius = 0.075;
 // the most 3D points a hand is described by (a hand near the camera is subsampled)
 constexpr double kMaxPoints = 5000.0;
-// a hand is at most this long; a longer blob has the forearm in it (a skin-like sleeve)
-constexpr double kMaxHandExtent = 0.24;
-constexpr double kKeepHand = 0.21;
 
 // the depth in metres: the image itself when it is CV_32FC1, else converted into `buf`
 cv::Mat depth_in_metres(const cv::Mat& depth, cv::Mat& buf) {
@@ -40,97 +36,67 @@ void check_images(const cv::Mat& bgr, const cv::Mat& depth) {
     throw std::invalid_argument("vision: the colour and depth images differ in size");
 }
 
+// skin: hue red to orange-yellow, saturated but not fully (Robin's orange arm is more),
+// from very light to very dark; with depth in range (the buffers: HSV, the second hue range,
+// the depth in range; one set for each size of image they are used at)
+void skin_of(const cv::Mat& colour, const cv::Mat& depth, double max_depth, cv::Mat* buf,
+             cv::Mat& out) {
+  cv::cvtColor(colour, buf[0], cv::COLOR_BGR2HSV);
+  cv::inRange(buf[0], cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), out);
+  cv::inRange(buf[0], cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), buf[1]);
+  cv::bitwise_or(out, buf[1], out);
+  cv::inRange(depth, 1e-3, max_depth, buf[2]);
+  cv::bitwise_and(out, buf[2], out);
+}
+
 // r grown by `pad` pixels on each side, within an image of `size`
 cv::Rect grown_rect(const cv::Rect& r, int pad, cv::Size size) {
   return cv::Rect(r.x - pad, r.y - pad, r.width + 2 * pad, r.height + 2 * pad) &
          cv::Rect(0, 0, size.width, size.height);
 }
 
-struct Frame3 {
-  Vector3d c;      // the hand's centroid
-  Vector3d v;      // line of sight (camera to hand)
-  Vector3d up;     // world up across the line of sight
-  Vector3d right;  // v x up
+// the skin blobs looked at as hands, the nearest first; a candidate whose best gesture
+// has this share of the votes ends the search
+constexpr int kCandidates = 3;
+constexpr double kSure = 0.7;
+struct Candidate {
+  int label;     // in the half-resolution labels
+  cv::Rect box;  // half-resolution pixels
+  double z;      // the depth the hand is looked for at (m): the nearest is looked at first
 };
 
-Frame3 view_frame(const Vector3d& c, const PinholeCamera& cam) {
-  Frame3 f;
-  f.c = c;
-  f.v = (c - cam.X_WC.translation()).normalized();
-  Vector3d up = Vector3d::UnitZ() - Vector3d::UnitZ().dot(f.v) * f.v;
-  if (up.norm() < 1e-6) up = cam.X_WC.linear() * Vector3d(0, -1, 0);
-  f.up = up.normalized();
-  f.right = f.v.cross(f.up);
-  return f;
-}
+// the candidates are told apart at 1/kHalf of the resolution
+constexpr int kHalf = 2;
+// a blob larger than this (m^2) is not a hand alone: a skin-coloured sleeve or shirt is in it
+constexpr double kLargerThanHand = 0.05;
+// the user's chest reaches this far in front of the face (m): skin there is the body's
+constexpr double kBodyFront = 0.10;
 
-// principal axes of points (columns by decreasing variance) and their standard deviations
-void pca(const std::vector<Vector3d>& pts, const Vector3d& mean, Eigen::Matrix3d& axes,
-         Vector3d& sd) {
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const Vector3d& p : pts) C += (p - mean) * (p - mean).transpose();
-  C /= std::max<double>(1.0, static_cast<double>(pts.size()));
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
-  for (int i = 0; i < 3; ++i) {
-    axes.col(i) = es.eigenvectors().col(2 - i);
-    sd[i] = std::sqrt(std::max(0.0, es.eigenvalues()[2 - i]));
+// How far ahead of the camera a pixel lies along the floor, towards where the user stands
+// (the horizontal line from the camera to the user's face, which the robot knows): the chest
+// is about as far as the face, a hand is held in front of it.
+struct Toward {
+  bool known = false;
+  double face = 0;  // the face's distance ahead
+  double gx = 0, gy = 0, gz = 1;  // the direction in the camera frame
+  double fx = 1, fy = 1, cx = 0, cy = 0;
+  double ahead(double u, double v, double z) const {
+    return z * (gx * (u - cx) / fx + gy * (v - cy) / fy + gz);
   }
-}
+};
 
-// A hand longer than kMaxHandExtent along its main axis has the forearm in it (a sleeve of
-// the skin's colour, or a bare arm): the end farther from the camera is the arm's, and only
-// the kKeepHand nearest the other end is kept, in the points and in the mask.
-void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam) {
-  Eigen::Matrix3d axes;
-  Vector3d sd;
-  pca(obs.points_W, obs.centroid_W, axes, sd);
-  const Vector3d a = axes.col(0);
-  double lo = 1e9, hi = -1e9;
-  for (const Vector3d& p : obs.points_W) {
-    const double t = (p - obs.centroid_W).dot(a);
-    lo = std::min(lo, t);
-    hi = std::max(hi, t);
-  }
-  if (hi - lo <= kMaxHandExtent) return;
-  // the hand is the end nearer the camera: the end nearer (along the axis) to the blob's
-  // nearest point (the robust nearest: the mean of its nearest 2 %)
-  const Vector3d eye = cam.X_WC.translation();
-  std::vector<std::pair<double, double>> by_range;  // (distance from the camera, t)
-  by_range.reserve(obs.points_W.size());
-  for (const Vector3d& p : obs.points_W)
-    by_range.emplace_back((p - eye).norm(), (p - obs.centroid_W).dot(a));
-  const std::size_t n_near = std::max<std::size_t>(1, by_range.size() / 50);
-  std::partial_sort(by_range.begin(), by_range.begin() + n_near, by_range.end());
-  double t_near = 0;
-  for (std::size_t i = 0; i < n_near; ++i) t_near += by_range[i].second;
-  t_near /= static_cast<double>(n_near);
-  const bool hand_at_lo = t_near - lo < hi - t_near;
-  auto keep = [&](const Vector3d& p) {
-    const double t = (p - obs.centroid_W).dot(a);
-    return hand_at_lo ? t <= lo + kKeepHand : t >= hi - kKeepHand;
-  };
-  std::vector<Vector3d> kept;
-  Vector3d sum = Vector3d::Zero();
-  for (const Vector3d& p : obs.points_W)
-    if (keep(p)) kept.push_back(p), sum += p;
-  int x0 = obs.mask.cols, y0 = obs.mask.rows, x1 = -1, y1 = -1, pixels = 0;
-  for (int r = obs.box.y; r < obs.box.y + obs.box.height; ++r) {
-    uchar* m = obs.mask.ptr<uchar>(r);
-    for (int c = obs.box.x; c < obs.box.x + obs.box.width; ++c) {
-      if (!m[c]) continue;
-      if (!keep(cam.unproject(c, r, z.at<float>(r, c)))) {
-        m[c] = 0;
-        continue;
-      }
-      ++pixels;
-      x0 = std::min(x0, c), y0 = std::min(y0, r), x1 = std::max(x1, c), y1 = std::max(y1, r);
-    }
-  }
-  if (kept.size() < 8 || pixels == 0) return;
-  obs.points_W = std::move(kept);
-  obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
-  obs.box = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-  obs.pixels = pixels;
+Toward toward_user(const PinholeCamera& cam, const DetectorOptions& opt) {
+  Toward t;
+  t.fx = cam.fx, t.fy = cam.fy, t.cx = cam.cx, t.cy = cam.cy;
+  if (!opt.face_W) return t;
+  Vector3d h = *opt.face_W - cam.X_WC.translation();
+  h.z() = 0;
+  if (h.norm() < 0.2) return t;
+  t.face = h.norm();
+  const Vector3d g = cam.X_WC.linear().transpose() * (h / t.face);
+  t.gx = g.x(), t.gy = g.y(), t.gz = g.z();
+  t.known = true;
+  return t;
 }
 
 }  // namespace
@@ -199,6 +165,10 @@ struct GestureDetector::Scratch {
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
   cv::Mat stats, centroids, hand_stats, hand_centroids;
   const cv::Mat k3 = cv::Mat::ones(3, 3, CV_8U), k7 = cv::Mat::ones(7, 7, CV_8U);
+  std::vector<Candidate> cands;  // in rank order
+  bool body = false;             // body_half has pixels
+  cv::Rect last_roi;             // where the mask was last written
+  cv::Mat body_half;  // half-resolution pixels of the user's body (a blob larger than a hand)
   std::vector<float> zs;
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Point> hull;
@@ -239,34 +209,38 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
   });
 }
 
-void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth_in,
+std::vector<HandObservation> GestureDetector::observe_candidates(const cv::Mat& bgr,
+                                                                const cv::Mat& depth,
+                                                                const PinholeCamera& cam) const {
+  return with_scratch(scratch_.get(), [&](Scratch& s) {
+    std::vector<HandObservation> out;
+    find_candidates(s, bgr, depth, cam, options_);
+    for (int k = 0; k < static_cast<int>(s.cands.size()); ++k)
+      if (segment(s, k, bgr, cam, options_)) {
+        out.push_back(s.obs);
+        out.back().mask = s.obs.mask.clone();
+      }
+    return out;
+  });
+}
+
+void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
                                    const PinholeCamera& cam, const DetectorOptions& opt) const {
+  find_candidates(s, bgr, depth, cam, opt);
+  segment(s, 0, bgr, cam, opt);
+}
+
+void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth_in,
+                                      const PinholeCamera& cam, const DetectorOptions& opt) {
   check_images(bgr, depth_in);
   s.z = depth_in_metres(depth_in, s.z_mm);
   const cv::Mat& z = s.z;
-  HandObservation& obs = s.obs;
-  obs.found = false;
-  obs.box = cv::Rect();
-  obs.pixels = 0;
-  obs.points_W.clear();
-  obs.centroid_W = Vector3d::Zero();
-  obs.features.clear();
   s.mask.create(bgr.size(), CV_8UC1);
   s.mask.setTo(0);
-  obs.mask = s.mask;
+  s.obs.mask = s.mask;
+  s.last_roi = cv::Rect();
+  s.cands.clear();
 
-  // skin: hue red to orange-yellow, saturated but not fully (Robin's orange arm is more),
-  // from very light to very dark; with depth in range (the buffers: HSV, the second hue
-  // range, the depth in range; one set for each size of image they are used at)
-  const auto skin_of = [&](const cv::Mat& colour, const cv::Mat& depth, cv::Mat* buf,
-                           cv::Mat& out) {
-    cv::cvtColor(colour, buf[0], cv::COLOR_BGR2HSV);
-    cv::inRange(buf[0], cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), out);
-    cv::inRange(buf[0], cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), buf[1]);
-    cv::bitwise_or(out, buf[1], out);
-    cv::inRange(depth, 1e-3, opt.max_depth_m, buf[2]);
-    cv::bitwise_and(out, buf[2], out);
-  };
   // cut at depth jumps (an object's outline): 3x3 max - min beyond 3 cm, at full resolution
   cv::dilate(z, s.depth_max, s.k3);
   cv::erode(z, s.depth_min, s.k3);
@@ -279,23 +253,23 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
   // full-resolution one it samples says; the colour conversion and the connected components
   // of the whole frame, most of the detector's time, see a quarter of the pixels. The chosen
   // candidate is then found again at full resolution in its box.
-  constexpr int kHalf = 2;
   const cv::Size half((bgr.cols + kHalf - 1) / kHalf, (bgr.rows + kHalf - 1) / kHalf);
   cv::resize(bgr, s.bgr_half, half, 0, 0, cv::INTER_NEAREST);
   cv::resize(z, s.z_half, half, 0, 0, cv::INTER_NEAREST);
   cv::resize(s.smooth, s.smooth_half, half, 0, 0, cv::INTER_NEAREST);
   const cv::Mat& zh = s.z_half;
-  skin_of(s.bgr_half, zh, s.half_buf, s.skin_half);
+  skin_of(s.bgr_half, zh, opt.max_depth_m, s.half_buf, s.skin_half);
   cv::bitwise_and(s.skin_half, s.smooth_half, s.cut_half);
 
-  // candidates: skin blobs of a hand's metric size, held above the table; the nearest wins
+  // candidates: skin blobs of a hand's metric size, held above the table, the nearest first
   // (areas in full-resolution pixels: each half-resolution pixel stands for kHalf^2)
+  const Toward toward = toward_user(cam, opt);
   cv::Mat& labels = s.labels;
   const int n =
       cv::connectedComponentsWithStats(s.cut_half, labels, s.stats, s.centroids, 8, CV_32S);
-  int best = -1;
-  double best_z = 1e9;
-  cv::Rect best_box;
+  s.body_half.create(half, CV_8UC1);
+  s.body_half.setTo(0);
+  s.body = false;
   for (int l = 1; l < n; ++l) {
     const int area = s.stats.at<int>(l, cv::CC_STAT_AREA) * kHalf * kHalf;
     if (area < opt.min_hand_pixels / 2) continue;
@@ -311,25 +285,63 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
     double zm = zs[zs.size() / 2];
     const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
     if (m2 < 0.0012) continue;
-    if (m2 > 0.05) {
-      // larger than a hand: a skin-coloured sleeve (or shirt) joins the hand to the arm; the
-      // hand is the blob's near end, looked for around its nearest depths
+    // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
+    double cu = kHalf * s.centroids.at<double>(l, 0), cv_ = kHalf * s.centroids.at<double>(l, 1);
+    if (m2 > kLargerThanHand) {
+      // larger than a hand: the user's body, or a skin-coloured sleeve (or shirt) that joins
+      // the hand to the arm and the chest. Its pixels at the user's body (less than
+      // kBodyFront in front of the face, along the floor) are not the hand: they are left
+      // out of the hand, and the hand is looked for around the nearest depths of the rest
       // (its nearest 1 %, then the hand window of 12 cm either side from 3 cm before it)
+      zs.clear();
+      double su = 0, sv = 0;
+      for (int r = box.y; r < box.y + box.height; ++r)
+        for (int c = box.x; c < box.x + box.width; ++c) {
+          if (labels.at<int>(r, c) != l) continue;
+          const float zp = zh.at<float>(r, c);
+          if (toward.known && toward.ahead(kHalf * c, kHalf * r, zp) > toward.face - kBodyFront) {
+            s.body_half.at<uchar>(r, c) = 255;
+            s.body = true;
+            continue;
+          }
+          zs.push_back(zp);
+          su += c;
+          sv += r;
+        }
+      if (zs.size() * kHalf * kHalf < static_cast<std::size_t>(opt.min_hand_pixels)) continue;
       std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.end());
       zm = zs[zs.size() / 100] + 0.09;
+      cu = kHalf * su / static_cast<double>(zs.size());
+      cv_ = kHalf * sv / static_cast<double>(zs.size());
     }
-    // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
-    const Vector3d p = cam.unproject(kHalf * s.centroids.at<double>(l, 0),
-                                     kHalf * s.centroids.at<double>(l, 1), zm);
+    const Vector3d p = cam.unproject(cu, cv_, zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (opt.face_W && (p - *opt.face_W).norm() < opt.face_radius_m) continue;
-    if (zm < best_z) {
-      best_z = zm;
-      best = l;
-      best_box = box;
-    }
+    s.cands.push_back({l, box, zm});
   }
-  if (best < 0) return;
+  // the nearest first; the detector looks at the first kCandidates
+  std::stable_sort(s.cands.begin(), s.cands.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.z < b.z; });
+  if (s.cands.size() > static_cast<std::size_t>(kCandidates)) s.cands.resize(kCandidates);
+}
+
+bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const PinholeCamera& cam,
+                              const DetectorOptions& opt) {
+  HandObservation& obs = s.obs;
+  obs.found = false;
+  obs.box = cv::Rect();
+  obs.pixels = 0;
+  obs.points_W.clear();
+  obs.centroid_W = Vector3d::Zero();
+  obs.features.clear();
+  s.mask(s.last_roi).setTo(0);  // the candidate looked at before
+  s.last_roi = cv::Rect();
+  if (k >= static_cast<int>(s.cands.size())) return false;
+  const cv::Mat& z = s.z;
+  const cv::Mat& labels = s.labels;
+  const int best = s.cands[k].label;
+  const cv::Rect best_box = s.cands[k].box;
+  const double best_z = s.cands[k].z;
 
   // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth. The blob is
   // found again at full resolution (the same skin and depth-jump cut, the full-resolution
@@ -343,7 +355,14 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
                           best_box.height * kHalf),
                  pad, bgr.size());
   const cv::Mat z_roi = z(roi);
-  skin_of(bgr(roi), z_roi, s.box_buf, s.skin_box);
+  skin_of(bgr(roi), z_roi, opt.max_depth_m, s.box_buf, s.skin_box);
+  if (s.body)  // the user's body, as the half-resolution pixels said
+    for (int r = 0; r < roi.height; ++r) {
+      uchar* m = s.skin_box.ptr<uchar>(r);
+      const uchar* b = s.body_half.ptr<uchar>((roi.y + r) / kHalf);
+      for (int c = 0; c < roi.width; ++c)
+        if (b[(roi.x + c) / kHalf]) m[c] = 0;
+    }
   cv::bitwise_and(s.skin_box, s.smooth(roi), s.cut_box);
   const int nb = cv::connectedComponentsWithStats(s.cut_box, s.box_labels, s.box_stats,
                                                   s.box_centroids, 8, CV_32S);
@@ -359,7 +378,7 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
     }
   votes[0] = 0;
   const int blob = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-  if (votes[static_cast<std::size_t>(blob)] == 0) return;
+  if (votes[static_cast<std::size_t>(blob)] == 0) return false;
   cv::compare(s.box_labels, blob, s.seed, cv::CMP_EQ);
   cv::dilate(s.seed, s.grown, s.k7);
   cv::inRange(z_roi, best_z - 0.12, best_z + 0.12, s.near);
@@ -374,7 +393,8 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
       big_area = s.hand_stats.at<int>(l, cv::CC_STAT_AREA);
       big = l;
     }
-  if (big < 0 || big_area < opt.min_hand_pixels) return;
+  if (big < 0 || big_area < opt.min_hand_pixels) return false;
+  s.last_roi = roi;
   cv::Mat mask_roi = s.mask(roi);
   cv::compare(s.hand_labels, big, mask_roi, cv::CMP_EQ);
   obs.box = cv::Rect(roi.x + s.hand_stats.at<int>(big, cv::CC_STAT_LEFT),
@@ -398,77 +418,13 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
       }
   if (obs.points_W.size() < 8) {
     obs.found = false;
-    return;
+    return false;
   }
   obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
   cut_at_wrist(obs, z, cam);
 
-  // features: occupancy and relative depth on a metric grid across the line of sight, world
-  // up at the top; then global shape values
-  const Frame3 f = view_frame(obs.centroid_W, cam);
-  obs.features.assign(kFeatures, 0.0f);
-  std::vector<double> occ(kGrid * kGrid, 0.0), dep(kGrid * kGrid, 0.0);
-  double m3 = 0, m2u = 0, m3r = 0, m2r = 0;
-  for (const Vector3d& p : obs.points_W) {
-    const Vector3d d = p - f.c;
-    const double a = d.dot(f.right), b = d.dot(f.up), w = d.dot(f.v);
-    m2u += b * b;
-    m3 += b * b * b;
-    m2r += a * a;
-    m3r += a * a * a;
-    const int gx = static_cast<int>(std::floor((a / kWindow + 0.5) * kGrid));
-    const int gy = static_cast<int>(std::floor((0.5 - b / kWindow) * kGrid));
-    if (gx < 0 || gy < 0 || gx >= kGrid || gy >= kGrid) continue;
-    occ[gy * kGrid + gx] += 1;
-    dep[gy * kGrid + gx] += w;
-  }
-  const double np = static_cast<double>(obs.points_W.size());
-  for (int i = 0; i < kGrid * kGrid; ++i) {
-    obs.features[i] = static_cast<float>(occ[i] / np * kGrid * kGrid / 4.0);
-    obs.features[kGrid * kGrid + i] = static_cast<float>(occ[i] > 0 ? dep[i] / occ[i] * 20.0 : 0.0);
-  }
-  Eigen::Matrix3d axes;
-  Vector3d sd;
-  pca(obs.points_W, obs.centroid_W, axes, sd);
-  // orient the least axis (the surface normal) towards the camera, the others upwards
-  if (axes.col(2).dot(f.v) > 0) axes.col(2) = -axes.col(2);
-  for (int i = 0; i < 2; ++i)
-    if (axes.col(i).z() < 0) axes.col(i) = -axes.col(i);
-  float* g = obs.features.data() + 2 * kGrid * kGrid;
-  int k = 0;
-  for (int i = 0; i < 3; ++i) g[k++] = static_cast<float>(sd[i] * 20.0);
-  for (int i = 0; i < 3; ++i) g[k++] = static_cast<float>(axes.col(i).z());
-  g[k++] = static_cast<float>(axes.col(2).dot(-f.v));
-  g[k++] = static_cast<float>(m3 / np / std::pow(std::max(m2u / np, 1e-9), 1.5));
-  g[k++] = static_cast<float>(m3r / np / std::pow(std::max(m2r / np, 1e-9), 1.5));
-  // the outline: solidity, and how far the farthest point reaches from the centroid
-  std::vector<std::vector<cv::Point>>& contours = s.contours;
-  obs.mask(obs.box).copyTo(s.outline);  // findContours may change its input
-  cv::findContours(s.outline, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  double solidity = 0;
-  if (!contours.empty()) {
-    const auto& ct =
-        *std::max_element(contours.begin(), contours.end(),
-                          [](const auto& x, const auto& y) { return x.size() < y.size(); });
-    std::vector<cv::Point>& hull = s.hull;
-    cv::convexHull(ct, hull);
-    const double ha = cv::contourArea(hull);
-    solidity = ha > 0 ? cv::contourArea(ct) / ha : 0;
-  }
-  g[k++] = static_cast<float>(solidity);
-  double reach = 0, reach_up = 0, reach_down = 0;
-  for (const Vector3d& p : obs.points_W) {
-    const Vector3d d = p - f.c;
-    reach = std::max(reach, d.norm());
-    reach_up = std::max(reach_up, d.dot(f.up));
-    reach_down = std::max(reach_down, -d.dot(f.up));
-  }
-  g[k++] = static_cast<float>(reach * 10.0);
-  g[k++] = static_cast<float>(reach_up * 10.0);
-  g[k++] = static_cast<float>(reach_down * 10.0);
-  g[k++] = static_cast<float>(obs.pixels * (best_z / cam.fx) * (best_z / cam.fy) * 100.0);
-  g[k++] = static_cast<float>((obs.centroid_W.z() - opt.table_height) * 2.0);
-  g[k++] = static_cast<float>(obs.box.width > 0 ? double(obs.box.height) / obs.box.width : 0);
+  hand_features(obs, z, cam, best_z, opt, s.contours, s.hull, s.outline, s.dt);
+  return true;
 }
 
 
@@ -487,24 +443,38 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
                                            const PinholeCamera& cam,
                                            const DetectorOptions& opt) const {
   HandDetection det;
-  observe_into(s, bgr, depth, cam, opt);
+  find_candidates(s, bgr, depth, cam, opt);
+  // each candidate in turn, the nearest first, segmented and classified: one that most of the
+  // forest's trees call "not a hand" (a sleeve, a leg, the body) is passed over, and the hand
+  // is the one whose best gesture has the largest share of the votes for a gesture; one that
+  // is sure enough ends the search
+  int chosen = -1, last = -1;
+  std::array<double, kGestures> scores{};
+  double chosen_conf = -1;
+  for (int k = 0; k < static_cast<int>(s.cands.size()); ++k) {
+    if (!segment(s, k, bgr, cam, opt)) continue;
+    last = k;
+    if (!trained()) {
+      chosen = k;
+      break;
+    }
+    if (!classify(s.obs, scores)) continue;  // not a hand
+    const double conf = *std::max_element(scores.begin(), scores.end());
+    if (conf > chosen_conf) {
+      chosen = k;
+      chosen_conf = conf;
+      det.scores = scores;
+    }
+    if (conf >= kSure) break;
+  }
+  if (chosen < 0) return det;
+  if (chosen != last) segment(s, chosen, bgr, cam, opt);
   const HandObservation& obs = s.obs;
-  if (!obs.found) return det;
   det.hand_found = true;
   det.box = obs.box;
   det.pixels = obs.pixels;
   const Frame3 f = view_frame(obs.centroid_W, cam);
   if (trained()) {
-    cv::Mat sample(1, kFeatures, CV_32F, const_cast<float*>(obs.features.data()));
-    cv::Mat votes;
-    model_->trees->getVotes(sample, votes, 0);
-    // row 0: the class labels; row 1: the votes for each
-    double total = 0;
-    for (int j = 0; j < votes.cols; ++j) total += votes.at<int>(1, j);
-    for (int j = 0; j < votes.cols; ++j) {
-      const int cls = votes.at<int>(0, j);
-      if (cls >= 0 && cls < kGestures && total > 0) det.scores[cls] = votes.at<int>(1, j) / total;
-    }
     det.best = static_cast<int>(std::max_element(det.scores.begin(), det.scores.end()) -
                                 det.scores.begin());
     det.confidence = det.scores[det.best];

@@ -67,7 +67,7 @@ struct HandDetection {
   bool hand_found = false;
   int gesture = kNone;      // 0..5, or -1: no hand, or a discard (confidence too low)
   int best = kNone;         // the classifier's best class even when discarded (-1: no hand)
-  double confidence = 0.0;  // in [0, 1]: the best class's share of the classifier's votes
+  double confidence = 0.0;  // in [0, 1]: the best class's share of the votes for a gesture
   std::array<double, kGestures> scores{};            // each class's share
   cv::Rect box;                                      // the hand's bounding box in the image
   int pixels = 0;                                    // hand pixels
@@ -126,13 +126,19 @@ class GestureDetector {
   // the same with other options than the detector's own (the classifier stays the same)
   HandDetection detect(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
                        const DetectorOptions& options) const;
-  // the segmentation and features alone (what detect() classifies)
+  // the segmentation and features alone of the first candidate (the skin blob most in front)
   HandObservation observe(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam) const;
   HandObservation observe(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
                           const DetectorOptions& options) const;
+  // every candidate detect() looks at (up to three, the most in front first), each segmented
+  // as a hand; those not found are left out
+  std::vector<HandObservation> observe_candidates(const cv::Mat& bgr, const cv::Mat& depth,
+                                                  const PinholeCamera& cam) const;
 
-  // trains the classifier on feature vectors (feature_size() each) and their labels (0..5);
-  // deterministic: the same samples in the same order give the same model
+  // the label of a candidate that is not a hand (a sleeve, a leg, the body), beside 0..5
+  static constexpr int kNotAHand = kGestures;
+  // trains the classifier on feature vectors (feature_size() each) and their labels (0..5, or
+  // kNotAHand); deterministic: the same samples in the same order give the same model
   void train(const std::vector<std::vector<float>>& features, const std::vector<int>& labels);
 
   const DetectorOptions& options() const { return options_; }
@@ -144,6 +150,15 @@ class GestureDetector {
   // fills s.obs (its mask a view of s's buffer) from the frame; s.z holds the depth in metres
   void observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
                     const DetectorOptions& options) const;
+  // the frame's hand candidates into s, in rank order
+  static void find_candidates(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
+                              const PinholeCamera& cam, const DetectorOptions& options);
+  // s.obs from candidate k; false when no hand is found there
+  static bool segment(Scratch& s, int k, const cv::Mat& bgr, const PinholeCamera& cam,
+                      const DetectorOptions& options);
+  // each gesture's share of the votes for a gesture of the forest's trees, for an observation
+  // (of a trained detector); false (scores 0) when most trees vote "not a hand"
+  bool classify(const HandObservation& obs, std::array<double, kGestures>& scores) const;
   HandDetection detect_with(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
                             const PinholeCamera& cam, const DetectorOptions& options) const;
 

@@ -27,17 +27,17 @@ void GestureDetector::train(const std::vector<std::vector<float>>& features,
   for (std::size_t i = 0; i < features.size(); ++i) {
     if (static_cast<int>(features[i].size()) != kFeatures)
       throw std::invalid_argument("vision: a feature vector of the wrong length");
-    if (labels[i] < 0 || labels[i] >= kGestures)
-      throw std::invalid_argument("vision: a label outside 0..5");
+    if (labels[i] < 0 || labels[i] > kNotAHand)
+      throw std::invalid_argument("vision: a label outside 0..6");
     std::copy(features[i].begin(), features[i].end(), X.ptr<float>(static_cast<int>(i)));
     y.at<int>(static_cast<int>(i)) = labels[i];
   }
   auto trees = cv::ml::RTrees::create();
-  trees->setMaxDepth(14);
+  trees->setMaxDepth(kMaxDepth);
   trees->setMinSampleCount(2);
   trees->setRegressionAccuracy(0);
   trees->setUseSurrogates(false);
-  trees->setMaxCategories(kGestures);
+  trees->setMaxCategories(kGestures + 1);
   trees->setCVFolds(0);
   trees->setCalculateVarImportance(false);
   trees->setActiveVarCount(0);
@@ -48,6 +48,25 @@ void GestureDetector::train(const std::vector<std::vector<float>>& features,
   trees->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
   model_ = std::make_unique<Model>();
   model_->trees = trees;
+}
+
+bool GestureDetector::classify(const HandObservation& obs,
+                               std::array<double, kGestures>& scores) const {
+  scores.fill(0.0);
+  cv::Mat sample(1, kFeatures, CV_32F, const_cast<float*>(obs.features.data()));
+  cv::Mat votes;
+  model_->trees->getVotes(sample, votes, 0);
+  // row 0: the class labels; row 1: the votes for each
+  double hand = 0, other = 0;
+  for (int j = 0; j < votes.cols; ++j)
+    (votes.at<int>(0, j) == kNotAHand ? other : hand) += votes.at<int>(1, j);
+  // most trees say "not a hand": a sleeve, a leg, the body
+  if (hand <= other || hand <= 0) return false;
+  for (int j = 0; j < votes.cols; ++j) {
+    const int cls = votes.at<int>(0, j);
+    if (cls >= 0 && cls < kGestures) scores[cls] = votes.at<int>(1, j) / hand;
+  }
+  return true;
 }
 
 void GestureDetector::save(const std::string& file) const {
@@ -61,6 +80,7 @@ void GestureDetector::save(const std::string& file) const {
     fs << "classes"
        << "[";
     for (const char* n : kNames) fs << n;
+    fs << "not_a_hand";
     fs << "]";
     fs << "classifier"
        << "{";
