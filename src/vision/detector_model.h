@@ -5,6 +5,7 @@
 #pragma once
 
 #include <opencv2/ml.hpp>
+#include <algorithm>
 #include <vector>
 
 #include "vision/gesture_detector.h"
@@ -30,6 +31,14 @@ inline constexpr int kTrees = 150;
 inline constexpr int kMaxDepth = 20;
 inline constexpr int kNotAHand = GestureDetector::kNotAHand;
 
+// `view` becomes the top left `size` (within `frame`) of `buf`, which is made the frame's size
+// the first time: images of boxes of any size, one after the other, allocate nothing after
+inline void view_of(cv::Mat& buf, cv::Mat& view, cv::Size size, cv::Size frame, int type) {
+  if (buf.type() != type || buf.rows < size.height || buf.cols < size.width)
+    buf.create(std::max(frame.height, size.height), std::max(frame.width, size.width), type);
+  view = buf(cv::Rect(0, 0, size.width, size.height));
+}
+
 // the hand's frame: at its centroid, the line of sight and world up across it
 struct Frame3 {
   Eigen::Vector3d c;      // the hand's centroid
@@ -44,7 +53,8 @@ void pca(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& mean,
 // keeps the hand of a blob the forearm is joined to (hand_shape.cpp), in the points and mask
 void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam);
 // obs.features from the hand's points and mask; z: the depth (m); z_ref: the depth its
-// metric area is taken at (contours, hull, outline, dt: scratch)
+// metric area is taken at (contours, hull, outline: scratch; dt: a view large enough for the
+// box grown by 2 pixels, which the distance transform writes into)
 void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam,
                    double z_ref, const DetectorOptions& opt,
                    std::vector<std::vector<cv::Point>>& contours, std::vector<cv::Point>& hull,

@@ -163,6 +163,7 @@ struct GestureDetector::Scratch {
   cv::Mat z;  // the depth in metres: the caller's image or z_mm converted
   // hand-sized ones (the candidate's neighbourhood, the hand's box)
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
+  cv::Mat grow[12];  // what the box's images are views of
   cv::Mat stats, centroids, hand_stats, hand_centroids;
   const cv::Mat k3 = cv::Mat::ones(3, 3, CV_8U), k7 = cv::Mat::ones(7, 7, CV_8U);
   std::vector<Candidate> cands;  // in rank order
@@ -355,6 +356,20 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
                           best_box.height * kHalf),
                  pad, bgr.size());
   const cv::Mat z_roi = z(roi);
+  // the box's images: views of frame-sized buffers, so that candidates of any size allocate
+  // nothing after the first frame
+  const cv::Size rs = roi.size();
+  view_of(s.grow[0], s.box_buf[0], rs, bgr.size(), CV_8UC3);
+  for (int i = 1; i < 3; ++i) view_of(s.grow[i], s.box_buf[i], rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[3], s.skin_box, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[4], s.cut_box, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[5], s.box_labels, rs, bgr.size(), CV_32SC1);
+  view_of(s.grow[6], s.seed, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[7], s.grown, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[8], s.near, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[9], s.hand, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[10], s.hand_labels, rs, bgr.size(), CV_32SC1);
+  view_of(s.grow[11], s.dt, grown_rect(roi, 2, bgr.size()).size(), bgr.size(), CV_32FC1);
   skin_of(bgr(roi), z_roi, opt.max_depth_m, s.box_buf, s.skin_box);
   if (s.body)  // the user's body, as the half-resolution pixels said
     for (int r = 0; r < roi.height; ++r) {
@@ -484,14 +499,9 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
   // palm's thickness behind the visible surface
   std::vector<Vector3d>& palm_pts = s.palm_pts;
   palm_pts.clear();
-  // a first guess of the palm centre: the point of the mask deepest inside (distance
-  // transform). Over the hand's box grown by 2 pixels, all zero outside the hand: the 5x5
-  // mask's steps reach 2 pixels, so every pixel's nearest zero lies within, as over the frame
-  const cv::Rect dt_box = grown_rect(obs.box, 2, obs.mask.size());
-  cv::distanceTransform(obs.mask(dt_box), s.dt, cv::DIST_L2, 5);
-  cv::Point in;
-  cv::minMaxLoc(s.dt, nullptr, nullptr, nullptr, &in);
-  in += dt_box.tl();
+  // a first guess of the palm centre: the point of the mask deepest inside (the features'
+  // distance transform)
+  const cv::Point in = obs.core;
   const cv::Mat& z = s.z;
   Vector3d core = cam.unproject(in.x, in.y, z.at<float>(in.y, in.x));
   Vector3d sum = Vector3d::Zero();

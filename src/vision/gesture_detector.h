@@ -91,6 +91,7 @@ struct HandObservation {
   int pixels = 0;
   std::vector<Eigen::Vector3d> points_W;  // the hand pixels' 3D points (subsampled)
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
+  cv::Point core;               // the mask's innermost pixel (the palm's core)
   std::vector<float> features;  // kFeatureSize values
 };
 

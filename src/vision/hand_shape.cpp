@@ -172,11 +172,15 @@ void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& 
   // of sight, in palm radii (an extended finger reaches far in its direction, a fist nowhere)
   const cv::Rect dt_box = (obs.box - cv::Point(2, 2) + cv::Size(4, 4)) &
                           cv::Rect(0, 0, obs.mask.cols, obs.mask.rows);
-  cv::distanceTransform(obs.mask(dt_box), dt, cv::DIST_L2, 5);
+  // over the hand's box grown by 2 pixels, all zero outside the hand: the 5x5 mask's steps
+  // reach 2 pixels, so every pixel's nearest zero lies within, as over the frame
+  cv::Mat dist = dt(cv::Rect(0, 0, dt_box.width, dt_box.height));
+  cv::distanceTransform(obs.mask(dt_box), dist, cv::DIST_L2, 5);
   double inside = 0;
   cv::Point in;
-  cv::minMaxLoc(dt, nullptr, &inside, nullptr, &in);
+  cv::minMaxLoc(dist, nullptr, &inside, nullptr, &in);
   in += dt_box.tl();
+  obs.core = in;
   const float zi = z.at<float>(in.y, in.x);
   const double zc = zi > 0 ? zi : z_ref;
   const Vector3d core = cam.unproject(in.x, in.y, zc);

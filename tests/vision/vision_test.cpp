@@ -174,15 +174,16 @@ TEST(VisionModel, MissingAndCorruptModelsAreNamed) {
 }
 
 TEST(VisionModel, TrainingIsDeterministic) {
-  // the same samples in the same order give the same model file, byte for byte
+  // the same samples in the same order give the same model file, byte for byte (the six
+  // gestures and "not a hand")
   std::vector<std::vector<float>> X;
   std::vector<int> y;
   pil::Rng rng(3);
-  for (int i = 0; i < 120; ++i) {
+  for (int i = 0; i < 140; ++i) {
     std::vector<float> f(vision::GestureDetector::feature_size());
-    for (float& v : f) v = static_cast<float>(rng.uniform() + (i % 6) * 0.1);
+    for (float& v : f) v = static_cast<float>(rng.uniform() + (i % 7) * 0.1);
     X.push_back(f);
-    y.push_back(i % 6);
+    y.push_back(i % 7 == 6 ? vision::GestureDetector::kNotAHand : i % 7);
   }
   const fs::path dir = temp_dir("det");
   fs::create_directories(dir);
@@ -304,6 +305,40 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   EXPECT_LE(app::quantile(t.palm_error_m, 0.5), 0.05) << t.text();
 }
 
+// issue 15: a user in a skin-coloured shirt is one skin blob from the hand over the arm to the
+// chest, and the chest is the nearest of it (the head camera looks down at the user). Its
+// pixels at the user's body (which the robot knows from where the face is) are not the hand,
+// and the forest passes over what is not a hand: for held-out users in such shirts, through
+// the default sensor, the detector's palm lies on the hand (within 8 cm of the true palm; the
+// chest is 20 cm or more behind it) for at least 9 of 12 (10 measured; docs/vision.md, "The
+// detector")
+TEST(VisionDetector, ASkinColouredShirtIsNotTakenForTheHand) {
+  vision::DetectorOptions opt;
+  opt.face_W = sim::SceneSpec{}.user_face;
+  const vision::GestureDetector det = vision::GestureDetector::load(model_file(), opt);
+  const std::uint64_t seed = 1515;
+  int users = 0, on_hand = 0;
+  for (int i = 0; users < 12 && i < 400; ++i) {
+    // the user as the sample draws it (its own stream), to render only the skin-like shirts
+    pil::Rng u = pil::Rng::derive(seed, "gesture_user/" + std::to_string(i));
+    const perception::GestureUser user = perception::draw_gesture_user(u, perception::Split::held_out);
+    const Vector3d k = user.scene.shirt.cwiseQuotient(user.hand.skin.cwiseMax(1e-3));
+    if (k.maxCoeff() > 1.03 * k.minCoeff()) continue;
+    const auto s = scene().sample(seed, i, perception::Split::held_out, perception::SensorSpec{});
+    if (!s.view.truth.in_view || s.user.scene.held_leg) continue;
+    ++users;
+    const cv::Mat depth = render::depth_to_mm16(s.view.frame.depth);
+    const vision::HandDetection d =
+        det.detect(s.view.frame.rgb, depth, perception::pinhole(s.view.camera));
+    const double off = d.hand_found ? (d.palm_W - s.view.truth.palm_W).norm() : 1.0;
+    if (off < 0.08) ++on_hand;
+    std::cout << "  sample " << i << ": " << vision::gesture_name(d.gesture) << " @"
+              << d.confidence << ", palm " << off << " m off\n";
+  }
+  ASSERT_EQ(users, 12);
+  EXPECT_GE(on_hand, 9);
+}
+
 // issue 18: a frame allocates no full-frame image of the detector's own. It made about 15
 // full-frame temporaries per frame, and a heap that grows and trims each frame made
 // eval-detector's median 35 ms against the benchmark's 4 ms. After the first frame of a size,
@@ -313,14 +348,19 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
 // frames, with OpenCV's filter rows and contour storage; 1.8 MB on the sensor's frames of issue
 // 15, whose noise splits the skin mask into many small parts, each with its statistics row,
 // and whose wrist cut keeps its own point lists); the float and int32 temporaries were 1.2 MB
-// each, 15 of them.
+// each, 15 of them. Since issue 15's candidates (up to three a frame, each segmented in its
+// own box) the box images are views of frame-sized buffers made at the first frame. The frames
+// are held-out samples 0, 2 and 3 of seed 5, whose hands the detector finds (sample 1's it
+// now passes over as not a hand).
 TEST(VisionHeap, AFrameAllocatesNoFullFrameImage) {
 #ifndef PILSIM_COUNTS_ALLOCATIONS
   GTEST_SKIP() << "malloc is the sanitizer's here";
 #else
-  const vision::GestureDetector det = vision::GestureDetector::load(model_file());
+  vision::DetectorOptions opt;
+  opt.face_W = sim::SceneSpec{}.user_face;  // as train-detector, eval-detector and the loop
+  const vision::GestureDetector det = vision::GestureDetector::load(model_file(), opt);
   std::vector<app::GestureScene::Sample> frames;
-  for (int i = 0; i < 3; ++i) frames.push_back(scene().sample(5, i, perception::Split::held_out, perception::SensorSpec{}));
+  for (int i : {0, 2, 3}) frames.push_back(scene().sample(5, i, perception::Split::held_out, perception::SensorSpec{}));
   std::vector<cv::Mat> depths;
   for (const auto& s : frames) depths.push_back(render::depth_to_mm16(s.view.frame.depth));
   const auto detect = [&](int i) {
