@@ -282,20 +282,20 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   const app::EvalTally& t = held_out().tally;
   // issue 15's users (skin tones very light to very dark, child to large adult hands, dim to
   // bright light, 0.4 to 1.2 m, skin-like and orange sleeves) through the default sensor: every
-  // class at least 65 % at the threshold of 0.6 (docs/vision.md: 78 to 90 % on 600 frames, 72
-  // to 92 % on these 360; the issue's target of 97 % is not reached), and what is not read as
-  // shown is mostly a
-  // discard (the user shows it again), not another gesture: at most 4 % misread
+  // class at least 75 % at the threshold of 0.6 (docs/vision.md: 87 to 92 % on 600 frames, 83
+  // to 95 % on these 360; 65 % before the candidates and "not a hand"; the issue's target of
+  // 97 % is not reached), and what is not read as shown is mostly a discard (the user shows it
+  // again), not another gesture: at most 2 % misread (none of these 360)
   int wrong = 0, n = 0;
   for (int g = 0; g < vision::kGestures; ++g) {
-    EXPECT_GE(t.accuracy(g), 0.65) << vision::gesture_name(g) << "\n" << t.text();
+    EXPECT_GE(t.accuracy(g), 0.75) << vision::gesture_name(g) << "\n" << t.text();
     for (int c = 0; c < vision::kGestures; ++c) {
       n += t.confusion[g][c];
       if (c != g) wrong += t.confusion[g][c];
     }
     n += t.confusion[g][vision::kGestures];
   }
-  EXPECT_LE(wrong, 0.04 * n) << t.text();
+  EXPECT_LE(wrong, 0.02 * n) << t.text();
   // the median pointing-target error at most 3 cm, the hand about 1 m from the head camera
   ASSERT_GE(t.pointing_error_m.size(), 35u);
   EXPECT_LE(app::quantile(t.pointing_error_m, 0.5), 0.03) << t.text();
