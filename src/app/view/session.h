@@ -46,7 +46,7 @@ struct Seen {
   std::string shown;        // the gesture the hand showed
   std::string detected;     // what the detector read: a gesture, "discard" or "no hand"
   std::string best;         // the classifier's best class, even when discarded
-  double confidence = 0;    // the best class's share of the votes
+  double confidence = 0;    // the best class's share of the votes for a gesture
   bool in_view = false;     // the whole hand was inside the image
   std::string taken;        // what the loop got from it: a sign ("pointing at leg 2") or "discard"
   cv::Mat rgb;              // the frame the detector saw (RGB order), the hand's box drawn
