@@ -137,7 +137,9 @@ void SimWorld::build_scene(MeshLibrary& meshes) {
   add_static("user_body", "mannequin_torso.glb", box(0.3, 0.45, 1.5),
              translation(scene_.user_body.x(), scene_.user_body.y(), 0.75),
              Eigen::Vector3d::Ones());
-  // whatever else the scenario puts on the work surface
+  // whatever else the scenario puts on the work surface. A cylinder collides as a 32-gon hull:
+  // a leg cylinder against a Bullet cylinder reported penetrations millimetres deep where a
+  // hull reports none (docs/architecture.md)
   auto cylinder_hull = [&](const Eigen::Vector3d& size) -> btCollisionShape* {
     auto hull = std::make_unique<btConvexHullShape>();
     constexpr int kSides = 32;
