@@ -197,7 +197,10 @@ assert names, "no episode kept"
 for n in names:
     json.load(open(os.path.join(sys.argv[1], n)))
 PY
-  interrupt INT 2 130 "$tmp/run" env -u DISPLAY "$pilsim" run "$scene" --world physical --perception oracle
+  # the default run (the physical world with the camera, about 4 s on a 2-core machine) a
+  # second in: the physical world with the oracle took 2 s after issue 16's speed-ups, and
+  # a SIGINT two seconds in once came after it had finished
+  interrupt INT 1 130 "$tmp/run" env -u DISPLAY "$pilsim" run "$scene"
   ;;
 fuzz_regressions)
   # every input the fuzzer (tools/fuzz.sh) once crashed on, through pilsim itself: status 0,
