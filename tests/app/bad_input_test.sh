@@ -136,7 +136,7 @@ JSON
   ;;
 out_checked_first)
   # --out is checked before the episode runs: the default scenario (the physical world with
-  # the camera, about 20 s) stops at once
+  # the camera, about 4 s on a 2-core machine) stops at once
   touch "$tmp/file"
   start=$(date +%s)
   expect_bad "--out" "exists and is not a folder" "$pilsim" run "$scene" --out "$tmp/file"
@@ -144,7 +144,7 @@ out_checked_first)
   expect_bad "--out" "exists and is not a folder" "$pilsim" sweep "$scene" --out "$tmp/file"
   expect_bad "--out" "cannot create the folder" "$pilsim" run "$scene" --out /proc/pilsim-nope
   expect_bad "--dump-images" "exists and is not a folder" "$pilsim" run "$scene" --dump-images "$tmp/file" --out "$tmp/o"
-  [ $(($(date +%s) - start)) -le 10 ] || fail "the checks took $(($(date +%s) - start)) s: work ran first"
+  [ $(($(date +%s) - start)) -le 6 ] || fail "the checks took $(($(date +%s) - start)) s: work ran first"
   if [ "$(id -u)" -ne 0 ]; then
     mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
     expect_bad "--out" "cannot create the folder" "$pilsim" run "$scene" "${sym[@]}" --out "$tmp/ro/o"
