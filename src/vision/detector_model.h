@@ -1,7 +1,7 @@
 // What the detector's two halves share (gesture_detector.cpp: segmentation, features and
 // detection; gesture_model.cpp: the classifier, its training and its file): the feature
 // layout, the model file's tag and version, the class names and the forest. Not installed;
-// only src/vision/ includes it.
+// only src/vision/ and its tests include it.
 #pragma once
 
 #include <opencv2/ml.hpp>
@@ -37,6 +37,38 @@ inline void view_of(cv::Mat& buf, cv::Mat& view, cv::Size size, cv::Size frame, 
   if (buf.type() != type || buf.rows < size.height || buf.cols < size.width)
     buf.create(std::max(frame.height, size.height), std::max(frame.width, size.width), type);
   view = buf(cv::Rect(0, 0, size.width, size.height));
+}
+
+// Skin (pixel_steps.cpp): 255 where a pixel's colour is skin (in OpenCV's 8-bit HSV: hue 0-28
+// or 168-180, saturation 24-178, value at least 12) and its depth (m) lies in [1e-3,
+// max_depth], else 0; what cv::cvtColor to HSV and cv::inRange give, read from a table of
+// every colour that they made once. `out`: CV_8UC1, allocated, of bgr's size.
+void skin_of(const cv::Mat& bgr, const cv::Mat& depth, double max_depth, cv::Mat& out);
+
+// the depth-jump cut: a pixel is cut off its neighbours where the depth varies by more than
+// this over the 3x3 pixels around it (an object's outline)
+inline constexpr float kDepthJump = 0.03f;
+
+// The depth-jump cut (pixel_steps.cpp) at every `step`-th pixel of every `step`-th row of
+// `area` of z (CV_32FC1, m): 255 where the depth's max - min over the 3x3 pixels around
+// (those within the image) is at most kDepthJump, else 0; what cv::dilate - cv::erode with a
+// 3x3 kernel, compared with kDepthJump, gives at those pixels. `out`: CV_8UC1, allocated, of
+// the sampled size. `lo`, `hi`: scratch for one row. The 3x3 min and max are taken as three
+// rows' then three columns', so only the pixels asked for are looked at: the hand's box at
+// full resolution, or the frame at half.
+void depth_cut(const cv::Mat& z, cv::Rect area, int step, cv::Mat& out, std::vector<float>& lo,
+               std::vector<float>& hi);
+
+// every `step`-th pixel of every `step`-th row of src, into dst (nearest sampling: no colour
+// or depth is blended across an edge; pixel (i, j) of dst is pixel (step i, step j) of src)
+template <typename T>
+void sample_every(const cv::Mat& src, int step, cv::Mat& dst) {
+  dst.create((src.rows + step - 1) / step, (src.cols + step - 1) / step, src.type());
+  for (int r = 0; r < dst.rows; ++r) {
+    const T* in = src.ptr<T>(r * step);
+    T* out = dst.ptr<T>(r);
+    for (int c = 0; c < dst.cols; ++c) out[c] = in[c * step];
+  }
 }
 
 // the hand's frame: at its centroid, the line of sight and world up across it

@@ -36,19 +36,6 @@ void check_images(const cv::Mat& bgr, const cv::Mat& depth) {
     throw std::invalid_argument("vision: the colour and depth images differ in size");
 }
 
-// skin: hue red to orange-yellow, saturated but not fully (Robin's orange arm is more),
-// from very light to very dark; with depth in range (the buffers: HSV, the second hue range,
-// the depth in range; one set for each size of image they are used at)
-void skin_of(const cv::Mat& colour, const cv::Mat& depth, double max_depth, cv::Mat* buf,
-             cv::Mat& out) {
-  cv::cvtColor(colour, buf[0], cv::COLOR_BGR2HSV);
-  cv::inRange(buf[0], cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), out);
-  cv::inRange(buf[0], cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), buf[1]);
-  cv::bitwise_or(out, buf[1], out);
-  cv::inRange(depth, 1e-3, max_depth, buf[2]);
-  cv::bitwise_and(out, buf[2], out);
-}
-
 // r grown by `pad` pixels on each side, within an image of `size`
 cv::Rect grown_rect(const cv::Rect& r, int pad, cv::Size size) {
   return cv::Rect(r.x - pad, r.y - pad, r.width + 2 * pad, r.height + 2 * pad) &
@@ -154,16 +141,16 @@ struct GestureDetector::Scratch {
   std::mutex busy;
   // full-frame images, reallocated only when the frame size changes
   cv::Mat z_mm, mask;
-  cv::Mat depth_max, depth_min, smooth;  // the depth-jump cut, at full resolution
+  std::vector<float> cut_lo, cut_hi;  // the depth-jump cut's scratch
   // the candidates, told apart at half the resolution
-  cv::Mat bgr_half, z_half, smooth_half, skin_half, cut_half, labels, half_buf[3];
+  cv::Mat bgr_half, z_half, smooth_half, skin_half, cut_half, labels;
   // the chosen one's box at full resolution
-  cv::Mat skin_box, cut_box, box_labels, box_stats, box_centroids, box_buf[3];
+  cv::Mat skin_box, smooth_box, cut_box, box_labels, box_stats, box_centroids;
   std::vector<int> votes;
   cv::Mat z;  // the depth in metres: the caller's image or z_mm converted
   // hand-sized ones (the candidate's neighbourhood, the hand's box)
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
-  cv::Mat grow[12];  // what the box's images are views of
+  cv::Mat grow[10];  // what the box's images are views of
   cv::Mat stats, centroids, hand_stats, hand_centroids;
   const cv::Mat k3 = cv::Mat::ones(3, 3, CV_8U), k7 = cv::Mat::ones(7, 7, CV_8U);
   std::vector<Candidate> cands;  // in rank order
@@ -175,6 +162,10 @@ struct GestureDetector::Scratch {
   std::vector<cv::Point> hull;
   std::vector<Vector3d> palm_pts, finger_pts;
   HandObservation obs;
+  // detect(): the best candidate so far while the next is looked at (its mask in its box)
+  HandObservation kept;
+  cv::Mat kept_mask;
+  cv::Rect kept_roi;
 };
 
 GestureDetector::GestureDetector(DetectorOptions options)
@@ -242,24 +233,21 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
   s.last_roi = cv::Rect();
   s.cands.clear();
 
-  // cut at depth jumps (an object's outline): 3x3 max - min beyond 3 cm, at full resolution
-  cv::dilate(z, s.depth_max, s.k3);
-  cv::erode(z, s.depth_min, s.k3);
-  cv::subtract(s.depth_max, s.depth_min, s.depth_max);
-  cv::compare(s.depth_max, 0.03, s.smooth, cv::CMP_LE);
-
   // The candidates are told apart at half the resolution: every other pixel of every other
   // row (nearest sampling, so no colour or depth is blended across an edge) of the colour,
-  // the depth and the depth-jump cut. What a half-resolution pixel says is exactly what the
-  // full-resolution one it samples says; the colour conversion and the connected components
-  // of the whole frame, most of the detector's time, see a quarter of the pixels. The chosen
-  // candidate is then found again at full resolution in its box.
+  // the depth and the depth-jump cut (taken over the full-resolution pixels around each).
+  // What a half-resolution pixel says is exactly what the full-resolution one it samples
+  // says; the colour conversion and the connected components of the whole frame, most of
+  // the detector's time, see a quarter of the pixels. The chosen candidate is then found
+  // again at full resolution in its box.
   const cv::Size half((bgr.cols + kHalf - 1) / kHalf, (bgr.rows + kHalf - 1) / kHalf);
-  cv::resize(bgr, s.bgr_half, half, 0, 0, cv::INTER_NEAREST);
-  cv::resize(z, s.z_half, half, 0, 0, cv::INTER_NEAREST);
-  cv::resize(s.smooth, s.smooth_half, half, 0, 0, cv::INTER_NEAREST);
+  sample_every<cv::Vec3b>(bgr, kHalf, s.bgr_half);
+  sample_every<float>(z, kHalf, s.z_half);
+  s.smooth_half.create(half, CV_8UC1);
+  depth_cut(z, cv::Rect(0, 0, z.cols, z.rows), kHalf, s.smooth_half, s.cut_lo, s.cut_hi);
   const cv::Mat& zh = s.z_half;
-  skin_of(s.bgr_half, zh, opt.max_depth_m, s.half_buf, s.skin_half);
+  s.skin_half.create(half, CV_8UC1);
+  skin_of(s.bgr_half, zh, opt.max_depth_m, s.skin_half);
   cv::bitwise_and(s.skin_half, s.smooth_half, s.cut_half);
 
   // candidates: skin blobs of a hand's metric size, held above the table, the nearest first
@@ -359,18 +347,17 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   // the box's images: views of frame-sized buffers, so that candidates of any size allocate
   // nothing after the first frame
   const cv::Size rs = roi.size();
-  view_of(s.grow[0], s.box_buf[0], rs, bgr.size(), CV_8UC3);
-  for (int i = 1; i < 3; ++i) view_of(s.grow[i], s.box_buf[i], rs, bgr.size(), CV_8UC1);
-  view_of(s.grow[3], s.skin_box, rs, bgr.size(), CV_8UC1);
-  view_of(s.grow[4], s.cut_box, rs, bgr.size(), CV_8UC1);
-  view_of(s.grow[5], s.box_labels, rs, bgr.size(), CV_32SC1);
-  view_of(s.grow[6], s.seed, rs, bgr.size(), CV_8UC1);
-  view_of(s.grow[7], s.grown, rs, bgr.size(), CV_8UC1);
-  view_of(s.grow[8], s.near, rs, bgr.size(), CV_8UC1);
-  view_of(s.grow[9], s.hand, rs, bgr.size(), CV_8UC1);
-  view_of(s.grow[10], s.hand_labels, rs, bgr.size(), CV_32SC1);
-  view_of(s.grow[11], s.dt, grown_rect(roi, 2, bgr.size()).size(), bgr.size(), CV_32FC1);
-  skin_of(bgr(roi), z_roi, opt.max_depth_m, s.box_buf, s.skin_box);
+  view_of(s.grow[0], s.skin_box, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[1], s.cut_box, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[2], s.box_labels, rs, bgr.size(), CV_32SC1);
+  view_of(s.grow[3], s.seed, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[4], s.grown, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[5], s.near, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[6], s.hand, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[7], s.hand_labels, rs, bgr.size(), CV_32SC1);
+  view_of(s.grow[8], s.dt, grown_rect(roi, 2, bgr.size()).size(), bgr.size(), CV_32FC1);
+  view_of(s.grow[9], s.smooth_box, rs, bgr.size(), CV_8UC1);
+  skin_of(bgr(roi), z_roi, opt.max_depth_m, s.skin_box);
   if (s.body)  // the user's body, as the half-resolution pixels said
     for (int r = 0; r < roi.height; ++r) {
       uchar* m = s.skin_box.ptr<uchar>(r);
@@ -378,7 +365,8 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
       for (int c = 0; c < roi.width; ++c)
         if (b[(roi.x + c) / kHalf]) m[c] = 0;
     }
-  cv::bitwise_and(s.skin_box, s.smooth(roi), s.cut_box);
+  depth_cut(z, roi, 1, s.smooth_box, s.cut_lo, s.cut_hi);
+  cv::bitwise_and(s.skin_box, s.smooth_box, s.cut_box);
   const int nb = cv::connectedComponentsWithStats(s.cut_box, s.box_labels, s.box_stats,
                                                   s.box_centroids, 8, CV_32S);
   // the votes of the candidate's half-resolution pixels for the full-resolution components
@@ -463,12 +451,12 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
   // forest's trees call "not a hand" (a sleeve, a leg, the body) is passed over, and the hand
   // is the one whose best gesture has the largest share of the votes for a gesture; one that
   // is sure enough ends the search
-  int chosen = -1, last = -1;
+  int chosen = -1;
+  bool aside = false;  // the chosen one's observation is s.kept, not s.obs
   std::array<double, kGestures> scores{};
   double chosen_conf = -1;
   for (int k = 0; k < static_cast<int>(s.cands.size()); ++k) {
     if (!segment(s, k, bgr, cam, opt)) continue;
-    last = k;
     if (!trained()) {
       chosen = k;
       break;
@@ -479,11 +467,24 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
       chosen = k;
       chosen_conf = conf;
       det.scores = scores;
+      aside = conf < kSure && k + 1 < static_cast<int>(s.cands.size());
+      if (aside) {
+        // the next candidate is looked at: this one is kept aside, not segmented again
+        std::swap(s.kept, s.obs);
+        s.obs.mask = s.mask;
+        s.kept_roi = s.last_roi;
+        s.mask(s.last_roi).copyTo(s.kept_mask);
+      }
     }
     if (conf >= kSure) break;
   }
   if (chosen < 0) return det;
-  if (chosen != last) segment(s, chosen, bgr, cam, opt);
+  if (aside) {  // the one kept aside
+    s.mask(s.last_roi).setTo(0);
+    s.kept_mask.copyTo(s.mask(s.kept_roi));
+    s.last_roi = s.kept_roi;
+    std::swap(s.kept, s.obs);
+  }
   const HandObservation& obs = s.obs;
   det.hand_found = true;
   det.box = obs.box;
