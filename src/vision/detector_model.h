@@ -39,37 +39,30 @@ inline void view_of(cv::Mat& buf, cv::Mat& view, cv::Size size, cv::Size frame, 
   view = buf(cv::Rect(0, 0, size.width, size.height));
 }
 
-// Skin (pixel_steps.cpp): 255 where a pixel's colour is skin (in OpenCV's 8-bit HSV: hue 0-28
-// or 168-180, saturation 24-178, value at least 12) and its depth (m) lies in [1e-3,
-// max_depth], else 0; what cv::cvtColor to HSV and cv::inRange give, read from a table of
-// every colour that they made once. `out`: CV_8UC1, allocated, of bgr's size.
-void skin_of(const cv::Mat& bgr, const cv::Mat& depth, double max_depth, cv::Mat& out);
-
 // the depth-jump cut: a pixel is cut off its neighbours where the depth varies by more than
 // this over the 3x3 pixels around it (an object's outline)
 inline constexpr float kDepthJump = 0.03f;
 
-// The depth-jump cut (pixel_steps.cpp) at every `step`-th pixel of every `step`-th row of
-// `area` of z (CV_32FC1, m): 255 where the depth's max - min over the 3x3 pixels around
-// (those within the image) is at most kDepthJump, else 0; what cv::dilate - cv::erode with a
-// 3x3 kernel, compared with kDepthJump, gives at those pixels. `out`: CV_8UC1, allocated, of
-// the sampled size. `lo`, `hi`: scratch for one row. The 3x3 min and max are taken as three
-// rows' then three columns', so only the pixels asked for are looked at: the hand's box at
-// full resolution, or the frame at half.
-void depth_cut(const cv::Mat& z, cv::Rect area, int step, cv::Mat& out, std::vector<float>& lo,
-               std::vector<float>& hi);
+// Where skin_and_cut() writes, each CV_8UC1 (CV_32FC1 for z) of the sampled size, allocated
+// by the caller: `cut`, and `skin` and `z` unless null; `lo` and `hi` are its scratch.
+struct PixelSteps {
+  cv::Mat* cut = nullptr;
+  cv::Mat* skin = nullptr;
+  cv::Mat* z = nullptr;
+  std::vector<float> lo, hi;
+};
 
-// every `step`-th pixel of every `step`-th row of src, into dst (nearest sampling: no colour
-// or depth is blended across an edge; pixel (i, j) of dst is pixel (step i, step j) of src)
-template <typename T>
-void sample_every(const cv::Mat& src, int step, cv::Mat& dst) {
-  dst.create((src.rows + step - 1) / step, (src.cols + step - 1) / step, src.type());
-  for (int r = 0; r < dst.rows; ++r) {
-    const T* in = src.ptr<T>(r * step);
-    T* out = dst.ptr<T>(r);
-    for (int c = 0; c < dst.cols; ++c) out[c] = in[c * step];
-  }
-}
+// The detector's step 1 (pixel_steps.cpp) at every `step`-th pixel of every `step`-th row of
+// `area`, in one pass: `skin`, 255 where the pixel's colour is skin (in OpenCV's 8-bit HSV:
+// hue 0-28 or 168-180, saturation 24-178, value at least 12) and its depth (z, CV_32FC1, m)
+// lies in [1e-3, max_depth]; `cut`, 255 where it is skin and not at a depth jump (the depth's
+// max - min over the 3x3 pixels around, those within the image, is at most kDepthJump); `z`,
+// the depth sampled. What cv::cvtColor to HSV with cv::inRange, and a 3x3 cv::dilate less
+// cv::erode compared with kDepthJump, give at those pixels: the colours' answers are read
+// from a table of every colour that they made once, and only the pixels asked for are looked
+// at (the hand's box at full resolution, or the frame at half).
+void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
+                  int step, PixelSteps& out);
 
 // the hand's frame: at its centroid, the line of sight and world up across it
 struct Frame3 {

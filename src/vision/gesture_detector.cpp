@@ -141,18 +141,18 @@ struct GestureDetector::Scratch {
   std::mutex busy;
   // full-frame images, reallocated only when the frame size changes
   cv::Mat z_mm, mask;
-  std::vector<float> cut_lo, cut_hi;  // the depth-jump cut's scratch
+  PixelSteps steps;  // where the skin and the depth-jump cut are written
   // the candidates, told apart at half the resolution
-  cv::Mat bgr_half, z_half, smooth_half, skin_half, cut_half, labels;
+  cv::Mat z_half, cut_half, labels;
   // the chosen one's box at full resolution
-  cv::Mat skin_box, smooth_box, cut_box, box_labels, box_stats, box_centroids;
+  cv::Mat skin_box, cut_box, box_labels, box_stats, box_centroids;
   std::vector<int> votes;
   cv::Mat z;  // the depth in metres: the caller's image or z_mm converted
   // hand-sized ones (the candidate's neighbourhood, the hand's box)
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
-  cv::Mat grow[10];  // what the box's images are views of
+  cv::Mat grow[9];  // what the box's images are views of
   cv::Mat stats, centroids, hand_stats, hand_centroids;
-  const cv::Mat k3 = cv::Mat::ones(3, 3, CV_8U), k7 = cv::Mat::ones(7, 7, CV_8U);
+  const cv::Mat k7 = cv::Mat::ones(7, 7, CV_8U);
   std::vector<Candidate> cands;  // in rank order
   bool body = false;             // body_half has pixels
   cv::Rect last_roi;             // where the mask was last written
@@ -234,21 +234,20 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
   s.cands.clear();
 
   // The candidates are told apart at half the resolution: every other pixel of every other
-  // row (nearest sampling, so no colour or depth is blended across an edge) of the colour,
-  // the depth and the depth-jump cut (taken over the full-resolution pixels around each).
-  // What a half-resolution pixel says is exactly what the full-resolution one it samples
-  // says; the colour conversion and the connected components of the whole frame, most of
-  // the detector's time, see a quarter of the pixels. The chosen candidate is then found
-  // again at full resolution in its box.
+  // row (nearest sampling, so no colour or depth is blended across an edge) is tested for
+  // skin and for a depth jump (over the full-resolution pixels around it), and its depth is
+  // kept. What a half-resolution pixel says is exactly what the full-resolution one it
+  // samples says; the skin test and the connected components of the whole frame see a
+  // quarter of the pixels. The chosen candidate is then found again at full resolution in
+  // its box.
   const cv::Size half((bgr.cols + kHalf - 1) / kHalf, (bgr.rows + kHalf - 1) / kHalf);
-  sample_every<cv::Vec3b>(bgr, kHalf, s.bgr_half);
-  sample_every<float>(z, kHalf, s.z_half);
-  s.smooth_half.create(half, CV_8UC1);
-  depth_cut(z, cv::Rect(0, 0, z.cols, z.rows), kHalf, s.smooth_half, s.cut_lo, s.cut_hi);
+  s.z_half.create(half, CV_32FC1);
+  s.cut_half.create(half, CV_8UC1);
+  s.steps.cut = &s.cut_half;
+  s.steps.skin = nullptr;
+  s.steps.z = &s.z_half;
+  skin_and_cut(bgr, z, opt.max_depth_m, cv::Rect(0, 0, z.cols, z.rows), kHalf, s.steps);
   const cv::Mat& zh = s.z_half;
-  s.skin_half.create(half, CV_8UC1);
-  skin_of(s.bgr_half, zh, opt.max_depth_m, s.skin_half);
-  cv::bitwise_and(s.skin_half, s.smooth_half, s.cut_half);
 
   // candidates: skin blobs of a hand's metric size, held above the table, the nearest first
   // (areas in full-resolution pixels: each half-resolution pixel stands for kHalf^2)
@@ -356,17 +355,18 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   view_of(s.grow[6], s.hand, rs, bgr.size(), CV_8UC1);
   view_of(s.grow[7], s.hand_labels, rs, bgr.size(), CV_32SC1);
   view_of(s.grow[8], s.dt, grown_rect(roi, 2, bgr.size()).size(), bgr.size(), CV_32FC1);
-  view_of(s.grow[9], s.smooth_box, rs, bgr.size(), CV_8UC1);
-  skin_of(bgr(roi), z_roi, opt.max_depth_m, s.skin_box);
-  if (s.body)  // the user's body, as the half-resolution pixels said
+  s.steps.cut = &s.cut_box;
+  s.steps.skin = &s.skin_box;
+  s.steps.z = nullptr;
+  skin_and_cut(bgr, z, opt.max_depth_m, roi, 1, s.steps);
+  if (s.body)  // not the user's body, as the half-resolution pixels said
     for (int r = 0; r < roi.height; ++r) {
       uchar* m = s.skin_box.ptr<uchar>(r);
+      uchar* cut = s.cut_box.ptr<uchar>(r);
       const uchar* b = s.body_half.ptr<uchar>((roi.y + r) / kHalf);
       for (int c = 0; c < roi.width; ++c)
-        if (b[(roi.x + c) / kHalf]) m[c] = 0;
+        if (b[(roi.x + c) / kHalf]) m[c] = cut[c] = 0;
     }
-  depth_cut(z, roi, 1, s.smooth_box, s.cut_lo, s.cut_hi);
-  cv::bitwise_and(s.skin_box, s.smooth_box, s.cut_box);
   const int nb = cv::connectedComponentsWithStats(s.cut_box, s.box_labels, s.box_stats,
                                                   s.box_centroids, 8, CV_32S);
   // the votes of the candidate's half-resolution pixels for the full-resolution components

@@ -1,8 +1,8 @@
 // The detector's per-pixel steps (docs/vision.md, "The detector", step 1): the skin test and
 // the depth-jump cut, where the depth jumps at an object's outline so that skin on one side
-// is not joined to skin on the other.
+// is not joined to skin on the other; in one pass over the pixels asked for, since the frame
+// is larger than the caches and each pass over it is paid in memory reads.
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <opencv2/imgproc.hpp>
 
@@ -47,28 +47,23 @@ class SkinTable {
 
 }  // namespace
 
-void skin_of(const cv::Mat& bgr, const cv::Mat& depth, double max_depth, cv::Mat& out) {
-  static const SkinTable skin;  // made on first use, once per process (about 0.1 s)
+void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
+                  int step, PixelSteps& out) {
+  static const SkinTable is_skin;  // made on first use, once per process (60 ms)
+  const int rows = (area.height + step - 1) / step, cols = (area.width + step - 1) / step;
+  CV_Assert(out.cut && out.cut->rows == rows && out.cut->cols == cols);
   // the depth range as cv::inRange takes it for a float image: its bounds as floats
-  const float lo = 1e-3f, hi = static_cast<float>(max_depth);
-  for (int r = 0; r < bgr.rows; ++r) {
-    const cv::Vec3b* p = bgr.ptr<cv::Vec3b>(r);
-    const float* z = depth.ptr<float>(r);
-    uchar* o = out.ptr<uchar>(r);
-    for (int c = 0; c < bgr.cols; ++c) o[c] = z[c] >= lo && z[c] <= hi && skin(p[c]) ? 255 : 0;
-  }
-}
-
-void depth_cut(const cv::Mat& z, cv::Rect area, int step, cv::Mat& out, std::vector<float>& lo,
-               std::vector<float>& hi) {
+  const float near = 1e-3f, far = static_cast<float>(max_depth);
   const int c0 = std::max(area.x - 1, 0);
   const int w = std::min(area.x + area.width + 1, z.cols) - c0;
-  lo.resize(static_cast<std::size_t>(w));
-  hi.resize(static_cast<std::size_t>(w));
-  for (int i = 0; i < out.rows; ++i) {
+  out.lo.resize(static_cast<std::size_t>(w));
+  out.hi.resize(static_cast<std::size_t>(w));
+  float* lo = out.lo.data();
+  float* hi = out.hi.data();
+  for (int i = 0; i < rows; ++i) {
     const int r = area.y + i * step;
-    // the three rows' min and max in each column (a row outside the image repeats its edge,
-    // which leaves the min and max as they are)
+    // the three rows' depth min and max in each column (a row outside the image repeats its
+    // edge, which leaves the min and max as they are)
     const float* a = z.ptr<float>(std::max(r - 1, 0)) + c0;
     const float* b = z.ptr<float>(r) + c0;
     const float* d = z.ptr<float>(std::min(r + 1, z.rows - 1)) + c0;
@@ -76,13 +71,21 @@ void depth_cut(const cv::Mat& z, cv::Rect area, int step, cv::Mat& out, std::vec
       lo[c] = std::min(std::min(a[c], b[c]), d[c]);
       hi[c] = std::max(std::max(a[c], b[c]), d[c]);
     }
-    // then three columns' at each pixel asked for
-    uchar* o = out.ptr<uchar>(i);
-    for (int j = 0; j < out.cols; ++j) {
-      const int c = area.x + j * step - c0, l = std::max(c - 1, 0), h = std::min(c + 1, w - 1);
+    const cv::Vec3b* colour = bgr.ptr<cv::Vec3b>(r);
+    uchar* cut = out.cut->ptr<uchar>(i);
+    uchar* skin = out.skin ? out.skin->ptr<uchar>(i) : nullptr;
+    float* zs = out.z ? out.z->ptr<float>(i) : nullptr;
+    for (int j = 0; j < cols; ++j) {
+      const int x = area.x + j * step;
+      const float zx = b[x - c0];
+      const bool s = zx >= near && zx <= far && is_skin(colour[x]);
+      if (skin) skin[j] = s ? 255 : 0;
+      if (zs) zs[j] = zx;
+      // then three columns' at the pixel: the depth-jump cut
+      const int c = x - c0, l = std::max(c - 1, 0), h = std::min(c + 1, w - 1);
       const float mn = std::min(std::min(lo[l], lo[c]), lo[h]);
       const float mx = std::max(std::max(hi[l], hi[c]), hi[h]);
-      o[j] = mx - mn <= kDepthJump ? 255 : 0;
+      cut[j] = s && mx - mn <= kDepthJump ? 255 : 0;
     }
   }
 }
