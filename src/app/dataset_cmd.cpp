@@ -401,7 +401,8 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
                     {"shirt", vec(v.shirt)},
                     {"distance", v.distance},
                     {"offset", vec(v.offset)},
-                    {"gaze_offset", vec(s.gaze_offset)}};
+                    {"gaze_offset", vec(s.gaze_offset)},
+                    {"held_leg", v.held_leg.has_value()}};
       labels << j.dump() << "\n";
       if (!a.quiet && (i + 1) % 100 == 0) std::cerr << "  " << (i + 1) << "/" << a.n << "\n";
     }
