@@ -309,7 +309,7 @@ int main(int argc, char** argv) {
   eval_sc->add_option("--model", eva.model,
                       "model file (default assets/models/gesture_detector.yml.gz)");
   eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
-  eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.6)")
+  eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.5)")
       ->check(number_in(0.0, 1.0));
   eval_sc->add_option("--noise-scale", eva.noise_scales,
                       "evaluate at these sensor noise scales (a dataset made with --noise-scale 0; "

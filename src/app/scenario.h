@@ -96,7 +96,7 @@ struct Scenario {
     // the camera perception's gesture detector: its model file ("" = the shipped
     // assets/models/gesture_detector.yml.gz) and the confidence below which it discards
     std::string model;
-    double threshold = 0.6;
+    double threshold = 0.5;
     // the head camera's RGB-D sensor (camera.sensor; perception/sensor_model.h): noise_scale
     // 0 is the ideal camera, 1 the sensor described; --noise-scale overrides it
     perception::SensorSpec sensor;

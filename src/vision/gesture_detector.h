@@ -47,7 +47,7 @@ struct PinholeCamera {
 
 struct DetectorOptions {
   // below this confidence a found hand is a discard (gesture -1)
-  double confidence_threshold = 0.6;
+  double confidence_threshold = 0.5;
   // the plane a pointing ray is cut with: the table top, z = table_height (world, metres)
   double table_height = 0.75;
   // depth beyond this (metres) is ignored when looking for the hand
