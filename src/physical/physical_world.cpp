@@ -76,12 +76,12 @@ PhysicalWorld::PhysicalWorld(task::TableAssembly task, sim::SimWorld& sim, Physi
   // the IK's null space pulls towards a bent elbow and wrist, not the straight arm (q = 0,
   // singular at the elbow and the wrist)
   auto rest = [&](const robot::Chain& c, const Eigen::Vector3d& p) {
-    robot::IkOptions o;
-    o.rest = robot::bent_elbow_rest(c, 1.4, -0.6);
+    robot::IkOptions ik;
+    ik.rest = robot::bent_elbow_rest(c, 1.4, -0.6);
     robot::IkResult r =
-        robot::solve_ik(c, at(p, palm_down(Eigen::Vector3d::UnitX())), c.gather(q), o);
+        robot::solve_ik(c, at(p, palm_down(Eigen::Vector3d::UnitX())), c.gather(q), ik);
     if (!r.reached)
-      r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q), o);
+      r = robot::solve_ik(c, at(p, palm_down(-Eigen::Vector3d::UnitX())), c.gather(q), ik);
     return r;
   };
   // (the grasp frame, high enough that the open fingertips clear the legs on the rack)

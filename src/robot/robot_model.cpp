@@ -50,11 +50,11 @@ RobotModel RobotModel::load(const std::string& file) {
   for (const auto& [name, l] : m->links_) {
     LinkGeometry& g = r.geometry_[link_index[name]];
     if (l->inertial) {
-      const urdf::Inertial& in = *l->inertial;
-      g.mass = in.mass;
-      g.X_LI = to_eigen(in.origin);
-      g.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      if (!(in.mass >= 0.0) || !std::isfinite(g.inertia.sum()) ||
+      const urdf::Inertial& li = *l->inertial;
+      g.mass = li.mass;
+      g.X_LI = to_eigen(li.origin);
+      g.inertia << li.ixx, li.ixy, li.ixz, li.ixy, li.iyy, li.iyz, li.ixz, li.iyz, li.izz;
+      if (!(li.mass >= 0.0) || !std::isfinite(g.inertia.sum()) ||
           g.inertia.diagonal().minCoeff() < 0.0)
         throw ModelError(file + ": link " + name + ": <inertial> needs a mass >= 0 and a " +
                          "non-negative inertia diagonal");

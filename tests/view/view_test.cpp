@@ -289,7 +289,9 @@ TEST(Demo, VideoHasTheFramesWritten) {
   ASSERT_EQ(r.rows.size(), static_cast<std::size_t>(r.frames));
   bool feedback_seen = false;
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
-    if (i > 0) EXPECT_GE(r.rows[i], r.rows[i - 1]) << "picture " << i;
+    if (i > 0) {
+      EXPECT_GE(r.rows[i], r.rows[i - 1]) << "picture " << i;
+    }
     if (r.phases[i] == "feedback") {
       feedback_seen = true;
       EXPECT_NE(r.captions[i].find("waiting for your feedback"), std::string::npos) << i;
