@@ -56,6 +56,8 @@ struct Labelled {
   std::string id;
   int index = 0;  // i of the sample (its streams)
   int gesture = 0;
+  bool occluded = false;  // Robin held a leg in the view: _occluders.png is its depth
+  double visible = 1.0;   // the share of the hand's pixels seen (1 where not recorded)
   Eigen::Vector2d motion_px = Eigen::Vector2d::Zero();
   vision::PinholeCamera cam;
   perception::GestureTruth truth;
@@ -100,6 +102,8 @@ Dataset read_dataset(const std::string& dir) {
       const auto g = vision::gesture_from_name(j.at("gesture").get<std::string>());
       if (!g || *g < 0) throw InputError("unknown gesture '" + j.at("gesture").dump() + "'");
       it.gesture = *g;
+      if (j.contains("scene")) it.occluded = j.at("scene").value("occluders", false);
+      it.visible = j.value("visible", 1.0);
       it.cam.fx = fx;
       it.cam.fy = fy;
       it.cam.cx = cx;
@@ -126,15 +130,27 @@ Dataset read_dataset(const std::string& dir) {
   return d;
 }
 
-// the colour and depth images of a sample
-std::pair<cv::Mat, cv::Mat> read_images(const Dataset& d, const Labelled& it) {
-  const std::string base = (fs::path(d.dir) / it.id).string();
-  cv::Mat rgb = cv::imread(base + "_rgb.png", cv::IMREAD_COLOR);
-  if (rgb.empty()) throw InputError(base + "_rgb.png: cannot be read");
-  cv::Mat depth = cv::imread(base + "_depth.png", cv::IMREAD_UNCHANGED);
+// a sample's images: colour, depth and the known occluders' depth (empty where the sample
+// has none)
+struct Images {
+  cv::Mat rgb, depth, occluders;
+};
+
+cv::Mat read_depth(const std::string& file) {
+  cv::Mat depth = cv::imread(file, cv::IMREAD_UNCHANGED);
   if (depth.empty() || depth.type() != CV_16UC1)
-    throw InputError(base + "_depth.png: cannot be read as 16-bit depth");
-  return {rgb, depth};
+    throw InputError(file + ": cannot be read as 16-bit depth");
+  return depth;
+}
+
+Images read_images(const Dataset& d, const Labelled& it) {
+  const std::string base = (fs::path(d.dir) / it.id).string();
+  Images im;
+  im.rgb = cv::imread(base + "_rgb.png", cv::IMREAD_COLOR);
+  if (im.rgb.empty()) throw InputError(base + "_rgb.png: cannot be read");
+  im.depth = read_depth(base + "_depth.png");
+  if (it.occluded) im.occluders = read_depth(base + "_occluders.png");
+  return im;
 }
 
 // the dataset's own noise scale (what its images went through)
@@ -142,14 +158,13 @@ double dataset_noise(const Dataset& d) { return d.meta.value("noise_scale", 0.0)
 
 // the frame the detector gets: the images as stored (scale < 0), or an ideal dataset's images
 // through the sensor at `scale`, with the sample's own sensor stream
-std::pair<cv::Mat, cv::Mat> sensed_images(const Dataset& d, const Labelled& it, double scale,
-                                          const perception::SensorSpec& spec,
-                                          const std::string& stream) {
-  auto [rgb, depth] = read_images(d, it);
-  if (scale < 0) return {rgb, depth};
+Images sensed_images(const Dataset& d, const Labelled& it, double scale,
+                     const perception::SensorSpec& spec, const std::string& stream) {
+  Images im = read_images(d, it);
+  if (scale < 0) return im;
   render::Frame f;
-  f.rgb = rgb;
-  depth.convertTo(f.depth, CV_32FC1, 0.001);
+  f.rgb = im.rgb;
+  im.depth.convertTo(f.depth, CV_32FC1, 0.001);
   perception::SensorMotion m;
   m.px = it.motion_px;
   const std::string base = (fs::path(d.dir) / it.id).string();
@@ -160,7 +175,11 @@ std::pair<cv::Mat, cv::Mat> sensed_images(const Dataset& d, const Labelled& it, 
   sp.noise_scale = scale;
   pil::Rng rng = pil::Rng::derive(d.meta.value("seed", std::uint64_t{1}), stream);
   perception::apply_sensor(f, sp, m, rng);
-  return {f.rgb, f.depth};
+  // what Robin blanked stays blank (it blanks after the sensor in the loop)
+  if (!im.occluders.empty()) f.depth.setTo(0.0f, im.occluders > 0);
+  im.rgb = f.rgb;
+  im.depth = f.depth;
+  return im;
 }
 
 // the noise scales a command applies to a dataset: its images as stored ({-1}), or the
@@ -235,21 +254,48 @@ GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception:
     s.user.scene.held_leg = X;
   }
   s.view = perception::render_gesture(world, *impl_->renderer, impl_->K, shown, s.user, pose_rng);
-  // the robot knows the leg it holds and blanks it from the depth (as CameraPerception does)
+  // how much of the hand is seen: its pixels in the frame, of those it has drawn alone
+  {
+    std::vector<render::Body> hand;
+    for (const render::Body& b : perception::gesture_bodies(world, s.view.truth.hand, s.user.scene))
+      if (b.name.rfind("user_hand", 0) == 0) hand.push_back(b);
+    const render::Frame alone =
+        impl_->renderer->render(hand, s.view.camera, render::Shading::geometry);
+    std::vector<uchar> is_hand(s.view.frame.names.size() + 1, 0);
+    for (std::size_t b = 0; b < s.view.frame.names.size(); ++b)
+      is_hand[b + 1] = s.view.frame.names[b].rfind("user_hand", 0) == 0;
+    int seen = 0;
+    for (int r = 0; r < s.view.frame.ids.rows; ++r) {
+      const int* id = s.view.frame.ids.ptr<int>(r);
+      for (int c = 0; c < s.view.frame.ids.cols; ++c)
+        if (id[c] > 0 && static_cast<std::size_t>(id[c]) < is_hand.size() && is_hand[id[c]]) ++seen;
+    }
+    const int whole = cv::countNonZero(alone.ids > 0);
+    s.visible = whole > 0 ? std::min(1.0, static_cast<double>(seen) / whole) : 0.0;
+  }
+  // the robot knows the leg it holds and blanks it from the depth (as CameraPerception does),
+  // keeping its depth for the detector
   for (std::size_t b = 0; b < s.view.frame.names.size(); ++b)
-    if (s.view.frame.names[b] == "held_leg")
-      s.view.frame.depth.setTo(0.0f, s.view.frame.ids == static_cast<int>(b + 1));
+    if (s.view.frame.names[b] == "held_leg") {
+      const cv::Mat leg = s.view.frame.ids == static_cast<int>(b + 1);
+      if (cv::countNonZero(leg) == 0) continue;
+      s.occluders = cv::Mat::zeros(s.view.frame.depth.size(), CV_32FC1);
+      s.view.frame.depth.copyTo(s.occluders, leg);
+      s.view.frame.depth.setTo(0.0f, leg);
+    }
   pil::Rng motion_rng = pil::Rng::derive(seed, "gesture_motion/" + n);
   s.velocity = perception::draw_hand_velocity(motion_rng, 0.05);
   pil::Rng sensor_rng = pil::Rng::derive(seed, "sensor/" + n);
   s.motion = perception::sense(s.view, sensor, s.velocity, sensor_rng);
+  if (!s.occluders.empty()) s.view.frame.depth.setTo(0.0f, s.occluders > 0);
   return s;
 }
 
 void EvalTally::add(int shown, const vision::HandDetection& d, const perception::GestureTruth& t,
-                    double secs) {
+                    double secs, double visible) {
   const int col = d.gesture >= 0 ? d.gesture : vision::kGestures;
   confusion.at(shown).at(col) += 1;
+  if (visible >= kHandSeen) confusion_seen.at(shown).at(col) += 1;
   seconds.push_back(secs);
   if (shown == vision::kPointing && t.target) {
     target_distance_m.push_back((*t.target - t.palm_W).norm());
@@ -262,11 +308,21 @@ void EvalTally::add(int shown, const vision::HandDetection& d, const perception:
     palm_error_m.push_back((d.palm_W - t.palm_W).norm());
 }
 
-double EvalTally::accuracy(int g) const {
+namespace {
+double class_accuracy(const EvalTally::Confusion& c, int g) {
   int n = 0;
-  for (int v : confusion.at(g)) n += v;
-  return n ? static_cast<double>(confusion[g][g]) / n : 0.0;
+  for (int v : c.at(g)) n += v;
+  return n ? static_cast<double>(c[g][g]) / n : 0.0;
 }
+int class_count(const EvalTally::Confusion& c, int g) {
+  int n = 0;
+  for (int v : c.at(g)) n += v;
+  return n;
+}
+}  // namespace
+
+double EvalTally::accuracy(int g) const { return class_accuracy(confusion, g); }
+double EvalTally::accuracy_seen(int g) const { return class_accuracy(confusion_seen, g); }
 
 double quantile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -279,19 +335,27 @@ double quantile(std::vector<double> v, double p) {
 
 json EvalTally::json() const {
   nlohmann::json j;
-  int total = 0, right = 0;
+  int total = 0, right = 0, total_seen = 0, right_seen = 0;
   nlohmann::json per = nlohmann::json::object(), conf = nlohmann::json::array();
+  nlohmann::json per_seen = nlohmann::json::object();
   for (int g = 0; g < vision::kGestures; ++g) {
-    int n = 0;
-    for (int v : confusion[g]) n += v;
+    const int n = class_count(confusion, g), ns = class_count(confusion_seen, g);
     total += n;
     right += confusion[g][g];
+    total_seen += ns;
+    right_seen += confusion_seen[g][g];
     per[vision::gesture_name(g)] = {{"n", n}, {"accuracy", accuracy(g)}};
+    per_seen[vision::gesture_name(g)] = {{"n", ns}, {"accuracy", accuracy_seen(g)}};
     conf.push_back(confusion[g]);
   }
   j["samples"] = total;
   j["accuracy"] = total ? static_cast<double>(right) / total : 0.0;
   j["per_class"] = per;
+  // the views with at least kHandSeen of the hand seen
+  j["hand_seen"] = {{"min_share", kHandSeen},
+                    {"samples", total_seen},
+                    {"accuracy", total_seen ? static_cast<double>(right_seen) / total_seen : 0.0},
+                    {"per_class", per_seen}};
   nlohmann::json cols = nlohmann::json::array();
   for (int g = 0; g < vision::kGestures; ++g) cols.push_back(vision::gesture_name(g));
   cols.push_back("none");
@@ -313,11 +377,11 @@ std::string EvalTally::text() const {
   std::ostringstream o;
   o << std::fixed;
   for (int g = 0; g < vision::kGestures; ++g) {
-    int n = 0;
-    for (int v : confusion[g]) n += v;
+    const int n = class_count(confusion, g), ns = class_count(confusion_seen, g);
     o << "  " << std::left << std::setw(11) << vision::gesture_name(g) << std::right
       << std::setprecision(1) << std::setw(6) << 100.0 * accuracy(g) << " %  (" << confusion[g][g]
-      << "/" << n << ")\n";
+      << "/" << n << ");  hand at least half seen " << std::setw(5) << 100.0 * accuracy_seen(g)
+      << " %  (" << confusion_seen[g][g] << "/" << ns << ")\n";
   }
   o << "  confusion (rows shown, columns detected):\n  " << std::setw(11) << "";
   for (int g = 0; g <= vision::kGestures; ++g) o << std::setw(11) << vision::gesture_name(g);
@@ -366,6 +430,8 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
                         (tmp / (id + "_depth.png")).string());
       // what moves during the exposure, for applying the sensor to an ideal dataset later
       render::write_png(s.motion.mask, (tmp / (id + "_moving.png")).string());
+      if (!s.occluders.empty())
+        render::write_png(render::depth_to_mm16(s.occluders), (tmp / (id + "_occluders.png")).string());
       const perception::GestureTruth& t = s.view.truth;
       const sim::HandShape& h = t.hand.world;
       json j;
@@ -379,6 +445,7 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
       j["ray_dir"] = vec(h.index_ray_dir);
       j["thumb_dir"] = vec(h.thumb_dir);
       j["in_view"] = t.in_view;
+      j["visible"] = s.visible;
       j["velocity"] = vec(s.velocity);
       j["motion_px"] = json::array({s.motion.px.x(), s.motion.px.y()});
       json X = json::array();
@@ -402,7 +469,8 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
                     {"distance", v.distance},
                     {"offset", vec(v.offset)},
                     {"gaze_offset", vec(s.gaze_offset)},
-                    {"held_leg", v.held_leg.has_value()}};
+                    {"held_leg", v.held_leg.has_value()},
+                    {"occluders", !s.occluders.empty()}};
       labels << j.dump() << "\n";
       if (!a.quiet && (i + 1) % 100 == 0) std::cerr << "  " << (i + 1) << "/" << a.n << "\n";
     }
@@ -446,12 +514,13 @@ int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario) 
   for (const Labelled& it : d.items)
     for (std::size_t k = 0; k < scales.size(); ++k) {
       // each scale its own draws, apart from the evaluation's ("sensor/i")
-      const auto [rgb, depth] = sensed_images(
+      const Images im = sensed_images(
           d, it, scales[k], spec, "sensor_train/" + std::to_string(it.index) + "/" + std::to_string(k));
       // every candidate the detector looks at: the one on the palm is the hand and learns the
       // gesture shown, one clear of it (a sleeve, a leg, the body) learns "not a hand"
       bool hand = false;
-      for (const vision::HandObservation& o : det.observe_candidates(rgb, depth, it.cam)) {
+      for (const vision::HandObservation& o :
+           det.observe_candidates(im.rgb, im.depth, it.cam, im.occluders)) {
         double near = 1e9;
         for (const Eigen::Vector3d& p : o.points_W) near = std::min(near, (p - it.truth.palm_W).norm());
         if (near < kOnThePalm) {
@@ -508,19 +577,20 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
   json samples = json::array();  // the first scale's reading of each sample
   for (std::size_t k = 0; k < scales.size(); ++k)
     for (const Labelled& it : d.items) {
-      const auto [rgb, depth] =
-          sensed_images(d, it, scales[k], spec, "sensor/" + std::to_string(it.index));
+      const Images im = sensed_images(d, it, scales[k], spec, "sensor/" + std::to_string(it.index));
       const auto t0 = std::chrono::steady_clock::now();
-      const vision::HandDetection det_r = det.detect(rgb, depth, it.cam);
+      const vision::HandDetection det_r =
+          det.detect(im.rgb, im.depth, it.cam, det.options(), im.occluders);
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      tallies[k].add(it.gesture, det_r, it.truth, secs);
+      tallies[k].add(it.gesture, det_r, it.truth, secs, it.visible);
       if (k == 0)
         samples.push_back({{"id", it.id},
                            {"shown", vision::gesture_name(it.gesture)},
                            {"detected", vision::gesture_name(det_r.gesture)},
                            {"best", vision::gesture_name(det_r.best)},
                            {"confidence", det_r.confidence},
+                           {"visible", it.visible},
                            {"pixels", det_r.pixels}});
     }
   // the figures at the dataset's own noise (or the first scale given), and the sweep

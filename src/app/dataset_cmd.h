@@ -63,6 +63,12 @@ class GestureScene {
     Eigen::Vector3d gaze_offset;
     Eigen::Vector3d velocity;      // the hand's, during the exposure (m/s)
     perception::SensorMotion motion;
+    // the depth (m) of what Robin knows it blanked from the frame's depth (the leg it holds),
+    // 0 elsewhere; empty when it blanked nothing
+    cv::Mat occluders;
+    // the share of the hand's pixels seen in the frame: the rest is hidden by what lies in
+    // front of it (the leg Robin holds, its arm)
+    double visible = 1.0;
   };
   // sample i: its user, scene and pose from the seed's streams "gesture_user/i",
   // "gesture_scene/i", "gesture_pose/i", the hand's motion from "gesture_motion/i" and the
@@ -76,17 +82,26 @@ class GestureScene {
   std::unique_ptr<Impl> impl_;
 };
 
+// a view whose hand has at least this share of its pixels seen (not hidden by what lies in
+// front of it) shows its gesture; one less seen may not (docs/vision.md, "Evaluation")
+inline constexpr double kHandSeen = 0.5;
+
 // the tally of an evaluation
 struct EvalTally {
+  using Confusion = std::array<std::array<int, vision::kGestures + 1>, vision::kGestures>;
   // rows: the shown gesture; columns: the detected one, the last "none" (discarded or no hand)
-  std::array<std::array<int, vision::kGestures + 1>, vision::kGestures> confusion{};
+  Confusion confusion{};
+  // the same over the views with at least kHandSeen of the hand seen
+  Confusion confusion_seen{};
   std::vector<double> pointing_error_m;   // table point to target, pointing detected as such
   std::vector<double> palm_error_m;       // give_me detected as such
   std::vector<double> target_distance_m;  // palm to target of the pointing samples
   std::vector<double> seconds;            // detector time per frame
+  // visible: the share of the hand's pixels seen (1 where the dataset does not say)
   void add(int shown, const vision::HandDetection& d, const perception::GestureTruth& t,
-           double seconds);
-  double accuracy(int g) const;  // detected as itself / shown
+           double seconds, double visible = 1.0);
+  double accuracy(int g) const;       // detected as itself / shown
+  double accuracy_seen(int g) const;  // the same, of the views with the hand seen
   nlohmann::json json() const;
   std::string text() const;
 };

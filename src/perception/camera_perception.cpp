@@ -69,7 +69,8 @@ std::optional<task::Target> CameraPerception::target_of(const Eigen::Vector3d& q
   return best;
 }
 
-cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat& seen_depth) {
+cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat& seen_depth,
+                                     cv::Mat& occluders) {
   // depth and ids only: no shadows or shading for a mask (issue 16)
   const render::Frame f = renderer_.render(
       workspace_.robot_bodies(sim_, world_.task().held_leg()), camera, render::Shading::geometry);
@@ -78,6 +79,8 @@ cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat
   cv::Mat behind;
   cv::compare(seen_depth, f.depth - 0.02f, behind, cv::CMP_GE);
   cv::Mat mask = (f.ids > 0) & behind;
+  occluders = cv::Mat::zeros(f.depth.size(), CV_32FC1);
+  f.depth.copyTo(occluders, mask);
   // a pixel's worth of margin round the outlines
   cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), 1);
   // the empty workspace: what is seen at (or beyond) its depth
@@ -108,7 +111,8 @@ vision::HandDetection CameraPerception::look(const ShownGesture& g, const Gestur
   // the rack are skin-coloured); when it looks for the palm near a point, it also blanks
   // everything farther than the search radius from that point
   cv::Mat depth = view.frame.depth.clone();
-  depth.setTo(0.0f, known_mask(view.camera, view.frame.depth));
+  cv::Mat occluders;
+  depth.setTo(0.0f, known_mask(view.camera, view.frame.depth, occluders));
   const vision::PinholeCamera cam = pinhole(view.camera);
   if (near) {
     const double r = options_.palm_look_m;
@@ -121,7 +125,7 @@ vision::HandDetection CameraPerception::look(const ShownGesture& g, const Gestur
   // with the known scene blanked, a hand held low over the table is still a hand
   vision::DetectorOptions o = detector_.options();
   if (near) o.min_hand_height_m = 0.03;
-  const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, cam, o);
+  const vision::HandDetection d = detector_.detect(view.frame.rgb, depth, cam, o, occluders);
   last_ = d;
   if (on_view_) on_view_(view, d);
   return d;

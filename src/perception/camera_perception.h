@@ -81,8 +81,9 @@ class CameraPerception final : public task::Perception {
   // what the robot knows of what it sees from `camera`: its own body and the leg it holds
   // (its model at its joint angles: where the model is drawn and the seen depth is not nearer
   // than the model's, 2 cm) and the empty workspace (where the seen depth is at or beyond the
-  // workspace's, within background_margin_m)
-  cv::Mat known_mask(const render::Camera& camera, const cv::Mat& seen_depth);
+  // workspace's, within background_margin_m). occluders: its own bodies' depth (m) where they
+  // are seen, 0 elsewhere, which the detector joins a hand's pieces across
+  cv::Mat known_mask(const render::Camera& camera, const cv::Mat& seen_depth, cv::Mat& occluders);
   // poses and renders the hand, blanks the known (and, with `near`, all that is farther than
   // palm_look_m from it) and detects (on_view, last())
   vision::HandDetection look(const ShownGesture& g, const GestureUser& user,

@@ -18,6 +18,8 @@ using Eigen::Vector3d;
 constexpr double kFingerRadius = 0.075;
 // the most 3D points a hand is described by (a hand near the camera is subsampled)
 constexpr double kMaxPoints = 5000.0;
+// a known occluder hides a hand when it lies at least this much nearer than the hand (m)
+constexpr double kInFront = 0.02;
 
 // the depth in metres: the image itself when it is CV_32FC1, else converted into `buf`
 cv::Mat depth_in_metres(const cv::Mat& depth, cv::Mat& buf) {
@@ -86,6 +88,72 @@ Toward toward_user(const PinholeCamera& cam, const DetectorOptions& opt) {
   return t;
 }
 
+// bridge (CV_8UC1, the box's size) := 255 at the pixels of `roi` where a known occluder (occ,
+// its depth in metres, 0 elsewhere) lies in front of a hand at depth z_hand, grown by 2 pixels
+// (the depth cut's margin round what was blanked from the depth); false where there are none
+bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge) {
+  if (occ.empty()) return false;
+  const float lim = static_cast<float>(z_hand - kInFront);
+  bool any = false;
+  for (int r = 0; r < roi.height; ++r) {
+    const float* o = occ.ptr<float>(roi.y + r) + roi.x;
+    uchar* b = bridge.ptr<uchar>(r);
+    for (int c = 0; c < roi.width; ++c) {
+      b[c] = o[c] > 0.0f && o[c] < lim ? 255 : 0;
+      any = any || b[c];
+    }
+  }
+  if (any) cv::dilate(bridge, bridge, cv::Mat::ones(5, 5, CV_8U));
+  return any;
+}
+
+// Completes the hand where a known occluder hides it: along each column, then each row, a run
+// of pixels that are not the hand's (0 in `mask`), each hidden (255 in `hidden`) or without
+// depth, at least one hidden, with the hand's pixels at both ends, is the hand's, at the depth
+// linearly interpolated between the two ends (from z into zf; a row's overrides a column's).
+// mask, hidden, z and zf: views of the box; hidden is marked 128 where completed. Returns how
+// many pixels were added to `mask`.
+int complete_hidden(cv::Mat& mask, cv::Mat& hidden, const cv::Mat& z, cv::Mat& zf) {
+  const int rows = mask.rows, cols = mask.cols;
+  // one line (a column when `down`): i along it
+  auto line = [&](int n, int count, bool down) {
+    auto m = [&](int i) -> uchar { return down ? mask.at<uchar>(i, n) : mask.at<uchar>(n, i); };
+    auto h = [&](int i) -> uchar& { return down ? hidden.at<uchar>(i, n) : hidden.at<uchar>(n, i); };
+    auto d = [&](int i) -> float { return down ? z.at<float>(i, n) : z.at<float>(n, i); };
+    auto f = [&](int i) -> float& { return down ? zf.at<float>(i, n) : zf.at<float>(n, i); };
+    int last = -1;  // the last hand pixel
+    bool run_ok = true, run_hidden = false;
+    for (int i = 0; i < count; ++i) {
+      if (m(i)) {
+        if (last >= 0 && i > last + 1 && run_ok && run_hidden) {
+          const float a = d(last), b = d(i);
+          for (int j = last + 1; j < i; ++j) {
+            const float t = static_cast<float>(j - last) / static_cast<float>(i - last);
+            f(j) = a + t * (b - a);
+            h(j) = 128;
+          }
+        }
+        last = i;
+        run_ok = true;
+        run_hidden = false;
+        continue;
+      }
+      if (h(i)) run_hidden = true;
+      else if (d(i) > 0.0f) run_ok = false;
+    }
+  };
+  for (int c = 0; c < cols; ++c) line(c, rows, true);
+  for (int r = 0; r < rows; ++r) line(r, cols, false);
+  int added = 0;
+  for (int r = 0; r < rows; ++r) {
+    uchar* mr = mask.ptr<uchar>(r);
+    const uchar* hr = hidden.ptr<uchar>(r);
+    for (int c = 0; c < cols; ++c)
+      if (hr[c] == 128 && !mr[c]) mr[c] = 255, ++added;
+  }
+  return added;
+}
+
 }  // namespace
 
 const char* gesture_name(int g) {
@@ -148,9 +216,17 @@ struct GestureDetector::Scratch {
   cv::Mat skin_box, cut_box, box_labels, box_stats, box_centroids;
   std::vector<int> votes;
   cv::Mat z;  // the depth in metres: the caller's image or z_mm converted
+  // the known occluders' depth in metres (empty: none given), and the candidate's box's
+  // pixels they hide (grown by the depth cut's margin) and the cut and hand joined across them
+  cv::Mat occ, occ_mm, bridge, joined;
+  // the depth with the hidden pixels completed: a copy of z made the first time a frame needs
+  // it (z_fill_ready), the last candidate's completions undone before the next (fill_roi)
+  cv::Mat z_fill;
+  bool z_fill_ready = false;
+  cv::Rect fill_roi;
   // hand-sized ones (the candidate's neighbourhood, the hand's box)
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
-  cv::Mat grow[9];  // what the box's images are views of
+  cv::Mat grow[11];  // what the box's images are views of
   cv::Mat stats, centroids, hand_stats, hand_centroids;
   const cv::Mat k7 = cv::Mat::ones(7, 7, CV_8U);
   std::vector<Candidate> cands;  // in rank order
@@ -203,10 +279,11 @@ HandObservation GestureDetector::observe(const cv::Mat& bgr, const cv::Mat& dept
 
 std::vector<HandObservation> GestureDetector::observe_candidates(const cv::Mat& bgr,
                                                                 const cv::Mat& depth,
-                                                                const PinholeCamera& cam) const {
+                                                                const PinholeCamera& cam,
+                                                                const cv::Mat& occluders) const {
   return with_scratch(scratch_.get(), [&](Scratch& s) {
     std::vector<HandObservation> out;
-    find_candidates(s, bgr, depth, cam, options_);
+    find_candidates(s, bgr, depth, cam, options_, occluders);
     for (int k = 0; k < static_cast<int>(s.cands.size()); ++k)
       if (segment(s, k, bgr, cam, options_)) {
         out.push_back(s.obs);
@@ -223,9 +300,18 @@ void GestureDetector::observe_into(Scratch& s, const cv::Mat& bgr, const cv::Mat
 }
 
 void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth_in,
-                                      const PinholeCamera& cam, const DetectorOptions& opt) {
+                                      const PinholeCamera& cam, const DetectorOptions& opt,
+                                      const cv::Mat& occluders) {
   check_images(bgr, depth_in);
   s.z = depth_in_metres(depth_in, s.z_mm);
+  s.occ = cv::Mat();
+  if (!occluders.empty()) {
+    if (occluders.size() != bgr.size())
+      throw std::invalid_argument("vision: the occluders' depth and the colour image differ in size");
+    s.occ = depth_in_metres(occluders, s.occ_mm);
+  }
+  s.z_fill_ready = false;
+  s.fill_roi = cv::Rect();
   const cv::Mat& z = s.z;
   s.mask.create(bgr.size(), CV_8UC1);
   s.mask.setTo(0);
@@ -272,6 +358,11 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
     double zm = zs[zs.size() / 2];
     const double m2 = area * (zm / cam.fx) * (zm / cam.fy);  // metric area
+    // the hand is the nearest of a blob: where the forearm is joined to it (a skin-like sleeve,
+    // a bare arm) the blob's median depth is the arm's, and the hand is looked for around its
+    // nearest depths, as in a blob larger than a hand (below)
+    std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.begin() + zs.size() / 2);
+    zm = std::min(zm, zs[zs.size() / 100] + 0.09);
     if (m2 < 0.0012) continue;
     // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
     double cu = kHalf * s.centroids.at<double>(l, 0), cv_ = kHalf * s.centroids.at<double>(l, 1);
@@ -322,8 +413,13 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   obs.points_W.clear();
   obs.centroid_W = Vector3d::Zero();
   obs.features.clear();
+  obs.completed = 0;
   s.mask(s.last_roi).setTo(0);  // the candidate looked at before
   s.last_roi = cv::Rect();
+  if (s.fill_roi.area() > 0) {  // its completed depths, undone
+    s.z(s.fill_roi).copyTo(s.z_fill(s.fill_roi));
+    s.fill_roi = cv::Rect();
+  }
   if (k >= static_cast<int>(s.cands.size())) return false;
   const cv::Mat& z = s.z;
   const cv::Mat& labels = s.labels;
@@ -355,6 +451,8 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   view_of(s.grow[6], s.hand, rs, bgr.size(), CV_8UC1);
   view_of(s.grow[7], s.hand_labels, rs, bgr.size(), CV_32SC1);
   view_of(s.grow[8], s.dt, grown_rect(roi, 2, bgr.size()).size(), bgr.size(), CV_32FC1);
+  view_of(s.grow[9], s.bridge, rs, bgr.size(), CV_8UC1);
+  view_of(s.grow[10], s.joined, rs, bgr.size(), CV_8UC1);
   s.steps.cut = &s.cut_box;
   s.steps.skin = &s.skin_box;
   s.steps.z = nullptr;
@@ -367,8 +465,13 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
       for (int c = 0; c < roi.width; ++c)
         if (b[(roi.x + c) / kHalf]) m[c] = cut[c] = 0;
     }
-  const int nb = cv::connectedComponentsWithStats(s.cut_box, s.box_labels, s.box_stats,
-                                                  s.box_centroids, 8, CV_32S);
+  // the robot's own bodies in front of the candidate (its arm, the leg it holds), as it knows
+  // them, grown by 2 pixels (over the depth cut's margin round what was blanked): the hand's
+  // pieces on either side of one are joined across it
+  const bool bridged = hidden_in_front(s.occ, roi, best_z, s.bridge);
+  if (bridged) cv::bitwise_or(s.cut_box, s.bridge, s.joined);
+  const int nb = cv::connectedComponentsWithStats(bridged ? s.joined : s.cut_box, s.box_labels,
+                                                  s.box_stats, s.box_centroids, 8, CV_32S);
   // the votes of the candidate's half-resolution pixels for the full-resolution components
   std::vector<int>& votes = s.votes;
   votes.assign(static_cast<std::size_t>(nb), 0);
@@ -383,28 +486,66 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   const int blob = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
   if (votes[static_cast<std::size_t>(blob)] == 0) return false;
   cv::compare(s.box_labels, blob, s.seed, cv::CMP_EQ);
+  if (bridged) cv::bitwise_and(s.seed, s.cut_box, s.seed);  // the hand's own pixels
   cv::dilate(s.seed, s.grown, s.k7);
   cv::inRange(z_roi, best_z - 0.12, best_z + 0.12, s.near);
   cv::bitwise_and(s.skin_box, s.near, s.hand);
   cv::bitwise_and(s.hand, s.grown, s.hand);
-  // keep the largest connected part
-  const int m = cv::connectedComponentsWithStats(s.hand, s.hand_labels, s.hand_stats,
-                                                 s.hand_centroids, 8, CV_32S);
+  // keep the largest connected part (of hand pixels, joined across what hides them)
+  if (bridged) cv::bitwise_or(s.hand, s.bridge, s.joined);
+  const int m = cv::connectedComponentsWithStats(bridged ? s.joined : s.hand, s.hand_labels,
+                                                 s.hand_stats, s.hand_centroids, 8, CV_32S);
+  std::vector<int>& area = s.votes;
+  area.assign(static_cast<std::size_t>(m), 0);
+  if (bridged) {
+    for (int r = 0; r < roi.height; ++r) {
+      const uchar* h = s.hand.ptr<uchar>(r);
+      const int* l = s.hand_labels.ptr<int>(r);
+      for (int c = 0; c < roi.width; ++c)
+        if (h[c]) ++area[static_cast<std::size_t>(l[c])];
+    }
+  } else {
+    for (int l = 1; l < m; ++l) area[static_cast<std::size_t>(l)] = s.hand_stats.at<int>(l, cv::CC_STAT_AREA);
+  }
   int big = -1, big_area = 0;
   for (int l = 1; l < m; ++l)
-    if (s.hand_stats.at<int>(l, cv::CC_STAT_AREA) > big_area) {
-      big_area = s.hand_stats.at<int>(l, cv::CC_STAT_AREA);
+    if (area[static_cast<std::size_t>(l)] > big_area) {
+      big_area = area[static_cast<std::size_t>(l)];
       big = l;
     }
   if (big < 0 || big_area < opt.min_hand_pixels) return false;
   s.last_roi = roi;
   cv::Mat mask_roi = s.mask(roi);
   cv::compare(s.hand_labels, big, mask_roi, cv::CMP_EQ);
-  obs.box = cv::Rect(roi.x + s.hand_stats.at<int>(big, cv::CC_STAT_LEFT),
-                     roi.y + s.hand_stats.at<int>(big, cv::CC_STAT_TOP),
-                     s.hand_stats.at<int>(big, cv::CC_STAT_WIDTH),
-                     s.hand_stats.at<int>(big, cv::CC_STAT_HEIGHT));
-  obs.pixels = big_area;
+  const cv::Mat* zh = &z;  // the depth the hand is read from
+  if (bridged) {
+    // the pixels the occluder hides between the hand's pixels are completed
+    cv::bitwise_and(mask_roi, s.bridge, s.joined);
+    cv::bitwise_and(mask_roi, s.hand, mask_roi);
+    if (!s.z_fill_ready) s.z.copyTo(s.z_fill), s.z_fill_ready = true;
+    cv::Mat zf = s.z_fill(roi);
+    obs.completed = complete_hidden(mask_roi, s.joined, z_roi, zf);
+    if (obs.completed > 0) zh = &s.z_fill, s.fill_roi = roi;
+  }
+  if (bridged) {  // the hand's box and pixels, completed
+    int x0 = roi.width, y0 = roi.height, x1 = -1, y1 = -1;
+    obs.pixels = 0;
+    for (int r = 0; r < roi.height; ++r) {
+      const uchar* mr = mask_roi.ptr<uchar>(r);
+      for (int c = 0; c < roi.width; ++c)
+        if (mr[c]) {
+          ++obs.pixels;
+          x0 = std::min(x0, c), y0 = std::min(y0, r), x1 = std::max(x1, c), y1 = std::max(y1, r);
+        }
+    }
+    obs.box = cv::Rect(roi.x + x0, roi.y + y0, x1 - x0 + 1, y1 - y0 + 1);
+  } else {
+    obs.box = cv::Rect(roi.x + s.hand_stats.at<int>(big, cv::CC_STAT_LEFT),
+                       roi.y + s.hand_stats.at<int>(big, cv::CC_STAT_TOP),
+                       s.hand_stats.at<int>(big, cv::CC_STAT_WIDTH),
+                       s.hand_stats.at<int>(big, cv::CC_STAT_HEIGHT));
+    obs.pixels = big_area;
+  }
   obs.found = true;
 
   // 3D points (world): every pixel's, or every k-th row and column's for a hand near the
@@ -415,7 +556,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   for (int r = obs.box.y; r < obs.box.y + obs.box.height; r += step)
     for (int c = obs.box.x; c < obs.box.x + obs.box.width; c += step)
       if (obs.mask.at<uchar>(r, c)) {
-        const Vector3d p = cam.unproject(c, r, z.at<float>(r, c));
+        const Vector3d p = cam.unproject(c, r, zh->at<float>(r, c));
         obs.points_W.push_back(p);
         sum += p;
       }
@@ -424,9 +565,9 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
     return false;
   }
   obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
-  cut_at_wrist(obs, z, cam);
+  cut_at_wrist(obs, *zh, cam);
 
-  hand_features(obs, z, cam, best_z, opt, s.contours, s.hull, s.outline, s.dt);
+  hand_features(obs, *zh, cam, best_z, opt, s.contours, s.hull, s.outline, s.dt);
   return true;
 }
 
@@ -437,16 +578,17 @@ HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
 }
 
 HandDetection GestureDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
-                                      const PinholeCamera& cam, const DetectorOptions& opt) const {
+                                      const PinholeCamera& cam, const DetectorOptions& opt,
+                                      const cv::Mat& occluders) const {
   return with_scratch(scratch_.get(),
-                      [&](Scratch& s) { return detect_with(s, bgr, depth, cam, opt); });
+                      [&](Scratch& s) { return detect_with(s, bgr, depth, cam, opt, occluders); });
 }
 
 HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
-                                           const PinholeCamera& cam,
-                                           const DetectorOptions& opt) const {
+                                           const PinholeCamera& cam, const DetectorOptions& opt,
+                                           const cv::Mat& occluders) const {
   HandDetection det;
-  find_candidates(s, bgr, depth, cam, opt);
+  find_candidates(s, bgr, depth, cam, opt, occluders);
   // each candidate in turn, the nearest first, segmented and classified: one that most of the
   // forest's trees call "not a hand" (a sleeve, a leg, the body) is passed over, and the hand
   // is the one whose best gesture has the largest share of the votes for a gesture; one that
@@ -502,9 +644,7 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
   palm_pts.clear();
   // a first guess of the palm centre: the point of the mask deepest inside (the features'
   // distance transform)
-  const cv::Point in = obs.core;
-  const cv::Mat& z = s.z;
-  Vector3d core = cam.unproject(in.x, in.y, z.at<float>(in.y, in.x));
+  const Vector3d core = obs.core_W;
   Vector3d sum = Vector3d::Zero();
   for (const Vector3d& p : obs.points_W)
     if ((p - core).norm() < 0.045) {

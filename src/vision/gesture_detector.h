@@ -92,6 +92,8 @@ struct HandObservation {
   std::vector<Eigen::Vector3d> points_W;  // the hand pixels' 3D points (subsampled)
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
   cv::Point core;               // the mask's innermost pixel (the palm's core)
+  Eigen::Vector3d core_W = Eigen::Vector3d::Zero();  // its 3D point
+  int completed = 0;  // mask pixels hidden by a known occluder and completed (of `pixels`)
   std::vector<float> features;  // kFeatureSize values
 };
 
@@ -121,12 +123,16 @@ class GestureDetector {
 
   // bgr: CV_8UC3; depth: CV_32FC1 in metres or CV_16UC1 in millimetres, 0 = no depth; both
   // the same size. Throws std::invalid_argument for images of the wrong type or size.
+  // occluders (optional, the same size and types as depth): the depth of what the robot knows
+  // lies in the view and has blanked from `depth` (its own arm, the leg it holds; 0
+  // elsewhere). Where such a body lies in front of a hand, the hand's pieces on either side
+  // of it are one hand, and the pixels it hides between them are completed (docs/vision.md).
   // Reuses the detector's scratch images: after the first frame of a size, a frame allocates
   // no full-frame image of its own.
   HandDetection detect(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam) const;
   // the same with other options than the detector's own (the classifier stays the same)
   HandDetection detect(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
-                       const DetectorOptions& options) const;
+                       const DetectorOptions& options, const cv::Mat& occluders = {}) const;
   // the segmentation and features alone of the first candidate (the skin blob most in front)
   HandObservation observe(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam) const;
   HandObservation observe(const cv::Mat& bgr, const cv::Mat& depth, const PinholeCamera& cam,
@@ -134,7 +140,8 @@ class GestureDetector {
   // every candidate detect() looks at (up to three, the most in front first), each segmented
   // as a hand; those not found are left out
   std::vector<HandObservation> observe_candidates(const cv::Mat& bgr, const cv::Mat& depth,
-                                                  const PinholeCamera& cam) const;
+                                                  const PinholeCamera& cam,
+                                                  const cv::Mat& occluders = {}) const;
 
   // the label of a candidate that is not a hand (a sleeve, a leg, the body), beside 0..5
   static constexpr int kNotAHand = kGestures;
@@ -153,7 +160,8 @@ class GestureDetector {
                     const DetectorOptions& options) const;
   // the frame's hand candidates into s, in rank order
   static void find_candidates(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
-                              const PinholeCamera& cam, const DetectorOptions& options);
+                              const PinholeCamera& cam, const DetectorOptions& options,
+                              const cv::Mat& occluders = {});
   // s.obs from candidate k; false when no hand is found there
   static bool segment(Scratch& s, int k, const cv::Mat& bgr, const PinholeCamera& cam,
                       const DetectorOptions& options);
@@ -161,7 +169,8 @@ class GestureDetector {
   // (of a trained detector); false (scores 0) when most trees vote "not a hand"
   bool classify(const HandObservation& obs, std::array<double, kGestures>& scores) const;
   HandDetection detect_with(Scratch& s, const cv::Mat& bgr, const cv::Mat& depth,
-                            const PinholeCamera& cam, const DetectorOptions& options) const;
+                            const PinholeCamera& cam, const DetectorOptions& options,
+                            const cv::Mat& occluders) const;
 
   DetectorOptions options_;
   std::unique_ptr<Model> model_;

@@ -184,6 +184,7 @@ void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& 
   const float zi = z.at<float>(in.y, in.x);
   const double zc = zi > 0 ? zi : z_ref;
   const Vector3d core = cam.unproject(in.x, in.y, zc);
+  obs.core_W = core;
   const double palm = std::max(inside * zc / cam.fx, 1e-3);
   std::array<double, kRays> ray{};
   for (const Vector3d& p : obs.points_W) {

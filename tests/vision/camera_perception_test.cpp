@@ -97,13 +97,20 @@ TEST(CameraPerceptionLoop, AMisreadFrameReachesTheLoopAsWhatWasRead) {
       ASSERT_TRUE(rig.camera->last().has_value());
       const vision::HandDetection& read = *rig.camera->last();
       const bool thumb = read.gesture == vision::kThumbUp || read.gesture == vision::kThumbDown;
-      if (read.gesture < 0 || thumb != (shown.kind == task::Sign::Kind::feedback)) {
-        // nothing read, below the threshold, or a sign of the other kind: the user repeats
+      const bool unknown = !thumb && vocab_gesture(rig.sc, read.gesture) < 0;
+      if (read.gesture < 0 || unknown || thumb != (shown.kind == task::Sign::Kind::feedback)) {
+        // nothing read, below the threshold, a hand shape not in the vocabulary or a sign of
+        // the other kind: the user repeats
         EXPECT_TRUE(d.discarded) << "sign " << i;
         ++discards;
         continue;
       }
-      ASSERT_FALSE(d.discarded) << "sign " << i;
+      if (read.gesture == vision::kPointing && d.discarded) {
+        // pointing read, but at no leg or location the robot knows: the user repeats
+        ++discards;
+        continue;
+      }
+      ASSERT_FALSE(d.discarded) << "sign " << i << ": read " << vision::gesture_name(read.gesture);
       EXPECT_DOUBLE_EQ(d.confidence, read.confidence);
       if (thumb) {
         // the feedback the detector read, right or wrong

@@ -261,12 +261,15 @@ struct HeldOut {
       const auto s = scene().sample(20240606, i, perception::Split::held_out, perception::SensorSpec{});
       // the depth as the dataset stores it (millimetres)
       const cv::Mat depth = render::depth_to_mm16(s.view.frame.depth);
+      // and what Robin knows it blanked from it (the leg it holds), as the loop gives it
+      const cv::Mat occluders =
+          s.occluders.empty() ? cv::Mat() : render::depth_to_mm16(s.occluders);
       const auto t0 = std::chrono::steady_clock::now();
-      const vision::HandDetection d =
-          det.detect(s.view.frame.rgb, depth, perception::pinhole(s.view.camera));
+      const vision::HandDetection d = det.detect(s.view.frame.rgb, depth,
+                                                 perception::pinhole(s.view.camera), det.options(), occluders);
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      tally.add(static_cast<int>(s.view.truth.gesture), d, s.view.truth, secs);
+      tally.add(static_cast<int>(s.view.truth.gesture), d, s.view.truth, secs, s.visible);
     }
     std::cout << tally.text();
   }
