@@ -591,6 +591,7 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
                            {"best", vision::gesture_name(det_r.best)},
                            {"confidence", det_r.confidence},
                            {"visible", it.visible},
+                           {"scores", det_r.scores},
                            {"pixels", det_r.pixels}});
     }
   // the figures at the dataset's own noise (or the first scale given), and the sweep
