@@ -25,7 +25,8 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kFormat = "pilsim-gestures-1";
+// 2: each sample's _known.png and _workspace.png (what Robin knows of the view)
+constexpr const char* kFormat = "pilsim-gestures-2";
 // training: a candidate with a point this near the true palm centre (m) is the hand; one
 // with none nearer than kClearOfThePalm is not a hand (between: left out)
 constexpr double kOnThePalm = 0.035;
@@ -56,7 +57,6 @@ struct Labelled {
   std::string id;
   int index = 0;  // i of the sample (its streams)
   int gesture = 0;
-  bool occluded = false;  // Robin held a leg in the view: _occluders.png is its depth
   double visible = 1.0;   // the share of the hand's pixels seen (1 where not recorded)
   Eigen::Vector2d motion_px = Eigen::Vector2d::Zero();
   vision::PinholeCamera cam;
@@ -102,7 +102,6 @@ Dataset read_dataset(const std::string& dir) {
       const auto g = vision::gesture_from_name(j.at("gesture").get<std::string>());
       if (!g || *g < 0) throw InputError("unknown gesture '" + j.at("gesture").dump() + "'");
       it.gesture = *g;
-      if (j.contains("scene")) it.occluded = j.at("scene").value("occluders", false);
       it.visible = j.value("visible", 1.0);
       it.cam.fx = fx;
       it.cam.fy = fy;
@@ -130,10 +129,11 @@ Dataset read_dataset(const std::string& dir) {
   return d;
 }
 
-// a sample's images: colour, depth and the known occluders' depth (empty where the sample
-// has none)
+// a sample's images: colour and depth, and what Robin knows of the view (its bodies' and the
+// empty workspace's depth, m); then, as the detector is given them, the depth with what it
+// knows blanked and the occluders
 struct Images {
-  cv::Mat rgb, depth, occluders;
+  cv::Mat rgb, depth, known, workspace, occluders;
 };
 
 cv::Mat read_depth(const std::string& file) {
@@ -149,7 +149,8 @@ Images read_images(const Dataset& d, const Labelled& it) {
   im.rgb = cv::imread(base + "_rgb.png", cv::IMREAD_COLOR);
   if (im.rgb.empty()) throw InputError(base + "_rgb.png: cannot be read");
   im.depth = read_depth(base + "_depth.png");
-  if (it.occluded) im.occluders = read_depth(base + "_occluders.png");
+  read_depth(base + "_known.png").convertTo(im.known, CV_32FC1, 0.001);
+  read_depth(base + "_workspace.png").convertTo(im.workspace, CV_32FC1, 0.001);
   return im;
 }
 
@@ -157,28 +158,34 @@ Images read_images(const Dataset& d, const Labelled& it) {
 double dataset_noise(const Dataset& d) { return d.meta.value("noise_scale", 0.0); }
 
 // the frame the detector gets: the images as stored (scale < 0), or an ideal dataset's images
-// through the sensor at `scale`, with the sample's own sensor stream
+// through the sensor at `scale`, with the sample's own sensor stream; then what Robin knows of
+// the view blanked from the depth, as in the loop
 Images sensed_images(const Dataset& d, const Labelled& it, double scale,
                      const perception::SensorSpec& spec, const std::string& stream) {
   Images im = read_images(d, it);
-  if (scale < 0) return im;
+  perception::SensorSpec sp = spec;
+  sp.noise_scale = scale < 0 ? dataset_noise(d) : scale;
   render::Frame f;
   f.rgb = im.rgb;
   im.depth.convertTo(f.depth, CV_32FC1, 0.001);
+  if (scale < 0) {
+    const RobotDepth r = robot_depth(f.depth, im.known, im.workspace, sp);
+    im.depth = r.depth;
+    im.occluders = r.occluders;
+    return im;
+  }
   perception::SensorMotion m;
   m.px = it.motion_px;
   const std::string base = (fs::path(d.dir) / it.id).string();
   m.mask = cv::imread(base + "_moving.png", cv::IMREAD_GRAYSCALE);
   if (m.mask.empty() && it.motion_px.norm() > 0)
     throw InputError(base + "_moving.png: cannot be read");
-  perception::SensorSpec sp = spec;
-  sp.noise_scale = scale;
   pil::Rng rng = pil::Rng::derive(d.meta.value("seed", std::uint64_t{1}), stream);
   perception::apply_sensor(f, sp, m, rng);
-  // what Robin blanked stays blank (it blanks after the sensor in the loop)
-  if (!im.occluders.empty()) f.depth.setTo(0.0f, im.occluders > 0);
+  const RobotDepth r = robot_depth(f.depth, im.known, im.workspace, sp);
   im.rgb = f.rgb;
-  im.depth = f.depth;
+  im.depth = r.depth;
+  im.occluders = r.occluders;
   return im;
 }
 
@@ -197,98 +204,6 @@ std::vector<double> scales_for(const Dataset& d, const std::vector<double>& give
 
 std::string default_detector_model() {
   return (fs::path(asset_root()) / "assets/models/gesture_detector.yml.gz").string();
-}
-
-struct GestureScene::Impl {
-  std::unique_ptr<Physical> phys;
-  render::Intrinsics K;
-  std::unique_ptr<render::HeadlessContext> context;
-  std::unique_ptr<render::Renderer> renderer;
-};
-
-GestureScene::GestureScene(const Scenario& sc) : impl_(std::make_unique<Impl>()) {
-  impl_->phys = make_physical(sc, nullptr);
-  impl_->K = intrinsics(sc);
-  impl_->context = render::HeadlessContext::create();
-  impl_->renderer = std::make_unique<render::Renderer>(asset_root());
-}
-
-GestureScene::~GestureScene() = default;
-
-const std::string& GestureScene::driver() const { return impl_->context->description(); }
-
-GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception::Split split,
-                                          const perception::SensorSpec& sensor) {
-  Sample s;
-  const std::string n = std::to_string(i);
-  pil::Rng user_rng = pil::Rng::derive(seed, "gesture_user/" + n);
-  pil::Rng scene_rng = pil::Rng::derive(seed, "gesture_scene/" + n);
-  pil::Rng pose_rng = pil::Rng::derive(seed, "gesture_pose/" + n);
-  s.user = perception::draw_gesture_user(user_rng, split);
-  sim::SimWorld& world = *impl_->phys->sim;
-  perception::ShownGesture shown;
-  shown.gesture = static_cast<sim::Gesture>(i % sim::kGestures);
-  const auto targets = perception::pointing_targets(world);
-  const Eigen::Vector3d target = targets[scene_rng.below(targets.size())];
-  if (shown.gesture == sim::Gesture::pointing) shown.target = target;
-  s.gaze_offset = Eigen::Vector3d(scene_rng.uniform(-0.05, 0.05), scene_rng.uniform(-0.05, 0.05),
-                                  scene_rng.uniform(-0.05, 0.05));
-  // one view in ten: Robin holds a leg across the line of sight, hiding part of the hand
-  const bool occlude = scene_rng.uniform() < 0.1;
-  const double o_along = scene_rng.uniform(0.08, 0.2), o_side = scene_rng.uniform(-0.07, 0.07),
-               o_angle = scene_rng.uniform(0.0, M_PI);
-  perception::look_for_gesture(world, s.gaze_offset);
-  if (occlude) {
-    const render::Camera head = perception::head_camera(world, impl_->K);
-    const Eigen::Vector3d c = head.X_WC.translation();
-    const Eigen::Vector3d palm = perception::gesture_spot(world.scene(), head, s.user.scene.distance);
-    const Eigen::Vector3d los = (palm - c).normalized();
-    const Eigen::Vector3d right = los.cross(Eigen::Vector3d::UnitZ()).normalized();
-    const Eigen::Vector3d up = right.cross(los);
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    const Eigen::Vector3d axis = std::cos(o_angle) * right + std::sin(o_angle) * up;
-    X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-    const double along = std::min(o_along, 0.6 * s.user.scene.distance);
-    X.translation() = palm + s.user.scene.offset - along * los +
-                      o_side * (std::sin(o_angle) * right - std::cos(o_angle) * up);
-    s.user.scene.held_leg = X;
-  }
-  s.view = perception::render_gesture(world, *impl_->renderer, impl_->K, shown, s.user, pose_rng);
-  // how much of the hand is seen: its pixels in the frame, of those it has drawn alone
-  {
-    std::vector<render::Body> hand;
-    for (const render::Body& b : perception::gesture_bodies(world, s.view.truth.hand, s.user.scene))
-      if (b.name.rfind("user_hand", 0) == 0) hand.push_back(b);
-    const render::Frame alone =
-        impl_->renderer->render(hand, s.view.camera, render::Shading::geometry);
-    std::vector<uchar> is_hand(s.view.frame.names.size() + 1, 0);
-    for (std::size_t b = 0; b < s.view.frame.names.size(); ++b)
-      is_hand[b + 1] = s.view.frame.names[b].rfind("user_hand", 0) == 0;
-    int seen = 0;
-    for (int r = 0; r < s.view.frame.ids.rows; ++r) {
-      const int* id = s.view.frame.ids.ptr<int>(r);
-      for (int c = 0; c < s.view.frame.ids.cols; ++c)
-        if (id[c] > 0 && static_cast<std::size_t>(id[c]) < is_hand.size() && is_hand[id[c]]) ++seen;
-    }
-    const int whole = cv::countNonZero(alone.ids > 0);
-    s.visible = whole > 0 ? std::min(1.0, static_cast<double>(seen) / whole) : 0.0;
-  }
-  // the robot knows the leg it holds and blanks it from the depth (as CameraPerception does),
-  // keeping its depth for the detector
-  for (std::size_t b = 0; b < s.view.frame.names.size(); ++b)
-    if (s.view.frame.names[b] == "held_leg") {
-      const cv::Mat leg = s.view.frame.ids == static_cast<int>(b + 1);
-      if (cv::countNonZero(leg) == 0) continue;
-      s.occluders = cv::Mat::zeros(s.view.frame.depth.size(), CV_32FC1);
-      s.view.frame.depth.copyTo(s.occluders, leg);
-      s.view.frame.depth.setTo(0.0f, leg);
-    }
-  pil::Rng motion_rng = pil::Rng::derive(seed, "gesture_motion/" + n);
-  s.velocity = perception::draw_hand_velocity(motion_rng, 0.05);
-  pil::Rng sensor_rng = pil::Rng::derive(seed, "sensor/" + n);
-  s.motion = perception::sense(s.view, sensor, s.velocity, sensor_rng);
-  if (!s.occluders.empty()) s.view.frame.depth.setTo(0.0f, s.occluders > 0);
-  return s;
 }
 
 void EvalTally::add(int shown, const vision::HandDetection& d, const perception::GestureTruth& t,
@@ -430,8 +345,9 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
                         (tmp / (id + "_depth.png")).string());
       // what moves during the exposure, for applying the sensor to an ideal dataset later
       render::write_png(s.motion.mask, (tmp / (id + "_moving.png")).string());
-      if (!s.occluders.empty())
-        render::write_png(render::depth_to_mm16(s.occluders), (tmp / (id + "_occluders.png")).string());
+      // what Robin knows of the view, blanked from the depth before the detector sees it
+      render::write_png(render::depth_to_mm16(s.known), (tmp / (id + "_known.png")).string());
+      render::write_png(render::depth_to_mm16(s.workspace), (tmp / (id + "_workspace.png")).string());
       const perception::GestureTruth& t = s.view.truth;
       const sim::HandShape& h = t.hand.world;
       json j;
@@ -469,8 +385,7 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
                     {"distance", v.distance},
                     {"offset", vec(v.offset)},
                     {"gaze_offset", vec(s.gaze_offset)},
-                    {"held_leg", v.held_leg.has_value()},
-                    {"occluders", !s.occluders.empty()}};
+                    {"held_leg", v.held_leg.has_value()}};
       labels << j.dump() << "\n";
       if (!a.quiet && (i + 1) % 100 == 0) std::cerr << "  " << (i + 1) << "/" << a.n << "\n";
     }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/gesture_scene.h"
 #include "app/scenario.h"
 #include "perception/gesture_view.h"
 #include "perception/sensor_model.h"
@@ -50,41 +51,6 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario);
 
 // the shipped model: assets/models/gesture_detector.yml.gz under the asset root
 std::string default_detector_model();
-
-// The scene the samples are drawn in: the scenario's physical world with Robin at its start,
-// a headless context and a renderer. Sample i of (seed, split) is the same whenever drawn.
-class GestureScene {
- public:
-  explicit GestureScene(const Scenario& sc);
-  ~GestureScene();
-  struct Sample {
-    perception::GestureUser user;
-    perception::GestureView view;  // the frame as the sensor delivered it
-    Eigen::Vector3d gaze_offset;
-    Eigen::Vector3d velocity;      // the hand's, during the exposure (m/s)
-    perception::SensorMotion motion;
-    // the depth (m) of what Robin knows it blanked from the frame's depth (the leg it holds),
-    // 0 elsewhere; empty when it blanked nothing
-    cv::Mat occluders;
-    // the share of the hand's pixels seen in the frame: the rest is hidden by what lies in
-    // front of it (the leg Robin holds, its arm)
-    double visible = 1.0;
-  };
-  // sample i: its user, scene and pose from the seed's streams "gesture_user/i",
-  // "gesture_scene/i", "gesture_pose/i", the hand's motion from "gesture_motion/i" and the
-  // sensor's draws from "sensor/i"
-  Sample sample(std::uint64_t seed, int i, perception::Split split,
-                const perception::SensorSpec& sensor);
-  const std::string& driver() const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-// a view whose hand has at least this share of its pixels seen (not hidden by what lies in
-// front of it) shows its gesture; one less seen may not (docs/vision.md, "Evaluation")
-inline constexpr double kHandSeen = 0.5;
 
 // the tally of an evaluation
 struct EvalTally {

@@ -1,6 +1,7 @@
 #include "perception/camera_perception.h"
 
 #include "perception/scene_view.h"
+#include "perception/self_filter.h"
 
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -74,28 +75,8 @@ cv::Mat CameraPerception::known_mask(const render::Camera& camera, const cv::Mat
   // depth and ids only: no shadows or shading for a mask (issue 16)
   const render::Frame f = renderer_.render(
       workspace_.robot_bodies(sim_, world_.task().held_leg()), camera, render::Shading::geometry);
-  // its own body is what is seen where its model says it is, at its depth: a hand held in
-  // front of the arm is nearer than the arm and stays
-  cv::Mat behind;
-  cv::compare(seen_depth, f.depth - 0.02f, behind, cv::CMP_GE);
-  cv::Mat mask = (f.ids > 0) & behind;
-  occluders = cv::Mat::zeros(f.depth.size(), CV_32FC1);
-  f.depth.copyTo(occluders, mask);
-  // a pixel's worth of margin round the outlines
-  cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), 1);
-  // the empty workspace: what is seen at (or beyond) its depth
-  const cv::Mat bg = workspace_.expected_depth(camera);
-  for (int v = 0; v < mask.rows; ++v) {
-    const float* b = bg.ptr<float>(v);
-    const float* z = seen_depth.ptr<float>(v);
-    uchar* m = mask.ptr<uchar>(v);
-    for (int u = 0; u < mask.cols; ++u) {
-      if (b[u] <= 0.0f || z[u] <= 0.0f) continue;
-      const double tol = options_.background_margin_m + 3.0 * axial_sigma_m(options_.sensor, b[u]);
-      if (z[u] >= b[u] - tol) m[u] = 255;
-    }
-  }
-  return mask;
+  return self_filter_mask(seen_depth, f.depth, workspace_.expected_depth(camera),
+                          options_.background_margin_m, options_.sensor, occluders);
 }
 
 vision::HandDetection CameraPerception::look(const ShownGesture& g, const GestureUser& user,

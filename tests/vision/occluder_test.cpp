@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "perception/self_filter.h"
 #include "vision/gesture_detector.h"
 
 namespace {
@@ -116,6 +117,34 @@ TEST(VisionOccluders, OccludersOfAnotherSizeAreRefused) {
   const Scene s = scene(0.55);
   const vision::GestureDetector det(options());
   EXPECT_THROW(det.observe_candidates(s.bgr, s.depth, camera(), cv::Mat::zeros(10, 10, CV_32FC1)),
+               std::invalid_argument);
+}
+
+// perception::self_filter_mask, the loop's and the datasets' blanking: Robin's body where it
+// is seen (its model's depth), grown by a pixel, is blanked and is an occluder; a hand in
+// front of it is neither; the empty workspace is blanked where seen at or beyond its depth
+TEST(VisionOccluders, TheSelfFilterBlanksWhatRobinKnowsAndHandsOverItsBodies) {
+  const cv::Size size(40, 30);
+  cv::Mat seen(size, CV_32FC1, cv::Scalar(2.0)), bodies = cv::Mat::zeros(size, CV_32FC1);
+  cv::Mat workspace(size, CV_32FC1, cv::Scalar(2.0));
+  const cv::Rect arm(5, 5, 10, 10), hand(8, 8, 3, 3), user(25, 5, 10, 20);
+  bodies(arm).setTo(1.0);
+  seen(arm).setTo(1.005);  // the arm where the model says, within the sensor's noise
+  seen(hand).setTo(0.7);   // a hand held in front of it
+  seen(user).setTo(1.5);   // the user, in front of the empty workspace
+  cv::Mat occluders;
+  const perception::SensorSpec sensor;
+  const cv::Mat m = perception::self_filter_mask(seen, bodies, workspace, 0.03, sensor, occluders);
+  EXPECT_EQ(m.at<uchar>(6, 6), 255);                  // the arm
+  EXPECT_FLOAT_EQ(occluders.at<float>(6, 6), 1.0f);   // and its model depth handed over
+  EXPECT_EQ(m.at<uchar>(9, 9), 0);                    // the hand in front of it stays
+  EXPECT_EQ(occluders.at<float>(9, 9), 0.0f);
+  EXPECT_EQ(m.at<uchar>(0, 0), 255);                  // the empty workspace
+  EXPECT_EQ(m.at<uchar>(15, 30), 0);                  // the user stays
+  EXPECT_EQ(occluders.at<float>(15, 30), 0.0f);
+  EXPECT_EQ(cv::countNonZero(occluders), 100 - 9);   // the arm less the hand
+  EXPECT_THROW(perception::self_filter_mask(seen, bodies(cv::Rect(0, 0, 4, 4)), workspace, 0.03,
+                                            sensor, occluders),
                std::invalid_argument);
 }
 

@@ -259,14 +259,13 @@ struct HeldOut {
     const int n = 360;  // 60 per class
     for (int i = 0; i < n; ++i) {
       const auto s = scene().sample(20240606, i, perception::Split::held_out, perception::SensorSpec{});
-      // the depth as the dataset stores it (millimetres)
-      const cv::Mat depth = render::depth_to_mm16(s.view.frame.depth);
-      // and what Robin knows it blanked from it (the leg it holds), as the loop gives it
-      const cv::Mat occluders =
-          s.occluders.empty() ? cv::Mat() : render::depth_to_mm16(s.occluders);
+      // the depth as the loop gives it: what Robin knows of the view (its own bodies, the leg
+      // it holds, the empty workspace) blanked, and the occluders
+      const app::RobotDepth r =
+          app::robot_depth(s.view.frame.depth, s.known, s.workspace, perception::SensorSpec{});
       const auto t0 = std::chrono::steady_clock::now();
-      const vision::HandDetection d = det.detect(s.view.frame.rgb, depth,
-                                                 perception::pinhole(s.view.camera), det.options(), occluders);
+      const vision::HandDetection d = det.detect(s.view.frame.rgb, r.depth,
+                                                 perception::pinhole(s.view.camera), det.options(), r.occluders);
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       tally.add(static_cast<int>(s.view.truth.gesture), d, s.view.truth, secs, s.visible);
