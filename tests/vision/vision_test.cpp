@@ -284,14 +284,17 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   const app::EvalTally& t = held_out().tally;
   // issue 15's users (skin tones very light to very dark, child to large adult hands, dim to
   // bright light, 0.4 to 1.2 m, skin-like and orange sleeves) through the default sensor: every
-  // class at least 80 % at the default threshold of 0.5 (docs/vision.md: 89 to 93 % on 600
-  // frames, 87 to 95 % on these 360; 83 to 95 % at 0.6; 65 % before the candidates and "not a
+  // class at least 80 % at the default threshold of 0.5, and at least 90 % of the views with
+  // the hand at least half seen (docs/vision.md: 90 to 97 % on 600 frames, 92.8 to 99.0 % half
+  // seen; on these 360 87 to 98 %, 92.7 to 98.3 % half seen; 89 to 93 % on the 600 before the
+  // occluders and the loop's self-filter in the sets, 65 % before the candidates and "not a
   // hand"; the issue's target of 97 % is not reached), and what is not read as shown is mostly
   // a discard (the user shows it again), not another gesture: at most 2 % misread (none of
   // these 360)
   int wrong = 0, n = 0;
   for (int g = 0; g < vision::kGestures; ++g) {
     EXPECT_GE(t.accuracy(g), 0.80) << vision::gesture_name(g) << "\n" << t.text();
+    EXPECT_GE(t.accuracy_seen(g), 0.90) << vision::gesture_name(g) << "\n" << t.text();
     for (int c = 0; c < vision::kGestures; ++c) {
       n += t.confusion[g][c];
       if (c != g) wrong += t.confusion[g][c];
