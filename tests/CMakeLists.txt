@@ -43,7 +43,7 @@ endforeach()
 # tests/data/bad_scenarios/, generated and special files, strict command lines, --out, signals,
 # and the inputs of tests/data/fuzz_regressions/ (tools/fuzz.sh)
 foreach(case corpus generated command_line check_every_file out_checked_first interrupted
-        fuzz_regressions)
+        fuzz_regressions datasets)
   add_test(NAME bad_input.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh
            ${case} $<TARGET_FILE:pilsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(bad_input.${case} PROPERTIES LABELS cli TIMEOUT 600)

@@ -77,8 +77,14 @@ Dataset read_dataset(const std::string& dir) {
   if (!m) throw InputError(meta.string() + ": no dataset here (expected dataset.json)");
   try {
     d.meta = json::parse(m);
-    if (d.meta.value("format", "") != kFormat)
-      throw InputError(meta.string() + ": expected format '" + kFormat + "'");
+    const std::string format = d.meta.value("format", "");
+    if (format != kFormat)
+      throw InputError(meta.string() + ": format: expected '" + kFormat + "', got '" + format +
+                       "'" +
+                       (format == "pilsim-gestures-1"
+                            ? " (a dataset made before the samples kept what Robin knows of "
+                              "each view; make it again with pilsim dataset)"
+                            : ""));
   } catch (const json::exception& e) {
     throw InputError(meta.string() + ": " + e.what());
   }

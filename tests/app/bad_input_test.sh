@@ -221,6 +221,28 @@ fuzz_regressions)
   [ "$n" -ge 2 ] || fail "only $n regression inputs"
   echo "$n fuzz regression inputs replayed"
   ;;
+datasets)
+  # the detector's datasets (docs/vision.md, "Dataset format"): one of an older format, or a
+  # sample without one of its images, is refused by eval-detector and train-detector, naming
+  # the file, and nothing is written
+  "$pilsim" dataset --out "$tmp/ds" --n 6 --seed 1 --noise-scale 0 -q > /dev/null || fail "dataset"
+  cp -r "$tmp/ds" "$tmp/old"
+  sed -i 's/pilsim-gestures-2/pilsim-gestures-1/' "$tmp/old/dataset.json"
+  for cmd in "eval-detector $tmp/old --json $tmp/o/eval.json" "train-detector $tmp/old --out $tmp/o/m.yml.gz"; do
+    # shellcheck disable=SC2086
+    expect_bad "$tmp/old/dataset.json" "format: expected 'pilsim-gestures-2', got 'pilsim-gestures-1'" "$pilsim" $cmd
+  done
+  for img in known workspace depth; do
+    rm -rf "$tmp/broken" && cp -r "$tmp/ds" "$tmp/broken" && rm "$tmp/broken/00003_$img.png"
+    expect_bad "$tmp/broken/00003_$img.png" "cannot be read as 16-bit depth" \
+      "$pilsim" eval-detector "$tmp/broken" --json "$tmp/o/eval.json"
+    expect_bad "$tmp/broken/00003_$img.png" "cannot be read as 16-bit depth" \
+      "$pilsim" train-detector "$tmp/broken" --noise-scale 0,1 --out "$tmp/o/m.yml.gz"
+  done
+  # and the dataset itself reads (the broken copies were refused for what was broken)
+  "$pilsim" eval-detector "$tmp/ds" --json "$tmp/ds_eval.json" -q || fail "eval-detector of the dataset"
+  echo "datasets of an older format and with missing images refused"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "1 passed, 0 failed"
