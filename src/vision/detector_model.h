@@ -1,6 +1,7 @@
 // What the detector's parts share (gesture_detector.cpp: candidates, segmentation and
-// detection; pixel_steps.cpp: the skin test and the depth-jump cut; hand_shape.cpp: the wrist
-// cut and the features; gesture_model.cpp: the classifier, its training and its file): the
+// detection; pixel_steps.cpp: the skin test and the depth-jump cut; occluders.cpp: the hand
+// joined and completed across what the robot knows hides it; hand_shape.cpp: the wrist cut and
+// the features; gesture_model.cpp: the classifier, its training and its file): the
 // feature layout, the model file's tag and version, the class names and the forest. Not
 // installed; only src/vision/ and its tests include it.
 #pragma once
@@ -64,6 +65,22 @@ struct PixelSteps {
 // at (the hand's box at full resolution, or the frame at half).
 void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
                   int step, PixelSteps& out);
+
+// a known occluder hides a hand when it lies at least this much nearer than the hand (m)
+inline constexpr double kInFront = 0.02;
+
+// occluders.cpp: bridge (CV_8UC1, the box's size) := 255 at the pixels of `roi` where a known
+// occluder (occ, its depth in metres, 0 elsewhere) lies kInFront or more in front of a hand at
+// depth z_hand, grown by 2 pixels (the depth cut's margin round what was blanked from the
+// depth); false where there are none
+bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge);
+// Completes the hand where a known occluder hides it: along each column, then each row, a run
+// of pixels that are not the hand's (0 in `mask`), each hidden (255 in `hidden`) or without
+// depth, at least one hidden, with the hand's pixels at both ends, is the hand's, at the depth
+// linearly interpolated between the two ends (from z into zf; a row's overrides a column's).
+// mask, hidden, z and zf: views of the box; hidden is marked 128 where completed. Returns how
+// many pixels were added to `mask`.
+int complete_hidden(cv::Mat& mask, cv::Mat& hidden, const cv::Mat& z, cv::Mat& zf);
 
 // the hand's frame: at its centroid, the line of sight and world up across it
 struct Frame3 {

@@ -18,8 +18,6 @@ using Eigen::Vector3d;
 constexpr double kFingerRadius = 0.075;
 // the most 3D points a hand is described by (a hand near the camera is subsampled)
 constexpr double kMaxPoints = 5000.0;
-// a known occluder hides a hand when it lies at least this much nearer than the hand (m)
-constexpr double kInFront = 0.02;
 
 // the depth in metres: the image itself when it is CV_32FC1, else converted into `buf`
 cv::Mat depth_in_metres(const cv::Mat& depth, cv::Mat& buf) {
@@ -86,72 +84,6 @@ Toward toward_user(const PinholeCamera& cam, const DetectorOptions& opt) {
   t.gx = g.x(), t.gy = g.y(), t.gz = g.z();
   t.known = true;
   return t;
-}
-
-// bridge (CV_8UC1, the box's size) := 255 at the pixels of `roi` where a known occluder (occ,
-// its depth in metres, 0 elsewhere) lies in front of a hand at depth z_hand, grown by 2 pixels
-// (the depth cut's margin round what was blanked from the depth); false where there are none
-bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge) {
-  if (occ.empty()) return false;
-  const float lim = static_cast<float>(z_hand - kInFront);
-  bool any = false;
-  for (int r = 0; r < roi.height; ++r) {
-    const float* o = occ.ptr<float>(roi.y + r) + roi.x;
-    uchar* b = bridge.ptr<uchar>(r);
-    for (int c = 0; c < roi.width; ++c) {
-      b[c] = o[c] > 0.0f && o[c] < lim ? 255 : 0;
-      any = any || b[c];
-    }
-  }
-  if (any) cv::dilate(bridge, bridge, cv::Mat::ones(5, 5, CV_8U));
-  return any;
-}
-
-// Completes the hand where a known occluder hides it: along each column, then each row, a run
-// of pixels that are not the hand's (0 in `mask`), each hidden (255 in `hidden`) or without
-// depth, at least one hidden, with the hand's pixels at both ends, is the hand's, at the depth
-// linearly interpolated between the two ends (from z into zf; a row's overrides a column's).
-// mask, hidden, z and zf: views of the box; hidden is marked 128 where completed. Returns how
-// many pixels were added to `mask`.
-int complete_hidden(cv::Mat& mask, cv::Mat& hidden, const cv::Mat& z, cv::Mat& zf) {
-  const int rows = mask.rows, cols = mask.cols;
-  // one line (a column when `down`): i along it
-  auto line = [&](int n, int count, bool down) {
-    auto m = [&](int i) -> uchar { return down ? mask.at<uchar>(i, n) : mask.at<uchar>(n, i); };
-    auto h = [&](int i) -> uchar& { return down ? hidden.at<uchar>(i, n) : hidden.at<uchar>(n, i); };
-    auto d = [&](int i) -> float { return down ? z.at<float>(i, n) : z.at<float>(n, i); };
-    auto f = [&](int i) -> float& { return down ? zf.at<float>(i, n) : zf.at<float>(n, i); };
-    int last = -1;  // the last hand pixel
-    bool run_ok = true, run_hidden = false;
-    for (int i = 0; i < count; ++i) {
-      if (m(i)) {
-        if (last >= 0 && i > last + 1 && run_ok && run_hidden) {
-          const float a = d(last), b = d(i);
-          for (int j = last + 1; j < i; ++j) {
-            const float t = static_cast<float>(j - last) / static_cast<float>(i - last);
-            f(j) = a + t * (b - a);
-            h(j) = 128;
-          }
-        }
-        last = i;
-        run_ok = true;
-        run_hidden = false;
-        continue;
-      }
-      if (h(i)) run_hidden = true;
-      else if (d(i) > 0.0f) run_ok = false;
-    }
-  };
-  for (int c = 0; c < cols; ++c) line(c, rows, true);
-  for (int r = 0; r < rows; ++r) line(r, cols, false);
-  int added = 0;
-  for (int r = 0; r < rows; ++r) {
-    uchar* mr = mask.ptr<uchar>(r);
-    const uchar* hr = hidden.ptr<uchar>(r);
-    for (int c = 0; c < cols; ++c)
-      if (hr[c] == 128 && !mr[c]) mr[c] = 255, ++added;
-  }
-  return added;
 }
 
 }  // namespace
