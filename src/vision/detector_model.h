@@ -1,9 +1,10 @@
 // What the detector's parts share (gesture_detector.cpp: candidates, segmentation and
 // detection; pixel_steps.cpp: the skin test and the depth-jump cut; occluders.cpp: the hand
 // joined and completed across what the robot knows hides it; hand_shape.cpp: the wrist cut and
-// the features; gesture_model.cpp: the classifier, its training and its file): the
-// feature layout, the model file's tag and version, the class names and the forest. Not
-// installed; only src/vision/ and its tests include it.
+// the features; gesture_model.cpp: the classifier, its training and its file; geometry.cpp:
+// the names, the camera and the plane cut): the feature layout, the model file's tag and
+// version, the class names and the forest. Not installed; only src/vision/ and its tests
+// include it.
 #pragma once
 
 #include <opencv2/ml.hpp>

@@ -88,55 +88,6 @@ Toward toward_user(const PinholeCamera& cam, const DetectorOptions& opt) {
 
 }  // namespace
 
-const char* gesture_name(int g) {
-  if (g >= 0 && g < kGestures) return kNames[g];
-  return "none";
-}
-
-std::optional<int> gesture_from_name(std::string_view name) {
-  if (name == "none") return kNone;
-  for (int g = 0; g < kGestures; ++g)
-    if (name == kNames[g]) return g;
-  return std::nullopt;
-}
-
-Eigen::Vector3d PinholeCamera::unproject(double u, double v, double z) const {
-  return X_WC * Vector3d((u - cx) / fx * z, (v - cy) / fy * z, z);
-}
-
-std::optional<Eigen::Vector3d> PinholeCamera::project(const Eigen::Vector3d& p_W) const {
-  const Vector3d p = X_WC.inverse() * p_W;
-  if (p.z() <= 0) return std::nullopt;
-  return Vector3d(fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy, p.z());
-}
-
-std::optional<Eigen::Vector3d> intersect_plane_z(const Eigen::Vector3d& origin,
-                                                 const Eigen::Vector3d& dir, double height) {
-  if (std::abs(dir.z()) < 1e-9) return std::nullopt;
-  const double t = (height - origin.z()) / dir.z();
-  if (!(t > 0)) return std::nullopt;
-  return origin + t * dir;
-}
-
-std::optional<Eigen::Vector3d> median_point(const cv::Mat& depth_m, const cv::Mat& mask,
-                                            const PinholeCamera& cam) {
-  std::vector<float> zs;
-  double su = 0, sv = 0;
-  for (int r = 0; r < mask.rows; ++r)
-    for (int c = 0; c < mask.cols; ++c) {
-      const float z = depth_m.at<float>(r, c);
-      if (mask.at<uchar>(r, c) && z > 0) {
-        zs.push_back(z);
-        su += c;
-        sv += r;
-      }
-    }
-  if (zs.empty()) return std::nullopt;
-  const double n = static_cast<double>(zs.size());
-  std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
-  return cam.unproject(su / n, sv / n, zs[zs.size() / 2]);
-}
-
 struct GestureDetector::Scratch {
   std::mutex busy;
   // full-frame images, reallocated only when the frame size changes
