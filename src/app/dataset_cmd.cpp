@@ -174,20 +174,16 @@ Images sensed_images(const Dataset& d, const Labelled& it, double scale,
   render::Frame f;
   f.rgb = im.rgb;
   im.depth.convertTo(f.depth, CV_32FC1, 0.001);
-  if (scale < 0) {
-    const RobotDepth r = robot_depth(f.depth, im.known, im.workspace, sp);
-    im.depth = r.depth;
-    im.occluders = r.occluders;
-    return im;
+  if (scale >= 0) {
+    perception::SensorMotion m;
+    m.px = it.motion_px;
+    const std::string base = (fs::path(d.dir) / it.id).string();
+    m.mask = cv::imread(base + "_moving.png", cv::IMREAD_GRAYSCALE);
+    if (m.mask.empty() && it.motion_px.norm() > 0)
+      throw InputError(base + "_moving.png: cannot be read");
+    pil::Rng rng = pil::Rng::derive(d.meta.value("seed", std::uint64_t{1}), stream);
+    perception::apply_sensor(f, sp, m, rng);
   }
-  perception::SensorMotion m;
-  m.px = it.motion_px;
-  const std::string base = (fs::path(d.dir) / it.id).string();
-  m.mask = cv::imread(base + "_moving.png", cv::IMREAD_GRAYSCALE);
-  if (m.mask.empty() && it.motion_px.norm() > 0)
-    throw InputError(base + "_moving.png: cannot be read");
-  pil::Rng rng = pil::Rng::derive(d.meta.value("seed", std::uint64_t{1}), stream);
-  perception::apply_sensor(f, sp, m, rng);
   const RobotDepth r = robot_depth(f.depth, im.known, im.workspace, sp);
   im.rgb = f.rgb;
   im.depth = r.depth;

@@ -47,11 +47,9 @@ GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception:
   s.user = perception::draw_gesture_user(user_rng, split);
   sim::SimWorld& world = *impl_->phys->sim;
   if (impl_->workspace_seed != seed) {
-    const sim::SceneSpec& sc = world.scene();
-    std::vector<Eigen::Vector3d> looks{perception::gesture_gaze_point(sc), sc.user_palm_handover};
-    if (!sc.locations.empty()) looks.push_back(sc.location(0));
     pil::Rng rng = pil::Rng::derive(seed, "workspace");
-    impl_->workspace.capture(world, *impl_->renderer, impl_->K, looks, sensor, rng);
+    impl_->workspace.capture(world, *impl_->renderer, impl_->K,
+                             perception::workspace_looks(world.scene()), sensor, rng);
     impl_->workspace_seed = seed;
   }
   perception::ShownGesture shown;
@@ -82,10 +80,12 @@ GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception:
     s.user.scene.held_leg = X;
   }
   s.view = perception::render_gesture(world, *impl_->renderer, impl_->K, shown, s.user, pose_rng);
+  const std::vector<render::Body> drawn =
+      perception::gesture_bodies(world, s.view.truth.hand, s.user.scene);
   // how much of the hand is seen: its pixels in the frame, of those it has drawn alone
   {
     std::vector<render::Body> hand;
-    for (const render::Body& b : perception::gesture_bodies(world, s.view.truth.hand, s.user.scene))
+    for (const render::Body& b : drawn)
       if (b.name.rfind("user_hand", 0) == 0) hand.push_back(b);
     const render::Frame alone =
         impl_->renderer->render(hand, s.view.camera, render::Shading::geometry);
@@ -105,7 +105,7 @@ GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception:
   // scene's), and the empty workspace
   {
     std::vector<render::Body> bodies = impl_->workspace.robot_bodies(world, -1);
-    for (const render::Body& b : perception::gesture_bodies(world, s.view.truth.hand, s.user.scene))
+    for (const render::Body& b : drawn)
       if (b.name == "held_leg") bodies.push_back(b);
     s.known = impl_->renderer->render(bodies, s.view.camera, render::Shading::geometry).depth;
     s.workspace = impl_->workspace.expected_depth(s.view.camera);

@@ -37,10 +37,8 @@ CameraPerception::CameraPerception(const task::TaskVocabulary& vocab, const task
   user_ = draw_gesture_user(rng_, Split::any);
   // before the user steps in, the robot looks at where gestures are shown, where it hands
   // legs over and at the table top, and keeps the depth it saw
-  const sim::SceneSpec& sc = sim_.scene();
-  std::vector<Eigen::Vector3d> looks{gesture_gaze_point(sc), sc.user_palm_handover};
-  if (!sc.locations.empty()) looks.push_back(sc.location(0));
-  workspace_.capture(sim_, renderer_, options_.K, looks, options_.sensor, sensor_rng_);
+  workspace_.capture(sim_, renderer_, options_.K, workspace_looks(sim_.scene()), options_.sensor,
+                     sensor_rng_);
 }
 
 Eigen::Vector3d CameraPerception::aim_of(const task::Target& t) const {

@@ -4,10 +4,17 @@
 #include <set>
 #include <string>
 
+#include "perception/gesture_view.h"
 #include "perception/scene_view.h"
 #include "robot/gaze.h"
 
 namespace perception {
+
+std::vector<Eigen::Vector3d> workspace_looks(const sim::SceneSpec& sc) {
+  std::vector<Eigen::Vector3d> looks{gesture_gaze_point(sc), sc.user_palm_handover};
+  if (!sc.locations.empty()) looks.push_back(sc.location(0));
+  return looks;
+}
 
 void WorkspaceModel::capture(const sim::SimWorld& world, render::Renderer& renderer,
                              const render::Intrinsics& K, const std::vector<Eigen::Vector3d>& looks,

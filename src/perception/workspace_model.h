@@ -20,6 +20,10 @@
 
 namespace perception {
 
+// where the robot looks to see the empty workspace before the user steps in: where gestures
+// are shown, where legs are handed over and the table top
+std::vector<Eigen::Vector3d> workspace_looks(const sim::SceneSpec& scene);
+
 class WorkspaceModel {
  public:
   // the robot looks at each of `looks` (world points; its head turned there by its model, the

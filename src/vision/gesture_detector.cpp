@@ -409,8 +409,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
     cv::Mat zf = s.z_fill(roi);
     obs.completed = complete_hidden(mask_roi, s.joined, z_roi, zf);
     if (obs.completed > 0) zh = &s.z_fill, s.fill_roi = roi;
-  }
-  if (bridged) {  // the hand's box and pixels, completed
+    // the hand's box and pixels, completed
     int x0 = roi.width, y0 = roi.height, x1 = -1, y1 = -1;
     obs.pixels = 0;
     for (int r = 0; r < roi.height; ++r) {
