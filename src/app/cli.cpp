@@ -317,6 +317,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(number_in(0.0, 10.0));
   eval_sc->add_option("--scenario", eva.scenario, "the scenario whose camera.sensor is applied");
+  eval_sc->add_option("--misses", eva.misses,
+                      "a new or empty folder for a picture of each frame not read right, as the "
+                      "detector got it (the first noise scale)");
   eval_sc->add_flag("--quiet,-q", eva.quiet, "print nothing");
 
   view::ViewArgs va;

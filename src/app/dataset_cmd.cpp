@@ -11,6 +11,7 @@
 
 #include "app/factory.h"
 #include "app/json_reader.h"
+#include "app/miss_picture.h"
 #include "app/outputs.h"
 #include "app/render_cmd.h"
 #include "render/context.h"
@@ -475,6 +476,9 @@ int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario) 
 }
 
 int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
+  if (!a.misses.empty() && fs::exists(a.misses) &&
+      !(fs::is_directory(a.misses) && fs::is_empty(a.misses)))
+    throw InputError("--misses " + a.misses + ": exists and is not an empty folder");
   const Dataset d = read_dataset(a.dir);
   const std::vector<double> scales = scales_for(d, a.noise_scales);
   const perception::SensorSpec spec =
@@ -492,6 +496,7 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
   if (a.threshold >= 0) det.options().confidence_threshold = a.threshold;
   std::vector<EvalTally> tallies(scales.size());
   json samples = json::array();  // the first scale's reading of each sample
+  std::vector<std::pair<std::string, std::string>> misses;  // --misses: their pictures
   for (std::size_t k = 0; k < scales.size(); ++k)
     for (const Labelled& it : d.items) {
       const Images im = sensed_images(d, it, scales[k], spec, "sensor/" + std::to_string(it.index));
@@ -510,6 +515,19 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
                            {"visible", it.visible},
                            {"scores", det_r.scores},
                            {"pixels", det_r.pixels}});
+      if (k == 0 && !a.misses.empty() && det_r.gesture != it.gesture) {
+        std::ostringstream cap;
+        cap << it.id << ": shown " << vision::gesture_name(it.gesture) << ", read "
+            << vision::gesture_name(det_r.gesture) << " (best " << vision::gesture_name(det_r.best)
+            << std::fixed << std::setprecision(2) << ", " << det_r.confidence << "), hand "
+            << std::setprecision(0) << 100 * it.visible << " % seen, noise scale "
+            << std::setprecision(2) << (scales[k] < 0 ? dataset_noise(d) : scales[k]);
+        misses.push_back(
+            {it.id + "_miss.png",
+             miss_picture(im.rgb, im.depth, im.occluders,
+                          det.observe_candidates(im.rgb, im.depth, it.cam, im.occluders),
+                          cap.str())});
+      }
     }
   // the figures at the dataset's own noise (or the first scale given), and the sweep
   json j = tallies.front().json();
@@ -550,9 +568,16 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
   }
   files.insert(files.begin(), {op.filename().string(), j.dump(2) + "\n"});
   write_files(op.parent_path().string(), files);
+  if (!a.misses.empty()) {
+    fs::create_directories(a.misses);
+    write_files(a.misses, misses);
+  }
   if (!a.quiet) {
     std::cout << "eval-detector " << a.dir << ":\n" << tallies.front().text() << sweep_text;
     std::cout << "  wrote " << out << (files.size() > 1 ? ", " + files[1].first : "") << "\n";
+    if (!a.misses.empty())
+      std::cout << "  wrote " << misses.size() << " pictures of the misses into " << a.misses
+                << "\n";
   }
   return 0;
 }

@@ -42,6 +42,8 @@ struct EvalArgs {
   // images as stored. Several: a sweep (eval.json's "noise_sweep", DIR/noise_sweep.png)
   std::vector<double> noise_scales;
   std::string scenario;  // whose camera.sensor is applied ("" = the default scenario)
+  // "" or a folder: a picture of each frame not read right (the first scale), ID_miss.png
+  std::string misses;
   bool quiet = false;
 };
 

@@ -46,15 +46,17 @@ Vector3d hsv(double h, double s, double v) {
 }
 
 // a value in [lo, hi) taken from alternating bands: `bands` equal bands, the even ones for
-// training and the odd ones held out; `any` uses the whole range
+// training and the odd ones held out; `any` uses the whole range. A range with ends (a
+// length, a distance, not an angle) has an odd number of bands, so that both its ends are
+// training's and every held-out band lies between two that training saw: the in-range set
+// asks the detector to interpolate, the shifted one to extrapolate
 double banded(pil::Rng& rng, double lo, double hi, int bands, Split split) {
   const double u = rng.uniform();
   const double w = (hi - lo) / bands;
-  const int half = (bands + 1) / 2;
-  const int k_draw = static_cast<int>(rng.below(static_cast<std::uint64_t>(half)));
+  const int n = split == Split::held_out ? bands / 2 : (bands + 1) / 2;
+  const int k_draw = static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
   if (split == Split::any) return lo + u * (hi - lo);
-  int k = 2 * k_draw + (split == Split::held_out ? 1 : 0);
-  if (k >= bands) k = bands - 1 - (split == Split::held_out ? 0 : 1);
+  const int k = 2 * k_draw + (split == Split::held_out ? 1 : 0);
   return lo + (k + u) * w;
 }
 
@@ -101,10 +103,10 @@ GestureUser draw_gesture_user(pil::Rng& rng, Split split) {
   // the hand: pose noise as draw_hand_params draws it; the length (a child's to a large
   // adult's), the skin tone and the wrist's habitual turn and tilt from the split's ranges
   u.hand = draw_hand_params(rng, true);
-  const double len = banded(rng, 0.135, 0.21, 6, band);
+  const double len = banded(rng, 0.135, 0.21, kLengthBands, band);
   u.hand.length = !shifted ? len : side ? 0.115 + (len - 0.135) / 0.075 * 0.02
                                         : 0.21 + (len - 0.135) / 0.075 * 0.015;
-  const double t = banded(rng, 0.0, kToneSteps, 14, band);
+  const double t = banded(rng, 0.0, kToneSteps, kToneBands, band);
   u.hand.skin = !shifted ? tone(t)
                 : side   ? kTones[0] + (t / kToneSteps) * (kLighter - kTones[0])
                          : kTones[kToneSteps] + (t / kToneSteps) * (kDarker - kTones[kToneSteps]);
@@ -116,13 +118,13 @@ GestureUser draw_gesture_user(pil::Rng& rng, Split split) {
   SceneVariation& v = u.scene;
   // the key light: from above, an azimuth in one of 8 bands of 45 degrees around the scene,
   // an elevation of 35 to 75 degrees
-  const double az = banded(rng, 0.0, 2 * M_PI, 8, band);
+  const double az = banded(rng, 0.0, 2 * M_PI, kAzimuthBands, band);
   const double el = rng.uniform(35.0, 75.0) * kDeg;
   v.light.direction =
       -Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   // dim to bright, warm to cool, a green or magenta cast; shifted: dimmer or brighter and
   // more strongly cast than training saw
-  const double warm = banded(rng, -1.0, 1.0, 4, band) * (shifted ? 1.6 : 1.0);
+  const double warm = banded(rng, -1.0, 1.0, kWarmthBands, band) * (shifted ? 1.6 : 1.0);
   const double tint = rng.uniform(-1.0, 1.0) * (shifted ? 0.12 : 0.06);
   const double b = rng.uniform(0.0, 1.0);
   const double bright = !shifted ? 0.35 + 0.95 * b : side ? 0.2 + 0.12 * b : 1.35 + 0.2 * b;
@@ -134,7 +136,7 @@ GestureUser draw_gesture_user(pil::Rng& rng, Split split) {
   v.background = Vector3d(grey, grey * 1.02, grey * 1.05).cwiseMin(1.0);
   // the shirt and sleeves: any colour, hues in 12 bands; one user in eight wears a
   // skin-like sleeve (near the hand's own tone), one in twelve an orange one (Robin's arm's)
-  const double hue = banded(rng, 0.0, 360.0, 12, band);
+  const double hue = banded(rng, 0.0, 360.0, kHueBands, band);
   const double sat = rng.uniform(0.1, 0.85), val = rng.uniform(0.15, 0.85);
   const double kind = rng.uniform();
   const double k = rng.uniform(0.85, 1.1);
@@ -143,7 +145,7 @@ GestureUser draw_gesture_user(pil::Rng& rng, Split split) {
                           : hsv(hue, sat, val);
   // where the hand is shown: 0.4 to 1.2 m from the camera (shifted: farther), and in one
   // view in twenty near the edge of the image
-  const double dist = banded(rng, 0.4, 1.2, 8, band);
+  const double dist = banded(rng, 0.4, 1.2, kDistanceBands, band);
   v.distance = shifted ? 1.2 + (dist - 0.4) / 0.8 * 0.25 : dist;
   const bool edge = rng.uniform() < 0.05;
   const double edge_side = rng.uniform() < 0.5 ? -1.0 : 1.0;

@@ -47,6 +47,15 @@ struct GestureUser {
 enum class Split { train, held_out, shifted, any };
 const char* split_name(Split s);  // "train", "held_out", "shifted", "any"
 
+// the bands train (the even ones) and held_out (the odd ones) take of each range; a range
+// with ends has an odd number, so that its ends are training's (docs/vision.md)
+constexpr int kLengthBands = 7;    // hand length, 0.135 to 0.21 m
+constexpr int kToneBands = 15;     // skin tone on the ramp
+constexpr int kWarmthBands = 5;    // the light's colour temperature, warm to cool
+constexpr int kDistanceBands = 9;  // the palm from the head camera, 0.4 to 1.2 m
+constexpr int kAzimuthBands = 8;   // the key light's azimuth (a circle: no ends)
+constexpr int kHueBands = 12;      // the shirt's hue (a circle)
+
 // a user and a scene drawn from rng; always the same number of draws for a split
 GestureUser draw_gesture_user(pil::Rng& rng, Split split);
 

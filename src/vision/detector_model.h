@@ -75,6 +75,18 @@ inline constexpr double kInFront = 0.02;
 // depth z_hand, grown by 2 pixels (the depth cut's margin round what was blanked from the
 // depth); false where there are none
 bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge);
+// occluders.cpp: the candidates' half-resolution skin parts (labels, stats and centroids of
+// cv::connectedComponentsWithStats, n labels, z their depth) that touch the same known
+// occluder (occ, full resolution, sampled every `step`), lying kInFront or more behind it,
+// within 12 cm of each other's median depth and together within a hand's extent (0.3 m at
+// fx), are made one part: the labels of the others rewritten to the smallest, their areas
+// summed, boxes and centroids merged. A hand seen in pieces either side of the leg Robin holds
+// is then one candidate of a hand's area. hidden[l] := 1 for the parts (by label, after the
+// joining) partly hidden: they touch an occluder kInFront or more in front of them. Returns
+// how many parts were joined into others.
+int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat& z,
+                          cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids, int n,
+                          std::vector<uchar>& hidden);
 // Completes the hand where a known occluder hides it: along each column, then each row, a run
 // of pixels that are not the hand's (0 in `mask`), each hidden (255 in `hidden`) or without
 // depth, at least one hidden, with the hand's pixels at both ends, is the hand's, at the depth

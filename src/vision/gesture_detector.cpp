@@ -50,8 +50,48 @@ struct Candidate {
   int label;     // in the half-resolution labels
   cv::Rect box;  // half-resolution pixels
   double z;      // the depth the hand is looked for at (m): the nearest is looked at first
+  // the hand is the nearest part of the blob (it is joined to an arm or the body): only its
+  // pixels nearer than z say which full-resolution part is the hand
+  bool nearest_part = false;
 };
 
+// the least metric area of a hand candidate (m^2)
+constexpr double kLeastHand = 0.0012;
+// a finger seen whole is at most this large (m^2): 2 cm by 10 cm
+constexpr double kFingerArea = 0.002;
+
+// dilates a view of a larger buffer within the view: OpenCV's filters otherwise read the
+// buffer's pixels round the view, which hold an earlier candidate's
+void dilate_in(const cv::Mat& src, cv::Mat& dst, const cv::Mat& kernel) {
+  cv::dilate(src, dst, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT | cv::BORDER_ISOLATED);
+}
+
+// adds to seed (255 on the blob) the other labelled parts (labels and stats of
+// cv::connectedComponentsWithStats) of at most max_pixels that `grown` touches; false if none
+bool add_fingers(const cv::Mat& labels, const cv::Mat& stats, int blob, const cv::Mat& grown,
+                 double max_pixels, cv::Mat& seed, std::vector<int>& touched) {
+  touched.assign(static_cast<std::size_t>(stats.rows), 0);
+  bool any = false;
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* l = labels.ptr<int>(r);
+    const uchar* g = grown.ptr<uchar>(r);
+    for (int c = 0; c < labels.cols; ++c) {
+      const int j = l[c];
+      if (!g[c] || j == 0 || j == blob || touched[static_cast<std::size_t>(j)]) continue;
+      if (stats.at<int>(j, cv::CC_STAT_AREA) > max_pixels) continue;
+      touched[static_cast<std::size_t>(j)] = 1;
+      any = true;
+    }
+  }
+  if (!any) return false;
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* l = labels.ptr<int>(r);
+    uchar* m = seed.ptr<uchar>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (touched[static_cast<std::size_t>(l[c])]) m[c] = 255;
+  }
+  return true;
+}
 // the candidates are told apart at 1/kHalf of the resolution
 constexpr int kHalf = 2;
 // a blob larger than this (m^2) is not a hand alone: a skin-coloured sleeve or shirt is in it
@@ -111,12 +151,13 @@ struct GestureDetector::Scratch {
   cv::Mat seed, grown, near, hand, hand_labels, outline, dt;
   cv::Mat grow[11];  // what the box's images are views of
   cv::Mat stats, centroids, hand_stats, hand_centroids;
-  const cv::Mat k7 = cv::Mat::ones(7, 7, CV_8U);
+  const cv::Mat k7 = cv::Mat::ones(7, 7, CV_8U), k11 = cv::Mat::ones(11, 11, CV_8U);
   std::vector<Candidate> cands;  // in rank order
   bool body = false;             // body_half has pixels
   cv::Rect last_roi;             // where the mask was last written
   cv::Mat body_half;  // half-resolution pixels of the user's body (a blob larger than a hand)
   std::vector<float> zs;
+  std::vector<uchar> hidden;  // by half-resolution label: partly hidden by a known occluder
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Point> hull;
   std::vector<Vector3d> palm_pts, finger_pts;
@@ -224,6 +265,8 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
   cv::Mat& labels = s.labels;
   const int n =
       cv::connectedComponentsWithStats(s.cut_half, labels, s.stats, s.centroids, 8, CV_32S);
+  // a hand seen in pieces either side of what Robin knows lies in front of it is one candidate
+  join_across_occluders(s.occ, kHalf, cam.fx, zh, labels, s.stats, s.centroids, n, s.hidden);
   s.body_half.create(half, CV_8UC1);
   s.body_half.setTo(0);
   s.body = false;
@@ -245,8 +288,10 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     // a bare arm) the blob's median depth is the arm's, and the hand is looked for around its
     // nearest depths, as in a blob larger than a hand (below)
     std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.begin() + zs.size() / 2);
+    bool nearest_part = zs[zs.size() / 100] + 0.09 < zm;
     zm = std::min(zm, zs[zs.size() / 100] + 0.09);
-    if (m2 < 0.0012) continue;
+    // a hand's least area, half of it where a known occluder in front hides part of it
+    if (m2 < (s.hidden[static_cast<std::size_t>(l)] ? 0.5 : 1.0) * kLeastHand) continue;
     // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
     double cu = kHalf * s.centroids.at<double>(l, 0), cv_ = kHalf * s.centroids.at<double>(l, 1);
     if (m2 > kLargerThanHand) {
@@ -273,13 +318,14 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
       if (zs.size() * kHalf * kHalf < static_cast<std::size_t>(opt.min_hand_pixels)) continue;
       std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.end());
       zm = zs[zs.size() / 100] + 0.09;
+      nearest_part = true;
       cu = kHalf * su / static_cast<double>(zs.size());
       cv_ = kHalf * sv / static_cast<double>(zs.size());
     }
     const Vector3d p = cam.unproject(cu, cv_, zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (opt.face_W && (p - *opt.face_W).norm() < opt.face_radius_m) continue;
-    s.cands.push_back({l, box, zm});
+    s.cands.push_back({l, box, zm, nearest_part});
   }
   // the nearest first; the detector looks at the first kCandidates
   std::stable_sort(s.cands.begin(), s.cands.end(),
@@ -309,6 +355,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   const int best = s.cands[k].label;
   const cv::Rect best_box = s.cands[k].box;
   const double best_z = s.cands[k].z;
+  const bool nearest_part = s.cands[k].nearest_part;
 
   // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth. The blob is
   // found again at full resolution (the same skin and depth-jump cut, the full-resolution
@@ -361,6 +408,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   for (int r = best_box.y; r < best_box.y + best_box.height; ++r)
     for (int c = best_box.x; c < best_box.x + best_box.width; ++c) {
       if (labels.at<int>(r, c) != best) continue;
+      if (nearest_part && s.z_half.at<float>(r, c) > best_z) continue;
       const int fr = r * kHalf - roi.y, fc = c * kHalf - roi.x;
       if (fr >= 0 && fc >= 0 && fr < roi.height && fc < roi.width)
         ++votes[static_cast<std::size_t>(s.box_labels.at<int>(fr, fc))];
@@ -370,7 +418,14 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   if (votes[static_cast<std::size_t>(blob)] == 0) return false;
   cv::compare(s.box_labels, blob, s.seed, cv::CMP_EQ);
   if (bridged) cv::bitwise_and(s.seed, s.cut_box, s.seed);  // the hand's own pixels
-  cv::dilate(s.seed, s.grown, s.k7);
+  dilate_in(s.seed, s.grown, s.k7);
+  // a finger held out in front of the palm is cut from it by the depth jump where it leaves
+  // the palm (a gap of a few pixels): the parts of a finger's size within 5 pixels of the
+  // blob are the hand's too
+  dilate_in(s.seed, s.near, s.k11);
+  if (add_fingers(s.box_labels, s.box_stats, blob, s.near,
+                  kFingerArea * (cam.fx / best_z) * (cam.fy / best_z), s.seed, s.votes))
+    dilate_in(s.seed, s.grown, s.k7);
   cv::inRange(z_roi, best_z - 0.12, best_z + 0.12, s.near);
   cv::bitwise_and(s.skin_box, s.near, s.hand);
   cv::bitwise_and(s.hand, s.grown, s.hand);

@@ -1,7 +1,10 @@
 // The detector's occluders (docs/vision.md, "The detector", step 3): where a body the robot
 // knows (its arm, the leg it holds) lies in front of a hand, the hand's pieces either side of
 // it are joined across it, and the pixels it hides between them are completed.
+#include <algorithm>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "vision/detector_model.h"
 
@@ -20,8 +23,132 @@ bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& b
       any = any || b[c];
     }
   }
-  if (any) cv::dilate(bridge, bridge, cv::Mat::ones(5, 5, CV_8U));
+  // within the view (the buffer round it holds an earlier candidate's pixels)
+  if (any)
+    cv::dilate(bridge, bridge, cv::Mat::ones(5, 5, CV_8U), cv::Point(-1, -1), 1,
+               cv::BORDER_CONSTANT | cv::BORDER_ISOLATED);
   return any;
+}
+
+int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat& z,
+                          cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids, int n,
+                          std::vector<uchar>& hidden) {
+  hidden.assign(static_cast<std::size_t>(std::max(n, 0)), 0);
+  if (occ.empty() || n < 2) return 0;
+  // the occluders at the parts' resolution, grown by 2 of its pixels (the depth cut's margin
+  // round what was blanked, and the missing depth at its edges), in connected parts
+  cv::Mat occ_s(labels.size(), CV_32FC1);
+  for (int r = 0; r < occ_s.rows; ++r) {
+    const float* o = occ.ptr<float>(std::min(r * step, occ.rows - 1));
+    float* d = occ_s.ptr<float>(r);
+    for (int c = 0; c < occ_s.cols; ++c) d[c] = o[std::min(c * step, occ.cols - 1)];
+  }
+  if (cv::countNonZero(occ_s > 0.0f) == 0) return 0;
+  cv::Mat grown, occ_labels;
+  cv::dilate(occ_s > 0.0f, grown, cv::Mat::ones(5, 5, CV_8U));
+  const int no = cv::connectedComponents(grown, occ_labels, 8, CV_32S);
+  // each occluder part's median depth
+  std::vector<std::vector<float>> oz(static_cast<std::size_t>(no));
+  for (int r = 0; r < occ_s.rows; ++r)
+    for (int c = 0; c < occ_s.cols; ++c)
+      if (occ_s.at<float>(r, c) > 0.0f)
+        oz[static_cast<std::size_t>(occ_labels.at<int>(r, c))].push_back(occ_s.at<float>(r, c));
+  auto median = [](std::vector<float>& v) {
+    if (v.empty()) return 0.0f;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  std::vector<float> occ_z(static_cast<std::size_t>(no));
+  for (int k = 1; k < no; ++k) occ_z[static_cast<std::size_t>(k)] = median(oz[static_cast<std::size_t>(k)]);
+  // each part's median depth and the occluder parts it touches
+  std::vector<float> part_z(static_cast<std::size_t>(n), 0.0f);
+  std::vector<std::vector<int>> touches(static_cast<std::size_t>(n));
+  std::vector<float> zs;
+  for (int l = 1; l < n; ++l) {
+    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    zs.clear();
+    std::vector<int>& t = touches[static_cast<std::size_t>(l)];
+    for (int r = box.y; r < box.y + box.height; ++r)
+      for (int c = box.x; c < box.x + box.width; ++c) {
+        if (labels.at<int>(r, c) != l) continue;
+        zs.push_back(z.at<float>(r, c));
+        const int k = occ_labels.at<int>(r, c);
+        if (k > 0 && std::find(t.begin(), t.end(), k) == t.end()) t.push_back(k);
+      }
+    part_z[static_cast<std::size_t>(l)] = median(zs);
+  }
+  // parts behind the same occluder, near each other in depth and within a hand's extent, joined
+  std::vector<int> root(static_cast<std::size_t>(n));
+  std::iota(root.begin(), root.end(), 0);
+  std::vector<cv::Rect> box(static_cast<std::size_t>(n));
+  for (int l = 1; l < n; ++l)
+    box[static_cast<std::size_t>(l)] =
+        cv::Rect(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                 stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+  auto find = [&](int l) {
+    while (root[static_cast<std::size_t>(l)] != l) l = root[static_cast<std::size_t>(l)];
+    return l;
+  };
+  std::vector<int> behind;  // the parts that touch an occluder in front of them
+  for (int l = 1; l < n; ++l)
+    for (int k : touches[static_cast<std::size_t>(l)])
+      if (occ_z[static_cast<std::size_t>(k)] < part_z[static_cast<std::size_t>(l)] - kInFront &&
+          !hidden[static_cast<std::size_t>(l)]) {
+        hidden[static_cast<std::size_t>(l)] = 1;
+        behind.push_back(l);
+      }
+  int joined = 0;
+  for (std::size_t i = 0; i < behind.size(); ++i)
+    for (std::size_t j = i + 1; j < behind.size(); ++j) {
+      const int a = behind[i], b = behind[j];
+      const auto& ta = touches[static_cast<std::size_t>(a)];
+      const auto& tb = touches[static_cast<std::size_t>(b)];
+      const float za = part_z[static_cast<std::size_t>(a)], zb = part_z[static_cast<std::size_t>(b)];
+      if (ta.empty() || tb.empty() || std::abs(za - zb) > 0.12f) continue;
+      bool shared = false;
+      for (int k : ta)
+        if (std::find(tb.begin(), tb.end(), k) != tb.end() &&
+            occ_z[static_cast<std::size_t>(k)] < std::min(za, zb) - kInFront)
+          shared = true;
+      if (!shared) continue;
+      const int ra = find(a), rb = find(b);
+      if (ra == rb) continue;
+      const cv::Rect u = box[static_cast<std::size_t>(ra)] | box[static_cast<std::size_t>(rb)];
+      const double extent = std::max(u.width, u.height) * step * static_cast<double>(std::max(za, zb)) / fx;
+      if (extent > 0.3) continue;
+      const int lo = std::min(ra, rb), hi = std::max(ra, rb);
+      root[static_cast<std::size_t>(hi)] = lo;
+      box[static_cast<std::size_t>(lo)] = u;
+      ++joined;
+    }
+  if (joined == 0) return 0;
+  // the joined parts' labels, areas, boxes and centroids
+  for (int l = 1; l < n; ++l) {
+    const int r0 = find(l);
+    if (r0 == l) continue;
+    const cv::Rect b(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                     stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    for (int r = b.y; r < b.y + b.height; ++r)
+      for (int c = b.x; c < b.x + b.width; ++c)
+        if (labels.at<int>(r, c) == l) labels.at<int>(r, c) = r0;
+    const double wa = stats.at<int>(r0, cv::CC_STAT_AREA), wb = stats.at<int>(l, cv::CC_STAT_AREA);
+    for (int i = 0; i < 2; ++i)
+      centroids.at<double>(r0, i) =
+          (wa * centroids.at<double>(r0, i) + wb * centroids.at<double>(l, i)) / (wa + wb);
+    stats.at<int>(r0, cv::CC_STAT_AREA) += stats.at<int>(l, cv::CC_STAT_AREA);
+    hidden[static_cast<std::size_t>(r0)] = 1;
+    stats.at<int>(l, cv::CC_STAT_AREA) = 0;
+  }
+  for (int l = 1; l < n; ++l) {
+    if (find(l) != l) continue;
+    const cv::Rect& u = box[static_cast<std::size_t>(l)];
+    stats.at<int>(l, cv::CC_STAT_LEFT) = u.x;
+    stats.at<int>(l, cv::CC_STAT_TOP) = u.y;
+    stats.at<int>(l, cv::CC_STAT_WIDTH) = u.width;
+    stats.at<int>(l, cv::CC_STAT_HEIGHT) = u.height;
+  }
+  return joined;
 }
 
 int complete_hidden(cv::Mat& mask, cv::Mat& hidden, const cv::Mat& z, cv::Mat& zf) {

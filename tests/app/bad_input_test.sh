@@ -241,7 +241,16 @@ datasets)
   done
   # and the dataset itself reads (the broken copies were refused for what was broken)
   "$pilsim" eval-detector "$tmp/ds" --json "$tmp/ds_eval.json" -q || fail "eval-detector of the dataset"
-  echo "datasets of an older format and with missing images refused"
+  # --misses: one picture per frame not read as shown, into a new or empty folder only
+  mkdir -p "$tmp/full" && touch "$tmp/full/keep"
+  expect_bad "$tmp/full" "exists and is not an empty folder" \
+    "$pilsim" eval-detector "$tmp/ds" --json "$tmp/o/eval.json" --misses "$tmp/full"
+  "$pilsim" eval-detector "$tmp/ds" --noise-scale 3 --json "$tmp/ds_eval3.json" --misses "$tmp/misses" -q ||
+    fail "eval-detector --misses"
+  want=$(python3 -c "import json,sys; print(sum(s['detected'] != s['shown'] for s in json.load(open(sys.argv[1]))['samples']))" "$tmp/ds_eval3.json")
+  got=$(find "$tmp/misses" -name '*_miss.png' 2> /dev/null | wc -l)
+  [ "$got" = "$want" ] || fail "--misses wrote $got pictures for $want misses"
+  echo "datasets of an older format and with missing images refused; $got misses pictured"
   ;;
 *) fail "unknown case $case_name" ;;
 esac

@@ -239,8 +239,14 @@ TEST(GestureView, TrainingAndHeldOutUsersDoNotOverlap) {
     const auto ho = perception::draw_gesture_user(b, perception::Split::held_out);
     EXPECT_EQ(azimuth(tr) % 2, 0);
     EXPECT_EQ(azimuth(ho) % 2, 1);
-    EXPECT_EQ(static_cast<int>((tr.hand.length - 0.135) / 0.0125) % 2, 0);
-    EXPECT_EQ(static_cast<int>((ho.hand.length - 0.135) / 0.0125) % 2, 1);
+    const double band = 0.075 / perception::kLengthBands;
+    EXPECT_EQ(static_cast<int>((tr.hand.length - 0.135) / band) % 2, 0);
+    EXPECT_EQ(static_cast<int>((ho.hand.length - 0.135) / band) % 2, 1);
+    // the ranges with ends: the held-out users lie between training's, never beyond them
+    EXPECT_GT(ho.hand.length, 0.135 + band - 1e-9);
+    EXPECT_LT(ho.hand.length, 0.21 - band + 1e-9);
+    EXPECT_GT(ho.scene.distance, 0.4 + 0.8 / perception::kDistanceBands - 1e-9);
+    EXPECT_LT(ho.scene.distance, 1.2 - 0.8 / perception::kDistanceBands + 1e-9);
     // the random hues come from alternate bands; only the orange sleeves (one user in
     // twelve, Robin's arm's hue on purpose) are the same for both
     if (tr.scene.shirt == ho.scene.shirt) ++same_shirt;
