@@ -67,6 +67,16 @@ struct PixelSteps {
 void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
                   int step, PixelSteps& out);
 
+// hand_parts.cpp: dilates src (a view of a larger buffer) into dst within the view: OpenCV's
+// filters otherwise read the buffer's pixels round a view, which hold an earlier candidate's
+void dilate_in(const cv::Mat& src, cv::Mat& dst, const cv::Mat& kernel);
+// adds to seed (CV_8UC1, 255 on the part `blob`) the other parts (labels and stats of
+// cv::connectedComponentsWithStats) of at most max_pixels pixels that `grown` (the blob
+// grown) touches: a finger held out in front of the palm, split from it by the depth jump
+// where it leaves the palm. touched: scratch. False when there is none.
+bool add_fingers(const cv::Mat& labels, const cv::Mat& stats, int blob, const cv::Mat& grown,
+                 double max_pixels, cv::Mat& seed, std::vector<int>& touched);
+
 // a known occluder hides a hand when it lies at least this much nearer than the hand (m)
 inline constexpr double kInFront = 0.02;
 

@@ -59,39 +59,6 @@ struct Candidate {
 constexpr double kLeastHand = 0.0012;
 // a finger seen whole is at most this large (m^2): 2 cm by 10 cm
 constexpr double kFingerArea = 0.002;
-
-// dilates a view of a larger buffer within the view: OpenCV's filters otherwise read the
-// buffer's pixels round the view, which hold an earlier candidate's
-void dilate_in(const cv::Mat& src, cv::Mat& dst, const cv::Mat& kernel) {
-  cv::dilate(src, dst, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT | cv::BORDER_ISOLATED);
-}
-
-// adds to seed (255 on the blob) the other labelled parts (labels and stats of
-// cv::connectedComponentsWithStats) of at most max_pixels that `grown` touches; false if none
-bool add_fingers(const cv::Mat& labels, const cv::Mat& stats, int blob, const cv::Mat& grown,
-                 double max_pixels, cv::Mat& seed, std::vector<int>& touched) {
-  touched.assign(static_cast<std::size_t>(stats.rows), 0);
-  bool any = false;
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
-    const uchar* g = grown.ptr<uchar>(r);
-    for (int c = 0; c < labels.cols; ++c) {
-      const int j = l[c];
-      if (!g[c] || j == 0 || j == blob || touched[static_cast<std::size_t>(j)]) continue;
-      if (stats.at<int>(j, cv::CC_STAT_AREA) > max_pixels) continue;
-      touched[static_cast<std::size_t>(j)] = 1;
-      any = true;
-    }
-  }
-  if (!any) return false;
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
-    uchar* m = seed.ptr<uchar>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (touched[static_cast<std::size_t>(l[c])]) m[c] = 255;
-  }
-  return true;
-}
 // the candidates are told apart at 1/kHalf of the resolution
 constexpr int kHalf = 2;
 // a blob larger than this (m^2) is not a hand alone: a skin-coloured sleeve or shirt is in it

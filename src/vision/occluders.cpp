@@ -24,9 +24,7 @@ bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& b
     }
   }
   // within the view (the buffer round it holds an earlier candidate's pixels)
-  if (any)
-    cv::dilate(bridge, bridge, cv::Mat::ones(5, 5, CV_8U), cv::Point(-1, -1), 1,
-               cv::BORDER_CONSTANT | cv::BORDER_ISOLATED);
+  if (any) dilate_in(bridge, bridge, cv::Mat::ones(5, 5, CV_8U));
   return any;
 }
 

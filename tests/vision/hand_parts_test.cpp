@@ -1,0 +1,103 @@
+// The hand's candidate and parts at full resolution (src/vision/occluders.cpp and
+// hand_parts.cpp, docs/vision.md "The detector", steps 2 and 3): a hand of which only pieces
+// too small for a hand are seen either side of a known occluder is still a candidate; a
+// finger held out in front of the palm, split from it by the depth jump where it leaves the
+// palm, is the hand's; a larger skin part beside the hand is not.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/gesture_detector.h"
+
+namespace {
+
+const cv::Scalar kSkin(90, 120, 200), kWood(110, 170, 215);
+
+vision::PinholeCamera camera() {
+  vision::PinholeCamera cam;
+  cam.fx = cam.fy = 500;
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  return cam;  // the camera's frame is the world's: a pixel's depth is its world z
+}
+
+vision::DetectorOptions options() {
+  vision::DetectorOptions o;
+  o.table_height = -10;  // no table under this hand
+  return o;
+}
+
+int count(const cv::Mat& m) { return cv::countNonZero(m); }
+
+TEST(VisionHandParts, PiecesTooSmallAloneAreOneCandidateBehindAKnownOccluder) {
+  // a small hand 0.8 m away (a hand's least area, 0.0012 m^2, is 469 pixels there), and a
+  // leg Robin holds, 0.25 m in front of it, across its middle: blanked, and an occluder
+  const cv::Size size(640, 480);
+  cv::Mat bgr(size, CV_8UC3, cv::Scalar(128, 128, 128)), depth(size, CV_32FC1, cv::Scalar(2.0));
+  cv::Mat hand = cv::Mat::zeros(size, CV_8UC1), leg = cv::Mat::zeros(size, CV_8UC1);
+  cv::ellipse(hand, cv::Point(320, 240), cv::Size(17, 21), 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  cv::line(leg, cv::Point(250, 240), cv::Point(390, 240), cv::Scalar(255), 16);
+  bgr.setTo(kSkin, hand);
+  depth.setTo(0.8, hand);
+  bgr.setTo(kWood, leg);
+  depth.setTo(0.0, leg);
+  cv::Mat occluders = cv::Mat::zeros(size, CV_32FC1);
+  occluders.setTo(0.55, leg);
+  cv::Mat pieces;
+  ASSERT_EQ(cv::connectedComponents(hand & ~leg, pieces, 8), 3) << "two pieces";
+  const int top = count(pieces == 1), bottom = count(pieces == 2);
+  ASSERT_LT(top, 469);
+  ASSERT_LT(bottom, 469);
+  ASSERT_GT(top + bottom, 469);
+
+  const vision::GestureDetector det(options());
+  // without what Robin knows, neither piece is of a hand's size
+  EXPECT_TRUE(det.observe_candidates(bgr, depth, camera()).empty());
+  // with it, the pieces are one candidate, and one hand
+  const std::vector<vision::HandObservation> with =
+      det.observe_candidates(bgr, depth, camera(), occluders);
+  ASSERT_EQ(with.size(), 1u);
+  EXPECT_GT(count(with.front().mask & (pieces == 1)), 0.9 * top);
+  EXPECT_GT(count(with.front().mask & (pieces == 2)), 0.9 * bottom);
+  EXPECT_GT(with.front().completed, 0);
+}
+
+// a palm 0.8 m away, a finger from its lower edge held 5 cm nearer the camera (too small for a
+// candidate of its own), and the user's
+// skin-coloured sleeve beside the palm, 6 cm behind it (within the hand's depth window)
+struct Hand {
+  cv::Mat bgr, depth, palm, finger, sleeve;
+};
+Hand hand_with_finger() {
+  const cv::Size size(640, 480);
+  Hand h;
+  h.bgr = cv::Mat(size, CV_8UC3, cv::Scalar(128, 128, 128));
+  h.depth = cv::Mat(size, CV_32FC1, cv::Scalar(2.0));
+  h.palm = cv::Mat::zeros(size, CV_8UC1);
+  h.finger = cv::Mat::zeros(size, CV_8UC1);
+  h.sleeve = cv::Mat::zeros(size, CV_8UC1);
+  cv::ellipse(h.palm, cv::Point(320, 220), cv::Size(32, 38), 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  cv::rectangle(h.finger, cv::Rect(316, 259, 8, 50), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(h.sleeve, cv::Rect(353, 150, 90, 60), cv::Scalar(255), cv::FILLED);
+  h.finger &= ~h.palm;
+  h.bgr.setTo(kSkin, h.palm | h.finger | h.sleeve);
+  h.depth.setTo(0.86, h.sleeve);
+  h.depth.setTo(0.8, h.palm);
+  h.depth.setTo(0.75, h.finger);
+  return h;
+}
+
+TEST(VisionHandParts, AFingerSplitFromThePalmByItsDepthJumpIsTheHands) {
+  const Hand h = hand_with_finger();
+  const vision::GestureDetector det(options());
+  const vision::HandObservation o = det.observe(h.bgr, h.depth, camera());
+  ASSERT_TRUE(o.found);
+  // the finger, all but the pixels at its depth jumps (its outline against the wall)
+  EXPECT_GE(count(o.mask & h.finger), 0.9 * count(h.finger));
+  EXPECT_GE(count(o.mask & h.palm), 0.95 * count(h.palm));
+  // the sleeve, a part larger than a finger at the hand's depth beside it, is not the hand's
+  // (the few pixels the hand's 7x7 growth reaches aside)
+  EXPECT_LT(count(o.mask & h.sleeve), 0.05 * count(h.sleeve));
+}
+
+}  // namespace
