@@ -35,6 +35,7 @@ CameraPerception::CameraPerception(const task::TaskVocabulary& vocab, const task
   check_sensor(options_.sensor);
   // this episode's user as the camera sees them, drawn once from the episode's stream
   user_ = draw_gesture_user(rng_, Split::any);
+  sim_.set_user_skin(user_.hand.skin);  // their face in their own tone
   // before the user steps in, the robot looks at where gestures are shown, where it hands
   // legs over and at the table top, and keeps the depth it saw
   workspace_.capture(sim_, renderer_, options_.K, workspace_looks(sim_.scene()), options_.sensor,

@@ -306,6 +306,7 @@ GestureView render_gesture(sim::SimWorld& world, render::Renderer& renderer,
   v.truth.palm_W = v.truth.hand.world.palm_centre;
   v.truth.held_out = shown.palm_at.has_value();
   world.set_user_hand_shape(sim::hand_bodies(v.truth.hand));
+  world.set_user_skin(user.hand.skin);  // their face in their own tone
   bool in_view = true;
   const sim::HandShape& hs = v.truth.hand.world;
   std::vector<Vector3d> keys(hs.tip.begin(), hs.tip.end());

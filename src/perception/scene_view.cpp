@@ -22,6 +22,7 @@ std::vector<render::Body> to_bodies(const std::vector<sim::BodyPose>& snapshot) 
     r.X_WB = b.X_WB;
     r.scale = b.scale;
     r.colour = b.colour;
+    r.skin = b.skin;
     out.push_back(std::move(r));
   }
   return out;

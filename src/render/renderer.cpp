@@ -131,6 +131,7 @@ struct Renderer::Part {
   GLsizei count = 0;
   Eigen::Vector3d colour{0.6, 0.6, 0.6};
   double roughness = 0.6;
+  bool skin = false;  // of the material "skin": Body::skin recolours it
 };
 
 struct Renderer::Mesh {
@@ -144,12 +145,13 @@ struct Renderer::Mesh {
     }
   }
   void add(const std::vector<Vertex>& v, const std::vector<unsigned>& idx,
-           const Eigen::Vector3d& colour, double roughness) {
+           const Eigen::Vector3d& colour, double roughness, bool skin = false) {
     for (const Vertex& x : v)
       radius = std::max(radius, Eigen::Vector3d(x.p[0], x.p[1], x.p[2]).norm());
     Part p;
     p.colour = colour;
     p.roughness = roughness;
+    p.skin = skin;
     p.count = static_cast<GLsizei>(idx.size());
     glGenVertexArrays(1, &p.vao);
     glBindVertexArray(p.vao);
@@ -361,8 +363,10 @@ const Renderer::Mesh& Renderer::mesh(const std::string& name) {
           for (unsigned k = 0; k < 3; ++k) idx.push_back(am->mFaces[f].mIndices[k]);
       Eigen::Vector3d colour(0.6, 0.6, 0.6);
       double roughness = 0.6;
+      bool skin = false;
       if (am->mMaterialIndex < s->mNumMaterials) {
         const aiMaterial* mat = s->mMaterials[am->mMaterialIndex];
+        skin = std::string(mat->GetName().C_Str()) == "skin";
         aiColor4D c;
         if (mat->Get(AI_MATKEY_BASE_COLOR, c) == aiReturn_SUCCESS ||
             mat->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS)
@@ -370,7 +374,7 @@ const Renderer::Mesh& Renderer::mesh(const std::string& name) {
         ai_real r = 0;
         if (mat->Get(AI_MATKEY_ROUGHNESS_FACTOR, r) == aiReturn_SUCCESS) roughness = r;
       }
-      if (!idx.empty()) m->add(v, idx, colour, roughness);
+      if (!idx.empty()) m->add(v, idx, colour, roughness, skin);
     }
   }
   return *meshes_.emplace(name, std::move(m)).first->second;
@@ -511,7 +515,7 @@ void Renderer::draw(const std::vector<Body>& bodies, const Camera& camera, Shadi
     // a mirroring scale turns the winding, and so front and back, inside out
     glFrontFace(M.block<3, 3>(0, 0).determinant() < 0 ? GL_CW : GL_CCW);
     for (const Part& p : mesh(b.mesh).parts) {
-      P.set("u_colour", b.colour.value_or(p.colour));
+      P.set("u_colour", b.colour ? *b.colour : p.skin && b.skin ? *b.skin : p.colour);
       P.set("u_roughness", static_cast<float>(p.roughness));
       glBindVertexArray(p.vao);
       glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);

@@ -26,6 +26,8 @@ struct Body {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   std::optional<Eigen::Vector3d> colour;  // overrides the mesh's material colours
+  // overrides the colour of the mesh's parts of the material named "skin" (a user's face)
+  std::optional<Eigen::Vector3d> skin;
   bool unlit = false;                     // drawn flat in its colour (markers, rays)
   // in the shadow map: false for what cannot shade anything drawn (the floor under all)
   bool casts_shadow = true;

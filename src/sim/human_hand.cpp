@@ -345,7 +345,8 @@ std::vector<BodyPose> hand_bodies(const PosedHand& hand, const std::string& pref
   std::vector<BodyPose> out;
   const double s = hand.params.length / kMeshHandLength;
   out.push_back(
-      {prefix + "/palm", "hand_palm_round.glb", hand.X_WH, Vector3d::Constant(s), hand.params.skin});
+      {prefix + "/palm", "hand_palm_round.glb", hand.X_WH, Vector3d::Constant(s), hand.params.skin,
+       std::nullopt});
   for (int f = 0; f < kFingers; ++f) {
     const Bone kinds[3] = {f == 0 ? Bone::metacarpal : Bone::proximal,
                            f == 0 ? Bone::proximal : Bone::middle, Bone::distal};
@@ -353,7 +354,7 @@ std::vector<BodyPose> hand_bodies(const PosedHand& hand, const std::string& pref
       const BoneFrame& b = hand.world.bones[f][k];
       const double r = b.radius / kPhalanxMeshRadius;
       out.push_back({prefix + "/" + finger_name(static_cast<Finger>(f)) + "/" + bone_name(kinds[k]),
-                     "hand_phalanx.glb", b.X, Vector3d(b.length, r, r), hand.params.skin});
+                     "hand_phalanx.glb", b.X, Vector3d(b.length, r, r), hand.params.skin, std::nullopt});
     }
   }
   return out;

@@ -379,7 +379,7 @@ std::vector<BodyPose> SimWorld::snapshot() const {
   for (int l = 0; l < model_.num_links(); ++l) {
     const robot::LinkGeometry& g = model_.geometry(l);
     if (g.mesh.empty()) continue;
-    out.push_back({model_.link_name(l), g.mesh, X_WL[l] * g.X_LG, g.scale, std::nullopt});
+    out.push_back({model_.link_name(l), g.mesh, X_WL[l] * g.X_LG, g.scale, std::nullopt, std::nullopt});
   }
   for (const auto& s : statics_) {
     if (s.name == "floor") continue;
@@ -391,24 +391,24 @@ std::vector<BodyPose> SimWorld::snapshot() const {
       // the mannequin: its mesh frame is at the waist, 1 m up, facing +x: turned to Robin
       X = translation(scene_.user_body.x(), scene_.user_body.y(), 1.0);
       X.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
-      out.push_back({"user_body", s.mesh, X, s.scale, std::nullopt});
-      out.push_back(
-          {"user_head", "mannequin_head.glb", X * translation(0, 0, 0.5), s.scale, std::nullopt});
+      out.push_back({"user_body", s.mesh, X, s.scale, std::nullopt, std::nullopt});
+      out.push_back({"user_head", "mannequin_head.glb", X * translation(0, 0, 0.5), s.scale,
+                     std::nullopt, user_skin_});
       continue;
     }
-    out.push_back({s.name, s.mesh, X, s.scale, std::nullopt});
+    out.push_back({s.name, s.mesh, X, s.scale, std::nullopt, std::nullopt});
   }
   for (size_t i = 0; i < legs_.size(); ++i) {
     Eigen::Isometry3d X = leg_pose(static_cast<int>(i));
     X.translate(Eigen::Vector3d(0, 0, -scene_.leg_length / 2));  // the mesh starts at the end
-    out.push_back({"leg" + std::to_string(i), "leg.glb", X, Eigen::Vector3d::Ones(), std::nullopt});
+    out.push_back({"leg" + std::to_string(i), "leg.glb", X, Eigen::Vector3d::Ones(), std::nullopt, std::nullopt});
   }
   if (user_hand_shape_)
     out.insert(out.end(), user_hand_shape_->begin(), user_hand_shape_->end());
   else
     out.push_back(
         {"user_hand", "hand_palm.glb", user_hand() * palm_mesh_in_hand(), Eigen::Vector3d::Ones(),
-         std::nullopt});
+         std::nullopt, std::nullopt});
   return out;
 }
 

@@ -33,6 +33,8 @@ struct BodyPose {
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   // drawn in this colour instead of the mesh's materials (e.g. a user's skin tone)
   std::optional<Eigen::Vector3d> colour;
+  // the colour of the mesh's parts of the material "skin" (the mannequin's face: the user's)
+  std::optional<Eigen::Vector3d> skin;
 };
 
 class SimWorld {
@@ -107,6 +109,8 @@ class SimWorld {
   // again. Drawing only: the kinematic hand's physics and pose (user_hand()) stay as they are.
   void set_user_hand_shape(std::optional<std::vector<BodyPose>> bodies);
   const std::optional<std::vector<BodyPose>>& user_hand_shape() const { return user_hand_shape_; }
+  // the user's skin tone (RGB in [0, 1]), which their face is drawn in (nullopt: the mesh's)
+  void set_user_skin(std::optional<Eigen::Vector3d> rgb) { user_skin_ = rgb; }
 
   // the first thing the robot at configuration q would hit (the acting arm's and hand's
   // links and the held leg against the table, racks, legs, the table top, obstacles, the
@@ -185,6 +189,7 @@ class SimWorld {
   btTypedConstraint* carry_ = nullptr;
   int held_leg_ = -1, held_link_ = -1, carried_leg_ = -1;
   std::optional<std::vector<BodyPose>> user_hand_shape_;
+  std::optional<Eigen::Vector3d> user_skin_;
   Eigen::Isometry3d X_LLeg_ = Eigen::Isometry3d::Identity();
   long steps_ = 0;
   int contacts_table_ = 0, contacts_user_ = 0, contacts_self_ = 0;

@@ -560,3 +560,41 @@ TEST(Renderer, TheShadowMapIsReusedOnlyWhileNothingMoves) {
 }
 
 }  // namespace
+
+namespace {
+
+// a body's skin colour recolours only its mesh's parts of the material "skin": the mannequin's
+// face in the user's own tone, its hair as modelled (sim::SimWorld::set_user_skin)
+TEST(Renderer, ASkinColourRecoloursTheFaceNotTheHair) {
+  context();
+  render::Body head;
+  head.name = "user_head";
+  head.mesh = "mannequin_head.glb";
+  // the face (+x) towards a camera 0.8 m in front of it, level with the skull's centre
+  head.X_WB.translation() = Eigen::Vector3d(0, 0, 0);
+  const auto K = render::Intrinsics::from_hfov(80, 80, 30.0);
+  const render::Camera cam = render::Camera::look_at({0.8, 0, 0.17}, {0, 0, 0.17}, K);
+  render::RenderOptions o;
+  o.light.direction = Eigen::Vector3d(-1, 0, -0.3);  // from behind the camera
+  render::Renderer r(PILSIM_SOURCE_DIR, "", o);
+  const render::Frame plain = r.render({head}, cam);
+  head.skin = Eigen::Vector3d(0.1, 0.9, 0.1);  // a green no skin has
+  const render::Frame green = r.render({head}, cam);
+  int face = 0, hair = 0, greened = 0;
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 80; ++x) {
+      if (plain.ids.at<int32_t>(y, x) != 1) continue;
+      const cv::Vec3b p = plain.rgb.at<cv::Vec3b>(y, x), g = green.rgb.at<cv::Vec3b>(y, x);
+      // the mesh's skin (0.87, 0.68, 0.55) is light, its hair (0.24, 0.16, 0.10) dark (BGR)
+      if (p[2] > 110) ++face;
+      if (g[1] > g[2] + 40 && g[1] > g[0] + 40) ++greened;
+      // the hair is drawn the same either way
+      if (p[2] < 90 && p == g) ++hair;
+    }
+  ASSERT_GT(face, 300) << "the face is in view";
+  EXPECT_GE(greened, 0.95 * face) << "the face took the skin colour";
+  EXPECT_LE(greened, 1.05 * face);
+  EXPECT_GT(hair, 50) << "the hair kept its own colour";
+}
+
+}  // namespace

@@ -50,11 +50,13 @@ class ViewPerception final : public task::Perception {
       : sim_(sim), world_(world), v_(v), noise_(pil::Rng::derive(seed, "view_hand")) {
     pil::Rng r = pil::Rng::derive(seed, "view_hand_params");
     params_ = perception::draw_hand_params(r);
+    sim_.set_user_skin(params_.skin);
   }
   void set_oracle(task::Perception* p) { oracle_ = p; }
   void set_camera(perception::CameraPerception* c) {
     camera_ = c;
     if (c) scene_ = c->user().scene;  // kept once the worker's camera perception is gone
+    if (c) sim_.set_user_skin(c->user().hand.skin);
   }
 
   task::Detection perceive(const task::Sign& shown) override {
