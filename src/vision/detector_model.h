@@ -105,6 +105,22 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
 // many pixels were added to `mask`.
 int complete_hidden(cv::Mat& mask, cv::Mat& hidden, const cv::Mat& z, cv::Mat& zf);
 
+// geometry.cpp: how far ahead of the camera a pixel lies along the floor, towards where the
+// user stands (the horizontal line from the camera to the user's face, which the robot
+// knows): the chest is about as far as the face, a hand is held in front of it
+struct Toward {
+  bool known = false;
+  double face = 0;  // the face's distance ahead
+  double gx = 0, gy = 0, gz = 1;  // the direction in the camera frame
+  double fx = 1, fy = 1, cx = 0, cy = 0;
+  double ahead(double u, double v, double z) const {
+    return z * (gx * (u - cx) / fx + gy * (v - cy) / fy + gz);
+  }
+};
+// the camera's direction towards the user's face (options.face_W); not known without it, or
+// when the face is within 0.2 m of the camera along the floor
+Toward toward_user(const PinholeCamera& cam, const DetectorOptions& opt);
+
 // the hand's frame: at its centroid, the line of sight and world up across it
 struct Frame3 {
   Eigen::Vector3d c;      // the hand's centroid

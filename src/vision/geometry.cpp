@@ -1,5 +1,6 @@
 // The detector's names and geometry (vision/gesture_detector.h): the gestures' names, the
-// pinhole camera, a ray cut with the table plane and a mask's median-depth point.
+// pinhole camera, a ray cut with the table plane, a mask's median-depth point and the
+// direction towards the user.
 #include <algorithm>
 #include <vector>
 
@@ -58,5 +59,24 @@ std::optional<Eigen::Vector3d> median_point(const cv::Mat& depth_m, const cv::Ma
   std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
   return cam.unproject(su / n, sv / n, zs[zs.size() / 2]);
 }
+
+namespace detail {
+
+// (declared, with what it does, in detector_model.h)
+Toward toward_user(const PinholeCamera& cam, const DetectorOptions& opt) {
+  Toward t;
+  t.fx = cam.fx, t.fy = cam.fy, t.cx = cam.cx, t.cy = cam.cy;
+  if (!opt.face_W) return t;
+  Vector3d h = *opt.face_W - cam.X_WC.translation();
+  h.z() = 0;
+  if (h.norm() < 0.2) return t;
+  t.face = h.norm();
+  const Vector3d g = cam.X_WC.linear().transpose() * (h / t.face);
+  t.gx = g.x(), t.gy = g.y(), t.gz = g.z();
+  t.known = true;
+  return t;
+}
+
+}  // namespace detail
 
 }  // namespace vision

@@ -66,33 +66,6 @@ constexpr double kLargerThanHand = 0.05;
 // the user's chest reaches this far in front of the face (m): skin there is the body's
 constexpr double kBodyFront = 0.10;
 
-// How far ahead of the camera a pixel lies along the floor, towards where the user stands
-// (the horizontal line from the camera to the user's face, which the robot knows): the chest
-// is about as far as the face, a hand is held in front of it.
-struct Toward {
-  bool known = false;
-  double face = 0;  // the face's distance ahead
-  double gx = 0, gy = 0, gz = 1;  // the direction in the camera frame
-  double fx = 1, fy = 1, cx = 0, cy = 0;
-  double ahead(double u, double v, double z) const {
-    return z * (gx * (u - cx) / fx + gy * (v - cy) / fy + gz);
-  }
-};
-
-Toward toward_user(const PinholeCamera& cam, const DetectorOptions& opt) {
-  Toward t;
-  t.fx = cam.fx, t.fy = cam.fy, t.cx = cam.cx, t.cy = cam.cy;
-  if (!opt.face_W) return t;
-  Vector3d h = *opt.face_W - cam.X_WC.translation();
-  h.z() = 0;
-  if (h.norm() < 0.2) return t;
-  t.face = h.norm();
-  const Vector3d g = cam.X_WC.linear().transpose() * (h / t.face);
-  t.gx = g.x(), t.gy = g.y(), t.gz = g.z();
-  t.known = true;
-  return t;
-}
-
 }  // namespace
 
 struct GestureDetector::Scratch {

@@ -7,27 +7,16 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "synthetic_frame.h"
 #include "vision/gesture_detector.h"
 
 namespace {
 
 const cv::Scalar kSkin(90, 120, 200), kWood(110, 170, 215);
 
-vision::PinholeCamera camera() {
-  vision::PinholeCamera cam;
-  cam.fx = cam.fy = 500;
-  cam.cx = 319.5;
-  cam.cy = 239.5;
-  return cam;  // the camera's frame is the world's: a pixel's depth is its world z
-}
-
-vision::DetectorOptions options() {
-  vision::DetectorOptions o;
-  o.table_height = -10;  // no table under this hand
-  return o;
-}
-
-int count(const cv::Mat& m) { return cv::countNonZero(m); }
+using synthetic::camera;
+using synthetic::count;
+using synthetic::options;
 
 TEST(VisionHandParts, PiecesTooSmallAloneAreOneCandidateBehindAKnownOccluder) {
   // a small hand 0.8 m away (a hand's least area, 0.0012 m^2, is 469 pixels there), and a

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "perception/self_filter.h"
+#include "synthetic_frame.h"
 #include "vision/gesture_detector.h"
 
 namespace {
@@ -49,21 +50,9 @@ Scene scene(double occluder_z) {
   return s;
 }
 
-vision::PinholeCamera camera() {
-  vision::PinholeCamera cam;
-  cam.fx = cam.fy = 500;
-  cam.cx = 319.5;
-  cam.cy = 239.5;
-  return cam;  // the camera's frame is the world's: a pixel's depth is its world z
-}
-
-vision::DetectorOptions options() {
-  vision::DetectorOptions o;
-  o.table_height = -10;  // no table under this hand
-  return o;
-}
-
-int count(const cv::Mat& m) { return cv::countNonZero(m); }
+using synthetic::camera;
+using synthetic::count;
+using synthetic::options;
 
 TEST(VisionOccluders, TheHandsPiecesEitherSideOfAKnownOccluderAreOneHand) {
   const Scene s = scene(0.55);
