@@ -94,9 +94,14 @@ bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& b
 // is then one candidate of a hand's area. hidden[l] := 1 for the parts (by label, after the
 // joining) partly hidden: they touch an occluder kInFront or more in front of them. Returns
 // how many parts were joined into others.
+// js: its images, kept from frame to frame (a frame of the same size allocates none)
+struct JoinScratch {
+  cv::Mat occ, seen, grown, labels;
+  const cv::Mat k5 = cv::Mat::ones(5, 5, CV_8U);
+};
 int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat& z,
                           cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids, int n,
-                          std::vector<uchar>& hidden);
+                          std::vector<uchar>& hidden, JoinScratch& js);
 // Completes the hand where a known occluder hides it: along each column, then each row, a run
 // of pixels that are not the hand's (0 in `mask`), each hidden (255 in `hidden`) or without
 // depth, at least one hidden, with the hand's pixels at both ends, is the hand's, at the depth

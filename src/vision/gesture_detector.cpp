@@ -98,6 +98,7 @@ struct GestureDetector::Scratch {
   cv::Mat body_half;  // half-resolution pixels of the user's body (a blob larger than a hand)
   std::vector<float> zs;
   std::vector<uchar> hidden;  // by half-resolution label: partly hidden by a known occluder
+  JoinScratch join;
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Point> hull;
   std::vector<Vector3d> palm_pts, finger_pts;
@@ -206,7 +207,8 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
   const int n =
       cv::connectedComponentsWithStats(s.cut_half, labels, s.stats, s.centroids, 8, CV_32S);
   // a hand seen in pieces either side of what Robin knows lies in front of it is one candidate
-  join_across_occluders(s.occ, kHalf, cam.fx, zh, labels, s.stats, s.centroids, n, s.hidden);
+  join_across_occluders(s.occ, kHalf, cam.fx, zh, labels, s.stats, s.centroids, n, s.hidden,
+                        s.join);
   s.body_half.create(half, CV_8UC1);
   s.body_half.setTo(0);
   s.body = false;

@@ -30,21 +30,29 @@ bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& b
 
 int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat& z,
                           cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids, int n,
-                          std::vector<uchar>& hidden) {
+                          std::vector<uchar>& hidden, JoinScratch& js) {
   hidden.assign(static_cast<std::size_t>(std::max(n, 0)), 0);
   if (occ.empty() || n < 2) return 0;
   // the occluders at the parts' resolution, grown by 2 of its pixels (the depth cut's margin
   // round what was blanked, and the missing depth at its edges), in connected parts
-  cv::Mat occ_s(labels.size(), CV_32FC1);
+  cv::Mat& occ_s = js.occ;
+  occ_s.create(labels.size(), CV_32FC1);
+  js.seen.create(labels.size(), CV_8UC1);
+  int any = 0;
   for (int r = 0; r < occ_s.rows; ++r) {
     const float* o = occ.ptr<float>(std::min(r * step, occ.rows - 1));
     float* d = occ_s.ptr<float>(r);
-    for (int c = 0; c < occ_s.cols; ++c) d[c] = o[std::min(c * step, occ.cols - 1)];
+    uchar* m = js.seen.ptr<uchar>(r);
+    for (int c = 0; c < occ_s.cols; ++c) {
+      d[c] = o[std::min(c * step, occ.cols - 1)];
+      m[c] = d[c] > 0.0f ? 255 : 0;
+      any += m[c] != 0;
+    }
   }
-  if (cv::countNonZero(occ_s > 0.0f) == 0) return 0;
-  cv::Mat grown, occ_labels;
-  cv::dilate(occ_s > 0.0f, grown, cv::Mat::ones(5, 5, CV_8U));
-  const int no = cv::connectedComponents(grown, occ_labels, 8, CV_32S);
+  if (any == 0) return 0;
+  cv::dilate(js.seen, js.grown, js.k5);
+  cv::Mat& occ_labels = js.labels;
+  const int no = cv::connectedComponents(js.grown, occ_labels, 8, CV_32S);
   // each occluder part's median depth
   std::vector<std::vector<float>> oz(static_cast<std::size_t>(no));
   for (int r = 0; r < occ_s.rows; ++r)
