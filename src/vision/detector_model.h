@@ -7,6 +7,7 @@
 // include it.
 #pragma once
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
 #include <algorithm>
 #include <vector>
@@ -94,6 +95,11 @@ bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& b
 // is then one candidate of a hand's area. hidden[l] := 1 for the parts (by label, after the
 // joining) partly hidden: they touch an occluder kInFront or more in front of them. Returns
 // how many parts were joined into others.
+// the box of part l in the stats of cv::connectedComponentsWithStats
+inline cv::Rect part_box(const cv::Mat& stats, int l) {
+  return {stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+          stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT)};
+}
 // js: its images, kept from frame to frame (a frame of the same size allocates none)
 struct JoinScratch {
   cv::Mat occ, seen, grown, labels;

@@ -217,9 +217,7 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     if (area < opt.min_hand_pixels / 2) continue;
     std::vector<float>& zs = s.zs;
     zs.clear();
-    const cv::Rect box(s.stats.at<int>(l, cv::CC_STAT_LEFT), s.stats.at<int>(l, cv::CC_STAT_TOP),
-                       s.stats.at<int>(l, cv::CC_STAT_WIDTH),
-                       s.stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    const cv::Rect box = part_box(s.stats, l);
     for (int r = box.y; r < box.y + box.height; ++r)
       for (int c = box.x; c < box.x + box.width; ++c)
         if (labels.at<int>(r, c) == l) zs.push_back(zh.at<float>(r, c));

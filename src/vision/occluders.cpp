@@ -71,8 +71,7 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
   std::vector<std::vector<int>> touches(static_cast<std::size_t>(n));
   std::vector<float> zs;
   for (int l = 1; l < n; ++l) {
-    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
-                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    const cv::Rect box = part_box(stats, l);
     zs.clear();
     std::vector<int>& t = touches[static_cast<std::size_t>(l)];
     for (int r = box.y; r < box.y + box.height; ++r)
@@ -89,9 +88,7 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
   std::iota(root.begin(), root.end(), 0);
   std::vector<cv::Rect> box(static_cast<std::size_t>(n));
   for (int l = 1; l < n; ++l)
-    box[static_cast<std::size_t>(l)] =
-        cv::Rect(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
-                 stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    box[static_cast<std::size_t>(l)] = part_box(stats, l);
   auto find = [&](int l) {
     while (root[static_cast<std::size_t>(l)] != l) l = root[static_cast<std::size_t>(l)];
     return l;
@@ -111,7 +108,7 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
       const auto& ta = touches[static_cast<std::size_t>(a)];
       const auto& tb = touches[static_cast<std::size_t>(b)];
       const float za = part_z[static_cast<std::size_t>(a)], zb = part_z[static_cast<std::size_t>(b)];
-      if (ta.empty() || tb.empty() || std::abs(za - zb) > 0.12f) continue;
+      if (std::abs(za - zb) > 0.12f) continue;  // (both touch an occluder: they are `behind`)
       bool shared = false;
       for (int k : ta)
         if (std::find(tb.begin(), tb.end(), k) != tb.end() &&
@@ -133,8 +130,7 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
   for (int l = 1; l < n; ++l) {
     const int r0 = find(l);
     if (r0 == l) continue;
-    const cv::Rect b(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
-                     stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    const cv::Rect b = part_box(stats, l);
     for (int r = b.y; r < b.y + b.height; ++r)
       for (int c = b.x; c < b.x + b.width; ++c)
         if (labels.at<int>(r, c) == l) labels.at<int>(r, c) = r0;
