@@ -77,6 +77,9 @@ void dilate_in(const cv::Mat& src, cv::Mat& dst, const cv::Mat& kernel);
 // where it leaves the palm. touched: scratch. False when there is none.
 bool add_fingers(const cv::Mat& labels, const cv::Mat& stats, int blob, const cv::Mat& grown,
                  double max_pixels, cv::Mat& seed, std::vector<int>& touched);
+// adds to seed (CV_8UC1) every part (labels of cv::connectedComponents) with votes[label] > 0:
+// the full-resolution parts of a candidate joined from pieces (join_split_pieces)
+void add_voted(const cv::Mat& labels, const std::vector<int>& votes, cv::Mat& seed);
 
 // a known occluder hides a hand when it lies at least this much nearer than the hand (m)
 inline constexpr double kInFront = 0.02;
@@ -86,6 +89,62 @@ inline constexpr double kInFront = 0.02;
 // depth z_hand, grown by 2 pixels (the depth cut's margin round what was blanked from the
 // depth); false where there are none
 bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge);
+// the box of part l in the stats of cv::connectedComponentsWithStats
+inline cv::Rect part_box(const cv::Mat& stats, int l) {
+  return {stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+          stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT)};
+}
+// part_joins.cpp: a union of the half-resolution parts (labels of
+// cv::connectedComponentsWithStats) that are one hand
+struct PartUnion {
+  std::vector<int> root;      // by label: the part it is joined to (itself when none)
+  std::vector<cv::Rect> box;  // by root: the box of the parts joined to it
+  int joined = 0;             // how many parts were joined into others
+  void reset(const cv::Mat& stats, int n);  // n parts, each alone
+  int find(int l) const;                    // the root of part l
+  cv::Rect united(int ra, int rb) const {   // the box the roots ra and rb would have
+    return box[static_cast<std::size_t>(ra)] | box[static_cast<std::size_t>(rb)];
+  }
+  void join(int ra, int rb);  // the roots ra and rb made one (the smaller label the root)
+  // the joined parts' labels rewritten to their root's, their areas summed, their boxes and
+  // centroids merged (a joined part's area is 0 after); flag[root] := 1 for each root joined to
+  void apply(cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids, std::vector<uchar>& flag) const;
+};
+
+// the least metric area of a hand candidate (m^2)
+inline constexpr double kLeastHand = 0.0012;
+// a hand lies within this extent (m): its length and a little
+inline constexpr double kHandExtent = 0.24;
+// a piece of a hand split by its depth jumps: at least this many half-resolution pixels, within
+// this many of another piece, its pixel there this near in depth to the other's (m), and the two
+// pieces' median depths within a hand's window (m)
+inline constexpr int kLeastPiece = 8;
+inline constexpr int kPieceGap = 3;
+inline constexpr double kPieceDepth = 0.10;
+inline constexpr double kPieceSpread = 0.12;
+struct SplitScratch {
+  std::vector<float> piece_z, zs;
+  PartUnion parts;
+};
+// part_joins.cpp: a hand seen edge on (a palm held up, seen from the height of the hand) is a
+// thin band whose depth changes fast across it, and the depth-jump cut splits it into pieces
+// each smaller than a hand. The parts (labels, stats and centroids of
+// cv::connectedComponentsWithStats at 1/step of the resolution, n labels, z their depth) of
+// kLeastPiece pixels or more and of less than kLeastHand's metric area, with pixels within
+// kPieceGap of each other and kPieceDepth of each other's depth, within kPieceSpread of each
+// other's median depth and together within kHandExtent
+// (at fx, fy), are made one part (PartUnion::apply). split[l] := 1 for the parts so joined.
+// Returns how many parts were joined into others.
+int join_split_pieces(const cv::Mat& z, int step, double fx, double fy, cv::Mat& labels,
+                      cv::Mat& stats, cv::Mat& centroids, int n, std::vector<uchar>& split,
+                      SplitScratch& ss);
+
+// js: its images, kept from frame to frame (a frame of the same size allocates none)
+struct JoinScratch {
+  cv::Mat occ, seen, grown, labels;
+  PartUnion parts;
+  const cv::Mat k5 = cv::Mat::ones(5, 5, CV_8U);
+};
 // occluders.cpp: the candidates' half-resolution skin parts (labels, stats and centroids of
 // cv::connectedComponentsWithStats, n labels, z their depth) that touch the same known
 // occluder (occ, full resolution, sampled every `step`), lying kInFront or more behind it,
@@ -95,16 +154,6 @@ bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& b
 // is then one candidate of a hand's area. hidden[l] := 1 for the parts (by label, after the
 // joining) partly hidden: they touch an occluder kInFront or more in front of them. Returns
 // how many parts were joined into others.
-// the box of part l in the stats of cv::connectedComponentsWithStats
-inline cv::Rect part_box(const cv::Mat& stats, int l) {
-  return {stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
-          stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT)};
-}
-// js: its images, kept from frame to frame (a frame of the same size allocates none)
-struct JoinScratch {
-  cv::Mat occ, seen, grown, labels;
-  const cv::Mat k5 = cv::Mat::ones(5, 5, CV_8U);
-};
 int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat& z,
                           cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids, int n,
                           std::vector<uchar>& hidden, JoinScratch& js);

@@ -53,10 +53,11 @@ struct Candidate {
   // the hand is the nearest part of the blob (it is joined to an arm or the body): only its
   // pixels nearer than z say which full-resolution part is the hand
   bool nearest_part = false;
+  // the hand was seen in pieces its own depth jumps split (join_split_pieces): every
+  // full-resolution part its pixels fall in is the hand's
+  bool split = false;
 };
 
-// the least metric area of a hand candidate (m^2)
-constexpr double kLeastHand = 0.0012;
 // a finger seen whole is at most this large (m^2): 2 cm by 10 cm
 constexpr double kFingerArea = 0.002;
 // the candidates are told apart at 1/kHalf of the resolution
@@ -99,6 +100,8 @@ struct GestureDetector::Scratch {
   std::vector<float> zs;
   std::vector<uchar> hidden;  // by half-resolution label: partly hidden by a known occluder
   JoinScratch join;
+  std::vector<uchar> split;  // by half-resolution label: pieces of a hand joined
+  SplitScratch split_join;
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Point> hull;
   std::vector<Vector3d> palm_pts, finger_pts;
@@ -209,6 +212,9 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
   // a hand seen in pieces either side of what Robin knows lies in front of it is one candidate
   join_across_occluders(s.occ, kHalf, cam.fx, zh, labels, s.stats, s.centroids, n, s.hidden,
                         s.join);
+  // a hand seen edge on, split into pieces by its own depth jumps, is one candidate
+  join_split_pieces(zh, kHalf, cam.fx, cam.fy, labels, s.stats, s.centroids, n, s.split,
+                    s.split_join);
   s.body_half.create(half, CV_8UC1);
   s.body_half.setTo(0);
   s.body = false;
@@ -231,7 +237,10 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     bool nearest_part = zs[zs.size() / 100] + 0.09 < zm;
     zm = std::min(zm, zs[zs.size() / 100] + 0.09);
     // a hand's least area, half of it where a known occluder in front hides part of it
-    if (m2 < (s.hidden[static_cast<std::size_t>(l)] ? 0.5 : 1.0) * kLeastHand) continue;
+    // (or a hand split into pieces by its depth jumps, whose cut edges are not counted)
+    const std::size_t li = static_cast<std::size_t>(l);
+    const bool pieces = s.hidden[li] || s.split[li];
+    if (m2 < (pieces ? 0.5 : 1.0) * kLeastHand) continue;
     // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
     double cu = kHalf * s.centroids.at<double>(l, 0), cv_ = kHalf * s.centroids.at<double>(l, 1);
     if (m2 > kLargerThanHand) {
@@ -265,7 +274,7 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     const Vector3d p = cam.unproject(cu, cv_, zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (opt.face_W && (p - *opt.face_W).norm() < opt.face_radius_m) continue;
-    s.cands.push_back({l, box, zm, nearest_part});
+    s.cands.push_back({l, box, zm, nearest_part, s.split[static_cast<std::size_t>(l)] != 0});
   }
   // the nearest first; the detector looks at the first kCandidates
   std::stable_sort(s.cands.begin(), s.cands.end(),
@@ -296,6 +305,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   const cv::Rect best_box = s.cands[k].box;
   const double best_z = s.cands[k].z;
   const bool nearest_part = s.cands[k].nearest_part;
+  const bool split = s.cands[k].split;
 
   // the hand: skin pixels near the chosen blob (7x7), within 12 cm of its depth. The blob is
   // found again at full resolution (the same skin and depth-jump cut, the full-resolution
@@ -357,6 +367,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   const int blob = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
   if (votes[static_cast<std::size_t>(blob)] == 0) return false;
   cv::compare(s.box_labels, blob, s.seed, cv::CMP_EQ);
+  if (split) add_voted(s.box_labels, votes, s.seed);  // every piece of the hand
   if (bridged) cv::bitwise_and(s.seed, s.cut_box, s.seed);  // the hand's own pixels
   dilate_in(s.seed, s.grown, s.k7);
   // a finger held out in front of the palm is cut from it by the depth jump where it leaves

@@ -36,4 +36,13 @@ bool add_fingers(const cv::Mat& labels, const cv::Mat& stats, int blob, const cv
   return true;
 }
 
+void add_voted(const cv::Mat& labels, const std::vector<int>& votes, cv::Mat& seed) {
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* l = labels.ptr<int>(r);
+    uchar* m = seed.ptr<uchar>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (l[c] > 0 && votes[static_cast<std::size_t>(l[c])] > 0) m[c] = 255;
+  }
+}
+
 }  // namespace vision::detail

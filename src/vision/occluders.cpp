@@ -2,7 +2,6 @@
 // knows (its arm, the leg it holds) lies in front of a hand, the hand's pieces either side of
 // it are joined across it, and the pixels it hides between them are completed.
 #include <algorithm>
-#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -84,15 +83,8 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
     part_z[static_cast<std::size_t>(l)] = median(zs);
   }
   // parts behind the same occluder, near each other in depth and within a hand's extent, joined
-  std::vector<int> root(static_cast<std::size_t>(n));
-  std::iota(root.begin(), root.end(), 0);
-  std::vector<cv::Rect> box(static_cast<std::size_t>(n));
-  for (int l = 1; l < n; ++l)
-    box[static_cast<std::size_t>(l)] = part_box(stats, l);
-  auto find = [&](int l) {
-    while (root[static_cast<std::size_t>(l)] != l) l = root[static_cast<std::size_t>(l)];
-    return l;
-  };
+  PartUnion& u = js.parts;
+  u.reset(stats, n);
   std::vector<int> behind;  // the parts that touch an occluder in front of them
   for (int l = 1; l < n; ++l)
     for (int k : touches[static_cast<std::size_t>(l)])
@@ -101,7 +93,6 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
         hidden[static_cast<std::size_t>(l)] = 1;
         behind.push_back(l);
       }
-  int joined = 0;
   for (std::size_t i = 0; i < behind.size(); ++i)
     for (std::size_t j = i + 1; j < behind.size(); ++j) {
       const int a = behind[i], b = behind[j];
@@ -115,42 +106,15 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
             occ_z[static_cast<std::size_t>(k)] < std::min(za, zb) - kInFront)
           shared = true;
       if (!shared) continue;
-      const int ra = find(a), rb = find(b);
+      const int ra = u.find(a), rb = u.find(b);
       if (ra == rb) continue;
-      const cv::Rect u = box[static_cast<std::size_t>(ra)] | box[static_cast<std::size_t>(rb)];
-      const double extent = std::max(u.width, u.height) * step * static_cast<double>(std::max(za, zb)) / fx;
-      if (extent > 0.3) continue;
-      const int lo = std::min(ra, rb), hi = std::max(ra, rb);
-      root[static_cast<std::size_t>(hi)] = lo;
-      box[static_cast<std::size_t>(lo)] = u;
-      ++joined;
+      const cv::Rect ub = u.united(ra, rb);
+      const double extent = std::max(ub.width, ub.height) * step * static_cast<double>(std::max(za, zb)) / fx;
+      if (extent <= 0.3) u.join(ra, rb);
     }
-  if (joined == 0) return 0;
-  // the joined parts' labels, areas, boxes and centroids
-  for (int l = 1; l < n; ++l) {
-    const int r0 = find(l);
-    if (r0 == l) continue;
-    const cv::Rect b = part_box(stats, l);
-    for (int r = b.y; r < b.y + b.height; ++r)
-      for (int c = b.x; c < b.x + b.width; ++c)
-        if (labels.at<int>(r, c) == l) labels.at<int>(r, c) = r0;
-    const double wa = stats.at<int>(r0, cv::CC_STAT_AREA), wb = stats.at<int>(l, cv::CC_STAT_AREA);
-    for (int i = 0; i < 2; ++i)
-      centroids.at<double>(r0, i) =
-          (wa * centroids.at<double>(r0, i) + wb * centroids.at<double>(l, i)) / (wa + wb);
-    stats.at<int>(r0, cv::CC_STAT_AREA) += stats.at<int>(l, cv::CC_STAT_AREA);
-    hidden[static_cast<std::size_t>(r0)] = 1;
-    stats.at<int>(l, cv::CC_STAT_AREA) = 0;
-  }
-  for (int l = 1; l < n; ++l) {
-    if (find(l) != l) continue;
-    const cv::Rect& u = box[static_cast<std::size_t>(l)];
-    stats.at<int>(l, cv::CC_STAT_LEFT) = u.x;
-    stats.at<int>(l, cv::CC_STAT_TOP) = u.y;
-    stats.at<int>(l, cv::CC_STAT_WIDTH) = u.width;
-    stats.at<int>(l, cv::CC_STAT_HEIGHT) = u.height;
-  }
-  return joined;
+  // the joined parts' labels, areas, boxes and centroids (a joined part is partly hidden)
+  u.apply(labels, stats, centroids, hidden);
+  return u.joined;
 }
 
 int complete_hidden(cv::Mat& mask, cv::Mat& hidden, const cv::Mat& z, cv::Mat& zf) {

@@ -2,7 +2,8 @@
 // hand_parts.cpp, docs/vision.md "The detector", steps 2 and 3): a hand of which only pieces
 // too small for a hand are seen either side of a known occluder is still a candidate; a
 // finger held out in front of the palm, split from it by the depth jump where it leaves the
-// palm, is the hand's; a larger skin part beside the hand is not.
+// palm, is the hand's; a larger skin part beside the hand is not; a hand seen edge on, split
+// into pieces too small for a hand by its own depth jumps, is one candidate.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -87,6 +88,46 @@ TEST(VisionHandParts, AFingerSplitFromThePalmByItsDepthJumpIsTheHands) {
   // the sleeve, a part larger than a finger at the hand's depth beside it, is not the hand's
   // (the few pixels the hand's 7x7 growth reaches aside)
   EXPECT_LT(count(o.mask & h.sleeve), 0.05 * count(h.sleeve));
+}
+
+// a hand seen edge on (a palm held up at the camera's height) 0.8 m away: a band 8 pixels
+// tall and 130 long whose depth steps 4 cm every 44 pixels (its surface seen at a grazing
+// angle), so the depth-jump cut splits it into three pieces, each under a hand's least area
+// (469 pixels at 0.8 m)
+struct Band {
+  cv::Mat bgr, depth, pieces[3];
+};
+Band edge_on_band(float step) {
+  const cv::Size size(640, 480);
+  Band b;
+  b.bgr = cv::Mat(size, CV_8UC3, cv::Scalar(128, 128, 128));
+  b.depth = cv::Mat(size, CV_32FC1, cv::Scalar(2.0));
+  for (int i = 0; i < 3; ++i) {
+    b.pieces[i] = cv::Mat::zeros(size, CV_8UC1);
+    cv::rectangle(b.pieces[i], cv::Rect(255 + 44 * i, 236, 44, 8), cv::Scalar(255), cv::FILLED);
+    b.bgr.setTo(kSkin, b.pieces[i]);
+    b.depth.setTo(0.8 + step * static_cast<float>(i - 1), b.pieces[i]);
+  }
+  return b;
+}
+
+TEST(VisionHandParts, AHandSplitIntoPiecesByItsOwnDepthJumpsIsOneCandidate) {
+  const Band b = edge_on_band(0.04f);
+  const vision::GestureDetector det(options());
+  const std::vector<vision::HandObservation> cands = det.observe_candidates(b.bgr, b.depth, camera());
+  ASSERT_EQ(cands.size(), 1u);
+  // each piece, but for the rows and columns its depth jumps cut (its outline)
+  for (const cv::Mat& piece : b.pieces) {
+    ASSERT_LT(count(piece), 469);
+    EXPECT_GE(count(cands.front().mask & piece), 0.6 * count(piece));
+  }
+}
+
+TEST(VisionHandParts, PiecesFarApartInDepthAreNotOneHand) {
+  // the same band, its depth stepping 15 cm: three things at three depths, none a hand's size
+  const Band b = edge_on_band(0.15f);
+  const vision::GestureDetector det(options());
+  EXPECT_TRUE(det.observe_candidates(b.bgr, b.depth, camera()).empty());
 }
 
 }  // namespace
