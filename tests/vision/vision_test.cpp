@@ -292,8 +292,8 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   // bright light, 0.4 to 1.2 m, skin-like and orange sleeves) through the default sensor:
   // every class at least 85 % at the default threshold of 0.5, at least 88 % of the views with
   // the hand at least half seen, and at least 92 % of all (docs/vision.md: 92 to 99 % per class
-  // on 600 frames, 96.8 % in all, 94.8 to 100 % half seen; on these 360 88 to 98 % per class,
-  // 93.6 % in all, 89.8 to 100 % half seen. With 60 views a class, one view is 1.7 points and
+  // on 600 frames, 96.7 % in all, 94.8 to 100 % half seen; on these 360 90 to 98.3 % per class,
+  // 95.3 % in all, 93.2 to 100 % half seen. With 60 views a class, one view is 1.7 points and
   // a class read 95 % of the time reads under 88 % about once in a hundred sets; 65 % before
   // the candidates and "not a hand"; the issue's 97 % is reached by five classes of six on the
   // 600, not by pointing), and what is not read as shown is mostly a discard (the user shows
@@ -354,6 +354,34 @@ TEST(VisionDetector, ASkinColouredShirtIsNotTakenForTheHand) {
   }
   ASSERT_EQ(users, 12);
   EXPECT_GE(on_hand, 9);
+}
+
+// issue 15, the fifth pass: a give_me palm held up at about the camera's height is seen edge
+// on, as a thin band whose depth changes fast across it, and the depth-edge cut splits it into
+// pieces each smaller than a hand; joined, they are one candidate (docs/vision.md, "The
+// detector", step 2). The validation set's wholly seen palms of that kind (seed 4, held_out:
+// samples 199, 385, 739, 1057 and 1195, given as the loop gives them) had no candidate on the
+// hand before; now each is found on the hand and read as give_me (at 0.87 to 1 measured; the
+// palm 5 to 11 cm from the true palm's centre, since an edge-on palm shows only its edge).
+TEST(VisionDetector, AGiveMePalmSeenEdgeOnIsFoundAndRead) {
+  vision::DetectorOptions opt;
+  opt.face_W = sim::SceneSpec{}.user_face;
+  const vision::GestureDetector det = vision::GestureDetector::load(model_file(), opt);
+  int read = 0;
+  for (int i : {199, 385, 739, 1057, 1195}) {
+    const auto s = scene().sample(4, i, perception::Split::held_out, perception::SensorSpec{});
+    ASSERT_EQ(s.view.truth.gesture, sim::Gesture::give_me);
+    ASSERT_GE(s.visible, 0.95) << "sample " << i;
+    const app::RobotDepth r =
+        app::robot_depth(s.view.frame.depth, s.known, s.workspace, perception::SensorSpec{});
+    const vision::HandDetection d = det.detect(s.view.frame.rgb, r.depth,
+                                               perception::pinhole(s.view.camera), det.options(), r.occluders);
+    const double off = d.hand_found ? (d.palm_W - s.view.truth.palm_W).norm() : 1.0;
+    std::cout << "  sample " << i << ": " << vision::gesture_name(d.gesture) << " @"
+              << d.confidence << ", palm " << off << " m off\n";
+    if (d.gesture == static_cast<int>(sim::Gesture::give_me) && off < 0.12) ++read;
+  }
+  EXPECT_GE(read, 4);
 }
 
 // issue 18: a frame allocates no full-frame image of the detector's own. It made about 15
