@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "vision/gesture_detector.h"
@@ -54,7 +55,19 @@ struct PixelSteps {
   cv::Mat* skin = nullptr;
   cv::Mat* z = nullptr;
   std::vector<float> lo, hi;
+  // the frame's white balance (white_balance()): each channel's value as the skin test takes
+  // it (B, G, R), unless `balanced` is false
+  bool balanced = false;
+  std::array<std::array<uchar, 256>, 3> balance{};
 };
+
+// The frame's white balance, as a camera's grey-world balance would set it, from what the
+// robot knows is its workspace: the pixels whose depth was blanked (0: the walls, the floor
+// and the table, seen where the empty workspace was; and pixels without depth) and that no
+// known occluder (`occ`, metres, or empty; Robin's own bodies) covers. Their mean colour is
+// taken to be grey: each channel is scaled by the mean of the three means over its own (at
+// most 2x either way). Left unbalanced (false) when under a tenth of the frame is such.
+bool white_balance(const cv::Mat& bgr, const cv::Mat& z, const cv::Mat& occ, PixelSteps& out);
 
 // The detector's step 1 (pixel_steps.cpp) at every `step`-th pixel of every `step`-th row of
 // `area`, in one pass: `skin`, 255 where the pixel's colour is skin (in OpenCV's 8-bit HSV:
@@ -65,6 +78,7 @@ struct PixelSteps {
 // cv::erode compared with kDepthJump, give at those pixels: the colours' answers are read
 // from a table of every colour that they made once, and only the pixels asked for are looked
 // at (the hand's box at full resolution, or the frame at half).
+// The colour is white-balanced first where `out.balanced`.
 void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
                   int step, PixelSteps& out);
 

@@ -200,6 +200,8 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
   s.steps.cut = &s.cut_half;
   s.steps.skin = nullptr;
   s.steps.z = &s.z_half;
+  // the colour as the skin test takes it: balanced on what the robot knows is its workspace
+  white_balance(bgr, z, s.occ, s.steps);
   skin_and_cut(bgr, z, opt.max_depth_m, cv::Rect(0, 0, z.cols, z.rows), kHalf, s.steps);
   const cv::Mat& zh = s.z_half;
 

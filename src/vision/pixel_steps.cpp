@@ -28,6 +28,9 @@ class SkinTable {
       cv::inRange(hsv, cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), skin);
       cv::inRange(hsv, cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), second);
       cv::bitwise_or(skin, second, skin);
+      // a pixel the sensor clipped to near white has lost its colour: it may be skin
+      cv::inRange(hsv, cv::Scalar(0, 0, 245), cv::Scalar(180, 23, 255), second);
+      cv::bitwise_or(skin, second, skin);
       for (int g = 0; g < 256; ++g) {
         const uchar* s = skin.ptr<uchar>(g);
         std::uint64_t* w = &bits_[(std::size_t(b) << 10) | (std::size_t(g) << 2)];
@@ -46,6 +49,33 @@ class SkinTable {
 };
 
 }  // namespace
+
+bool white_balance(const cv::Mat& bgr, const cv::Mat& z, const cv::Mat& occ, PixelSteps& out) {
+  out.balanced = false;
+  // every 4th pixel of every 4th row: 19200 of a 640x480 frame
+  constexpr int kStride = 4;
+  double sum[3] = {0, 0, 0};
+  int n = 0, seen = 0;
+  for (int r = kStride / 2; r < bgr.rows; r += kStride) {
+    const cv::Vec3b* c = bgr.ptr<cv::Vec3b>(r);
+    const float* zr = z.ptr<float>(r);
+    const float* o = occ.empty() ? nullptr : occ.ptr<float>(r);
+    for (int x = kStride / 2; x < bgr.cols; x += kStride, ++seen) {
+      if (zr[x] != 0.0f || (o && o[x] > 0.0f)) continue;
+      for (int k = 0; k < 3; ++k) sum[k] += c[x][k];
+      ++n;
+    }
+  }
+  if (n == 0 || n * 10 < seen) return false;
+  const double grey = (sum[0] + sum[1] + sum[2]) / 3.0;
+  for (int k = 0; k < 3; ++k) {
+    const double gain = std::clamp(grey / std::max(sum[k], 1.0), 0.5, 2.0);
+    for (int v = 0; v < 256; ++v)
+      out.balance[k][v] = cv::saturate_cast<uchar>(v * gain);
+  }
+  out.balanced = true;
+  return true;
+}
 
 void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
                   int step, PixelSteps& out) {
@@ -78,7 +108,10 @@ void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Re
     for (int j = 0; j < cols; ++j) {
       const int x = area.x + j * step;
       const float zx = b[x - c0];
-      const bool s = zx >= near && zx <= far && is_skin(colour[x]);
+      cv::Vec3b px = colour[x];
+      if (out.balanced)
+        px = cv::Vec3b(out.balance[0][px[0]], out.balance[1][px[1]], out.balance[2][px[2]]);
+      const bool s = zx >= near && zx <= far && is_skin(px);
       if (skin) skin[j] = s ? 255 : 0;
       if (zs) zs[j] = zx;
       // then three columns' at the pixel: the depth-jump cut

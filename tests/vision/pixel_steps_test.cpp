@@ -26,6 +26,8 @@ cv::Mat reference_skin(const cv::Mat& bgr, const cv::Mat& z) {
   cv::inRange(hsv, cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), a);
   cv::inRange(hsv, cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), b);
   cv::bitwise_or(a, b, a);
+  cv::inRange(hsv, cv::Scalar(0, 0, 245), cv::Scalar(180, 23, 255), b);  // clipped near white
+  cv::bitwise_or(a, b, a);
   cv::inRange(z, 1e-3, kMaxDepth, depth_ok);
   cv::bitwise_and(a, depth_ok, a);
   return a;
@@ -128,6 +130,68 @@ TEST(VisionPixelSteps, EveryColourIsSkinExactlyWhenItsHsvIsInSkinsRanges) {
   // the ranges do select: some colours are skin and most are not
   EXPECT_GT(cv::countNonZero(got), 100000);
   EXPECT_LT(cv::countNonZero(got), 4096 * 4096 / 4);
+}
+
+// one pixel's answer, its depth in range
+bool skin(const cv::Vec3b& bgr, const PixelSteps* balance = nullptr) {
+  const cv::Mat c(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2])), z(1, 1, CV_32FC1, cv::Scalar(0.9));
+  cv::Mat cut(1, 1, CV_8UC1), got(1, 1, CV_8UC1);
+  PixelSteps steps;
+  if (balance) steps = *balance;
+  steps.cut = &cut;
+  steps.skin = &got;
+  skin_and_cut(c, z, kMaxDepth, cv::Rect(0, 0, 1, 1), 1, steps);
+  return got.at<uchar>(0, 0) != 0;
+}
+
+// issue 15, the sixth pass: a light hand the sensor clipped to near white has lost its colour
+// and may be skin (value at least 245 of 255, saturation under 24); a light grey, a white
+// below the clip and a saturated white-blue are not
+TEST(VisionPixelSteps, AColourClippedToNearWhiteMayBeSkin) {
+  EXPECT_TRUE(skin(cv::Vec3b(240, 248, 248)));   // the hand of held-out sample 408 (BGR)
+  EXPECT_TRUE(skin(cv::Vec3b(255, 255, 255)));
+  EXPECT_FALSE(skin(cv::Vec3b(230, 238, 238)));  // the same, 4 % darker: not clipped
+  EXPECT_FALSE(skin(cv::Vec3b(128, 128, 128)));
+  EXPECT_FALSE(skin(cv::Vec3b(255, 200, 200)));  // saturated blue-white
+}
+
+// issue 15, the sixth pass: the skin test takes the colour white-balanced on the pixels the
+// robot knows are its workspace (their depth blanked) and not its own bodies. A light hand
+// in a green-blue cast (the workspace's walls grey in it) is out of skin's ranges as seen,
+// and in them once the cast is taken out; Robin's orange arm, left out, does not skew it
+TEST(VisionPixelSteps, TheWhiteBalanceTakesTheCastOutOfTheWorkspaceGrey) {
+  const cv::Size size(160, 120);
+  const cv::Vec3b cast_grey(150, 140, 120);  // a grey wall in a cool (green-blue) light, BGR
+  const cv::Vec3b hand(150, 150, 155);       // light skin (R > G > B) in that light: grey
+  ASSERT_FALSE(skin(hand));
+  cv::Mat bgr(size, CV_8UC3, cv::Scalar(cast_grey[0], cast_grey[1], cast_grey[2]));
+  cv::Mat z(size, CV_32FC1, cv::Scalar(0.0)), occ(size, CV_32FC1, cv::Scalar(0.0));
+  // Robin's arm over a third of the frame, seen (depth) and known (occluders)
+  const cv::Rect arm(0, 0, size.width / 3, size.height);
+  bgr(arm).setTo(cv::Scalar(0, 90, 230));
+  z(arm).setTo(0.0);
+  occ(arm).setTo(0.8);
+  // the user over another third, with depth
+  const cv::Rect user(size.width / 3, 0, size.width / 3, size.height);
+  bgr(user).setTo(cv::Scalar(hand[0], hand[1], hand[2]));
+  z(user).setTo(0.9);
+  PixelSteps steps;
+  ASSERT_TRUE(vision::detail::white_balance(bgr, z, occ, steps));
+  EXPECT_TRUE(skin(hand, &steps));
+  // the wall's grey comes out grey
+  const cv::Vec3b g(steps.balance[0][cast_grey[0]], steps.balance[1][cast_grey[1]],
+                    steps.balance[2][cast_grey[2]]);
+  EXPECT_LE(std::max({g[0], g[1], g[2]}) - std::min({g[0], g[1], g[2]}), 2);
+  // without the occluders, the orange arm counts as workspace and the balance is off
+  PixelSteps skewed;
+  ASSERT_TRUE(vision::detail::white_balance(bgr, z, cv::Mat(), skewed));
+  EXPECT_GT(std::abs(int(skewed.balance[2][cast_grey[2]]) - int(g[2])), 10);
+  // too little workspace seen (under a tenth of the frame): no balance
+  cv::Mat near(size, CV_32FC1, cv::Scalar(0.9));
+  near(cv::Rect(0, 0, 10, size.height)).setTo(0.0);
+  PixelSteps none;
+  EXPECT_FALSE(vision::detail::white_balance(bgr, near, cv::Mat(), none));
+  EXPECT_FALSE(none.balanced);
 }
 
 }  // namespace

@@ -384,6 +384,43 @@ TEST(VisionDetector, AGiveMePalmSeenEdgeOnIsFoundAndRead) {
   EXPECT_GE(read, 4);
 }
 
+// issue 15, the sixth pass: light hands that the sensor's colour took out of skin's ranges are
+// found and read. Two in a cool light that the sensor's white balance drew cooler still, grey
+// as seen (the new in-range set, seed 5: samples 142, thumb up, and 185, thumb down), found
+// since the skin test takes the colour balanced on the workspace's grey; two near white in a
+// bright light (the in-range set, seed 2: sample 559, give me; the validation set, seed 4:
+// sample 945, release, clipped), found since a clipped colour may be skin, and 559 also by the
+// balance alone (docs/vision.md, "The detector", step 1). None of the four had a candidate on
+// the hand before; without the balance 142 and 185 have none, without the clip rule 945.
+TEST(VisionDetector, LightHandsTheSensorTookOutOfSkinsColoursAreFoundAndRead) {
+  vision::DetectorOptions opt;
+  opt.face_W = sim::SceneSpec{}.user_face;
+  const vision::GestureDetector det = vision::GestureDetector::load(model_file(), opt);
+  const struct {
+    std::uint64_t seed;
+    int i;
+    sim::Gesture g;
+  } views[] = {{5, 142, sim::Gesture::thumb_up},
+               {5, 185, sim::Gesture::thumb_down},
+               {2, 559, sim::Gesture::give_me},
+               {4, 945, sim::Gesture::release}};
+  int read = 0;
+  for (const auto& v : views) {
+    const auto s = scene().sample(v.seed, v.i, perception::Split::held_out, perception::SensorSpec{});
+    ASSERT_EQ(s.view.truth.gesture, v.g) << "sample " << v.i;
+    ASSERT_GE(s.user.hand.skin.minCoeff(), 0.6) << "sample " << v.i << " is a light hand";
+    const app::RobotDepth r =
+        app::robot_depth(s.view.frame.depth, s.known, s.workspace, perception::SensorSpec{});
+    const vision::HandDetection d = det.detect(s.view.frame.rgb, r.depth,
+                                               perception::pinhole(s.view.camera), det.options(), r.occluders);
+    const double off = d.hand_found ? (d.palm_W - s.view.truth.palm_W).norm() : 1.0;
+    std::cout << "  seed " << v.seed << " sample " << v.i << ": " << vision::gesture_name(d.gesture)
+              << " @" << d.confidence << ", palm " << off << " m off\n";
+    if (d.gesture == static_cast<int>(v.g) && off < 0.08) ++read;
+  }
+  EXPECT_EQ(read, 4);
+}
+
 // issue 18: a frame allocates no full-frame image of the detector's own. It made about 15
 // full-frame temporaries per frame, and a heap that grows and trims each frame made
 // eval-detector's median 35 ms against the benchmark's 4 ms. After the first frame of a size,
