@@ -95,8 +95,9 @@ struct Scenario {
     double hfov_deg = 65.0;
     // the camera perception's gesture detector: its model file ("" = the shipped
     // assets/models/gesture_detector.yml.gz) and the confidence below which it discards
+    // (vision::DetectorOptions's default: a test checks that the two agree)
     std::string model;
-    double threshold = 0.5;
+    double threshold = 0.4;
     // the head camera's RGB-D sensor (camera.sensor; perception/sensor_model.h): noise_scale
     // 0 is the ideal camera, 1 the sensor described; --noise-scale overrides it
     perception::SensorSpec sensor;

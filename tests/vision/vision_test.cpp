@@ -421,6 +421,12 @@ TEST(VisionDetector, LightHandsTheSensorTookOutOfSkinsColoursAreFoundAndRead) {
   EXPECT_EQ(read, 4);
 }
 
+// The camera perception's threshold in a scenario (camera.threshold) defaults to the
+// detector's own, which eval-detector uses: the two are written in their own layers
+TEST(VisionDetector, TheScenarioAndTheDetectorShareTheirThreshold) {
+  EXPECT_DOUBLE_EQ(app::Scenario{}.camera.threshold, vision::DetectorOptions{}.confidence_threshold);
+}
+
 // issue 18: a frame allocates no full-frame image of the detector's own. It made about 15
 // full-frame temporaries per frame, and a heap that grows and trims each frame made
 // eval-detector's median 35 ms against the benchmark's 4 ms. After the first frame of a size,
