@@ -71,7 +71,8 @@ bool white_balance(const cv::Mat& bgr, const cv::Mat& z, const cv::Mat& occ, Pix
 
 // The detector's step 1 (pixel_steps.cpp) at every `step`-th pixel of every `step`-th row of
 // `area`, in one pass: `skin`, 255 where the pixel's colour is skin (in OpenCV's 8-bit HSV:
-// hue 0-28 or 168-180, saturation 24-178, value at least 12) and its depth (z, CV_32FC1, m)
+// hue 0-28 or 168-180, saturation 24-178, value at least 12; or clipped to near white, any
+// hue, saturation under 24, value at least 245) and its depth (z, CV_32FC1, m)
 // lies in [1e-3, max_depth]; `cut`, 255 where it is skin and not at a depth jump (the depth's
 // max - min over the 3x3 pixels around, those within the image, is at most kDepthJump); `z`,
 // the depth sampled. What cv::cvtColor to HSV with cv::inRange, and a 3x3 cv::dilate less

@@ -1,7 +1,8 @@
-// The detector's per-pixel steps (docs/vision.md, "The detector", step 1): the skin test and
-// the depth-jump cut, where the depth jumps at an object's outline so that skin on one side
-// is not joined to skin on the other; in one pass over the pixels asked for, since the frame
-// is larger than the caches and each pass over it is paid in memory reads.
+// The detector's per-pixel steps (docs/vision.md, "The detector", step 1): the frame's white
+// balance on the robot's workspace; the skin test and the depth-jump cut, where the depth
+// jumps at an object's outline so that skin on one side is not joined to skin on the other,
+// in one pass over the pixels asked for, since the frame is larger than the caches and each
+// pass over it is paid in memory reads.
 #include <algorithm>
 #include <cstdint>
 #include <opencv2/imgproc.hpp>
