@@ -56,6 +56,9 @@ struct Candidate {
   // the hand was seen in pieces its own depth jumps split (join_split_pieces): every
   // full-resolution part its pixels fall in is the hand's
   bool split = false;
+  // under a hand's least area, in one piece and not hidden: a palm seen edge and end on, or a
+  // finger split from its palm; looked at after the candidates of a hand's size
+  bool small = false;
 };
 
 // a finger seen whole is at most this large (m^2): 2 cm by 10 cm
@@ -238,11 +241,14 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.begin() + zs.size() / 2);
     bool nearest_part = zs[zs.size() / 100] + 0.09 < zm;
     zm = std::min(zm, zs[zs.size() / 100] + 0.09);
-    // a hand's least area, half of it where a known occluder in front hides part of it
-    // (or a hand split into pieces by its depth jumps, whose cut edges are not counted)
+    // half a hand's least area: what a hand shows where a known occluder in front hides part
+    // of it, where its depth jumps split it into pieces (whose cut edges are not counted), or
+    // where a palm held low is seen both edge on and end on (the forearm towards the camera);
+    // a part that small in one piece may also be a finger its depth jump split from the palm,
+    // and is looked at after the parts of a hand's size
+    if (m2 < 0.5 * kLeastHand) continue;
     const std::size_t li = static_cast<std::size_t>(l);
-    const bool pieces = s.hidden[li] || s.split[li];
-    if (m2 < (pieces ? 0.5 : 1.0) * kLeastHand) continue;
+    const bool small = m2 < kLeastHand && !s.hidden[li] && !s.split[li];
     // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
     double cu = kHalf * s.centroids.at<double>(l, 0), cv_ = kHalf * s.centroids.at<double>(l, 1);
     if (m2 > kLargerThanHand) {
@@ -276,11 +282,13 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     const Vector3d p = cam.unproject(cu, cv_, zm);
     if (p.z() < opt.table_height + opt.min_hand_height_m) continue;
     if (opt.face_W && (p - *opt.face_W).norm() < opt.face_radius_m) continue;
-    s.cands.push_back({l, box, zm, nearest_part, s.split[static_cast<std::size_t>(l)] != 0});
+    s.cands.push_back({l, box, zm, nearest_part, s.split[li] != 0, small});
   }
-  // the nearest first; the detector looks at the first kCandidates
-  std::stable_sort(s.cands.begin(), s.cands.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.z < b.z; });
+  // the nearest first, the small ones after the others; the detector looks at the first
+  // kCandidates
+  std::stable_sort(s.cands.begin(), s.cands.end(), [](const Candidate& a, const Candidate& b) {
+    return a.small != b.small ? b.small : a.z < b.z;
+  });
   if (s.cands.size() > static_cast<std::size_t>(kCandidates)) s.cands.resize(kCandidates);
 }
 

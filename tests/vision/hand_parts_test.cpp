@@ -124,10 +124,20 @@ TEST(VisionHandParts, AHandSplitIntoPiecesByItsOwnDepthJumpsIsOneCandidate) {
 }
 
 TEST(VisionHandParts, PiecesFarApartInDepthAreNotOneHand) {
-  // the same band, its depth stepping 15 cm: three things at three depths, none a hand's size
+  // the same band, its depth stepping 15 cm: three things at three depths, none a hand's
+  // size. Each may be a small candidate alone (a palm seen edge and end on shows that
+  // little), but no candidate is two of them
   const Band b = edge_on_band(0.15f);
   const vision::GestureDetector det(options());
-  EXPECT_TRUE(det.observe_candidates(b.bgr, b.depth, camera()).empty());
+  const std::vector<vision::HandObservation> cands = det.observe_candidates(b.bgr, b.depth, camera());
+  EXPECT_EQ(cands.size(), 2u) << "the pieces at 0.8 and 0.95 m, alone";
+  for (const vision::HandObservation& o : cands) {
+    int pieces = 0;
+    for (const cv::Mat& piece : b.pieces) pieces += count(o.mask & piece) > 0;
+    EXPECT_EQ(pieces, 1);
+  }
+  // the nearest piece (0.65 m) is under half a hand's least area there: no candidate
+  for (const vision::HandObservation& o : cands) EXPECT_EQ(count(o.mask & b.pieces[0]), 0);
 }
 
 }  // namespace

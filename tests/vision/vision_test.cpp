@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <opencv2/imgproc.hpp>
 
@@ -363,15 +364,17 @@ TEST(VisionDetector, ASkinColouredShirtIsNotTakenForTheHand) {
 // samples 199, 385, 739, 1057 and 1195, given as the loop gives them) had no candidate on the
 // hand before; now each is found on the hand and read as give_me (at 0.87 to 1 measured; the
 // palm 5 to 11 cm from the true palm's centre, since an edge-on palm shows only its edge).
-TEST(VisionDetector, AGiveMePalmSeenEdgeOnIsFoundAndRead) {
+// how many of the wholly seen give_me views (held_out, seed `seed`, samples `ids`, given as the
+// loop gives them) the shipped model reads as give_me with the palm found within 12 cm
+int give_me_palms_read(std::uint64_t seed, std::initializer_list<int> ids) {
   vision::DetectorOptions opt;
   opt.face_W = sim::SceneSpec{}.user_face;
   const vision::GestureDetector det = vision::GestureDetector::load(model_file(), opt);
   int read = 0;
-  for (int i : {199, 385, 739, 1057, 1195}) {
-    const auto s = scene().sample(4, i, perception::Split::held_out, perception::SensorSpec{});
-    ASSERT_EQ(s.view.truth.gesture, sim::Gesture::give_me);
-    ASSERT_GE(s.visible, 0.95) << "sample " << i;
+  for (int i : ids) {
+    const auto s = scene().sample(seed, i, perception::Split::held_out, perception::SensorSpec{});
+    EXPECT_EQ(s.view.truth.gesture, sim::Gesture::give_me) << "sample " << i;
+    EXPECT_GE(s.visible, 0.95) << "sample " << i;
     const app::RobotDepth r =
         app::robot_depth(s.view.frame.depth, s.known, s.workspace, perception::SensorSpec{});
     const vision::HandDetection d = det.detect(s.view.frame.rgb, r.depth,
@@ -381,7 +384,22 @@ TEST(VisionDetector, AGiveMePalmSeenEdgeOnIsFoundAndRead) {
               << d.confidence << ", palm " << off << " m off\n";
     if (d.gesture == static_cast<int>(sim::Gesture::give_me) && off < 0.12) ++read;
   }
-  EXPECT_GE(read, 4);
+  return read;
+}
+
+TEST(VisionDetector, AGiveMePalmSeenEdgeOnIsFoundAndRead) {
+  EXPECT_GE(give_me_palms_read(4, {199, 385, 739, 1057, 1195}), 4);
+}
+
+// issue 15, the seventh pass: a give_me palm held low, the forearm pointing at the camera, is
+// seen both edge on and end on, and shows less than a hand's least area (0.0007 to 0.001 m^2
+// measured: a band about 5 cm by 3 cm), in one piece or in pieces. Half a hand's least area is
+// now every candidate's floor, not only a hand partly hidden or in pieces (docs/vision.md,
+// "The detector", step 2). The large in-range set's wholly seen palms of that kind (seed 7,
+// held_out: samples 145, 367, 391, 1381, 2281 and 2377) had no candidate before; now each is
+// found on the hand and read as give_me (at 0.92 to 1 in eval-detector).
+TEST(VisionDetector, AGiveMePalmSeenEndOnIsFoundAndRead) {
+  EXPECT_GE(give_me_palms_read(7, {145, 367, 391, 1381, 2281, 2377}), 5);
 }
 
 // issue 15, the sixth pass: light hands that the sensor's colour took out of skin's ranges are
