@@ -52,9 +52,9 @@ TEST(VisionHandParts, PiecesTooSmallAloneAreOneCandidateBehindAKnownOccluder) {
   EXPECT_GT(with.front().completed, 0);
 }
 
-// a palm 0.8 m away, a finger from its lower edge held 5 cm nearer the camera (too small for a
-// candidate of its own), and the user's
-// skin-coloured sleeve beside the palm, 6 cm behind it (within the hand's depth window)
+// a palm 0.8 m away, a finger from its lower edge held 5 cm nearer the camera (under a hand's
+// least area: a small candidate, looked at after the palm), and the user's skin-coloured
+// sleeve beside the palm, 6 cm behind it (within the hand's depth window)
 struct Hand {
   cv::Mat bgr, depth, palm, finger, sleeve;
 };

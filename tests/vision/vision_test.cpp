@@ -357,13 +357,6 @@ TEST(VisionDetector, ASkinColouredShirtIsNotTakenForTheHand) {
   EXPECT_GE(on_hand, 9);
 }
 
-// issue 15, the fifth pass: a give_me palm held up at about the camera's height is seen edge
-// on, as a thin band whose depth changes fast across it, and the depth-edge cut splits it into
-// pieces each smaller than a hand; joined, they are one candidate (docs/vision.md, "The
-// detector", step 2). The validation set's wholly seen palms of that kind (seed 4, held_out:
-// samples 199, 385, 739, 1057 and 1195, given as the loop gives them) had no candidate on the
-// hand before; now each is found on the hand and read as give_me (at 0.87 to 1 measured; the
-// palm 5 to 11 cm from the true palm's centre, since an edge-on palm shows only its edge).
 // how many of the wholly seen give_me views (held_out, seed `seed`, samples `ids`, given as the
 // loop gives them) the shipped model reads as give_me with the palm found within 12 cm
 int give_me_palms_read(std::uint64_t seed, std::initializer_list<int> ids) {
@@ -387,6 +380,13 @@ int give_me_palms_read(std::uint64_t seed, std::initializer_list<int> ids) {
   return read;
 }
 
+// issue 15, the fifth pass: a give_me palm held up at about the camera's height is seen edge
+// on, as a thin band whose depth changes fast across it, and the depth-edge cut splits it into
+// pieces each smaller than a hand; joined, they are one candidate (docs/vision.md, "The
+// detector", step 2). The validation set's wholly seen palms of that kind (seed 4, held_out:
+// samples 199, 385, 739, 1057 and 1195, given as the loop gives them) had no candidate on the
+// hand before; now each is found on the hand and read as give_me (at 0.87 to 1 measured; the
+// palm 5 to 11 cm from the true palm's centre, since an edge-on palm shows only its edge).
 TEST(VisionDetector, AGiveMePalmSeenEdgeOnIsFoundAndRead) {
   EXPECT_GE(give_me_palms_read(4, {199, 385, 739, 1057, 1195}), 4);
 }
@@ -397,7 +397,7 @@ TEST(VisionDetector, AGiveMePalmSeenEdgeOnIsFoundAndRead) {
 // now every candidate's floor, not only a hand partly hidden or in pieces (docs/vision.md,
 // "The detector", step 2). The large in-range set's wholly seen palms of that kind (seed 7,
 // held_out: samples 145, 367, 391, 1381, 2281 and 2377) had no candidate before; now each is
-// found on the hand and read as give_me (at 0.92 to 1 in eval-detector).
+// found on the hand and read as give_me (at 0.84 to 1 here).
 TEST(VisionDetector, AGiveMePalmSeenEndOnIsFoundAndRead) {
   EXPECT_GE(give_me_palms_read(7, {145, 367, 391, 1381, 2281, 2377}), 5);
 }
