@@ -97,7 +97,7 @@ struct Scenario {
     // assets/models/gesture_detector.yml.gz) and the confidence below which it discards
     // (vision::DetectorOptions's default: a test checks that the two agree)
     std::string model;
-    double threshold = 0.4;
+    double threshold = 0.45;
     // the head camera's RGB-D sensor (camera.sensor; perception/sensor_model.h): noise_scale
     // 0 is the ideal camera, 1 the sensor described; --noise-scale overrides it
     perception::SensorSpec sensor;

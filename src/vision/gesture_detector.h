@@ -48,7 +48,7 @@ struct PinholeCamera {
 struct DetectorOptions {
   // below this confidence a found hand is a discard (gesture -1); chosen on the validation
   // set for the shipped model (docs/vision.md), and app::Scenario's camera.threshold default
-  double confidence_threshold = 0.4;
+  double confidence_threshold = 0.45;
   // the plane a pointing ray is cut with: the table top, z = table_height (world, metres)
   double table_height = 0.75;
   // depth beyond this (metres) is ignored when looking for the hand
