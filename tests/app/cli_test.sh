@@ -306,7 +306,7 @@ PY
   ;;
 camera_high_noise_one_table)
   # issue 15: the head camera's sensor at three times its noise: the detector errs from the
-  # pixels (seed 1: 12 of 24 signs discarded and shown again), and every leg is still
+  # pixels (seed 1: 3 of 15 signs discarded and shown again), and every leg is still
   # delivered; metrics.json counts each sign class
   printf '{"task": {"tables": 1}, "world": "physical", "perception": "camera"}' > "$tmp/cam.json"
   env -u DISPLAY "$pilsim" run "$tmp/cam.json" --noise-scale 3 --seed "${PILSIM_NOISY_SEED:-1}" \

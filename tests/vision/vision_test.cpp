@@ -291,13 +291,13 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   const app::EvalTally& t = held_out().tally;
   // issue 15's users (skin tones very light to very dark, child to large adult hands, dim to
   // bright light, 0.4 to 1.2 m, skin-like and orange sleeves) through the default sensor:
-  // every class at least 85 % at the default threshold of 0.4, at least 88 % of the views with
-  // the hand at least half seen, and at least 92 % of all (docs/vision.md: 97 to 99 % per class
-  // on 600 frames, 98.2 % in all, 97.9 to 100 % half seen; on these 360 91.7 to 100 % per
-  // class, 97.2 % in all, 96.4 to 100 % half seen. With 60 views a class, one view is 1.7
+  // every class at least 85 % at the default threshold of 0.45, at least 88 % of the views
+  // with the hand at least half seen, and at least 92 % of all (docs/vision.md: 96 to 99 % per
+  // class on 600 frames, 97.8 % in all, 99.0 to 100 % half seen; on these 360 91.7 to 100 %
+  // per class, 96.7 % in all, 94.9 to 100 % half seen. With 60 views a class, one view is 1.7
   // points and a class read 95 % of the time reads under 88 % about once in a hundred sets;
   // 65 % before the candidates and "not a hand"), and what is not read as shown is mostly a
-  // discard (the user shows it again), not another gesture: at most 2 % misread (2 of these
+  // discard (the user shows it again), not another gesture: at most 2 % misread (1 of these
   // 360)
   int wrong = 0, n = 0;
   for (int g = 0; g < vision::kGestures; ++g) {
