@@ -44,6 +44,12 @@ inline void view_of(cv::Mat& buf, cv::Mat& view, cv::Size size, cv::Size frame, 
   view = buf(cv::Rect(0, 0, size.width, size.height));
 }
 
+// r grown by `pad` pixels on each side, within an image of `size`
+inline cv::Rect grown_rect(const cv::Rect& r, int pad, cv::Size size) {
+  return cv::Rect(r.x - pad, r.y - pad, r.width + 2 * pad, r.height + 2 * pad) &
+         cv::Rect(0, 0, size.width, size.height);
+}
+
 // the depth-jump cut: a pixel is cut off its neighbours where the depth varies by more than
 // this over the 3x3 pixels around it (an object's outline)
 inline constexpr float kDepthJump = 0.03f;

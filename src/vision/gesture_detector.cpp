@@ -36,12 +36,6 @@ void check_images(const cv::Mat& bgr, const cv::Mat& depth) {
     throw std::invalid_argument("vision: the colour and depth images differ in size");
 }
 
-// r grown by `pad` pixels on each side, within an image of `size`
-cv::Rect grown_rect(const cv::Rect& r, int pad, cv::Size size) {
-  return cv::Rect(r.x - pad, r.y - pad, r.width + 2 * pad, r.height + 2 * pad) &
-         cv::Rect(0, 0, size.width, size.height);
-}
-
 // the skin blobs looked at as hands, the nearest first; a candidate whose best gesture
 // has this share of the votes ends the search
 constexpr int kCandidates = 3;
