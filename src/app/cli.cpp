@@ -31,6 +31,7 @@
 #include "app/view/viewer.h"
 #include "loop/trace.h"
 #include "pil/policy.h"
+#include "vision/gesture_detector.h"
 
 namespace app {
 namespace {
@@ -309,7 +310,10 @@ int main(int argc, char** argv) {
   eval_sc->add_option("--model", eva.model,
                       "model file (default assets/models/gesture_detector.yml.gz)");
   eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
-  eval_sc->add_option("--threshold", eva.threshold, "confidence threshold (default 0.5)")
+  std::ostringstream eval_threshold;
+  eval_threshold << "confidence threshold (default " << vision::DetectorOptions{}.confidence_threshold
+                 << ", the detector's and camera.threshold's)";
+  eval_sc->add_option("--threshold", eva.threshold, eval_threshold.str())
       ->check(number_in(0.0, 1.0));
   eval_sc->add_option("--noise-scale", eva.noise_scales,
                       "evaluate at these sensor noise scales (a dataset made with --noise-scale 0; "

@@ -14,8 +14,7 @@ double gaze_error(const Eigen::Isometry3d& X_WC, const Eigen::Vector3d& p_W) {
 
 HeadGaze::HeadGaze(const RobotModel& model, const std::string& camera_link,
                    const std::string& right_pan_joint, const std::string& right_camera_link)
-    : model_(model),
-      chain_(model, model.link_name(model.root()), camera_link),
+    : chain_(model, model.link_name(model.root()), camera_link),
       right_(model, model.link_name(model.root()), right_camera_link),
       right_pan_dof_(model.dof_of(right_pan_joint)),
       right_pan_limits_(model.joints()[model.joint(right_pan_joint)].limits) {}

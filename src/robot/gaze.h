@@ -30,7 +30,6 @@ class HeadGaze {
   const Chain& chain() const { return chain_; }
 
  private:
-  const RobotModel& model_;
   Chain chain_;
   Chain right_;
   int right_pan_dof_;

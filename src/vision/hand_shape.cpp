@@ -142,7 +142,7 @@ void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& 
   g[k++] = static_cast<float>(m3 / np / std::pow(std::max(m2u / np, 1e-9), 1.5));
   g[k++] = static_cast<float>(m3r / np / std::pow(std::max(m2r / np, 1e-9), 1.5));
   // the outline: solidity, and how far the farthest point reaches from the centroid
-    obs.mask(obs.box).copyTo(outline);  // findContours may change its input
+  obs.mask(obs.box).copyTo(outline);  // findContours may change its input
   cv::findContours(outline, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   double solidity = 0;
   if (!contours.empty()) {
