@@ -21,14 +21,14 @@ inline constexpr const char* kNames[kGestures] = {"pointing", "give_me",  "grasp
                                                   "release",  "thumb_up", "thumb_down"};
 // the model file's tag and the features' version: a model of other features is refused
 inline constexpr const char* kModelTag = "pilsim_gesture_detector";
-inline constexpr int kFeatureVersion = 3;
+inline constexpr int kFeatureVersion = 4;
 
 // the feature grid: kGrid x kGrid cells over a square of kWindow metres across the line of
 // sight, centred on the hand, world up at the top; then kGlobal shape values
 inline constexpr int kGrid = 12;
 inline constexpr double kWindow = 0.30;
 inline constexpr int kRays = 16;  // the reach of the hand from the palm's core, in directions
-inline constexpr int kGlobal = 16 + kRays + 3;
+inline constexpr int kGlobal = 16 + kRays + 3 + 4;
 inline constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
 
 // the forest's size
@@ -102,8 +102,11 @@ bool add_fingers(const cv::Mat& labels, const cv::Mat& stats, int blob, const cv
 // the full-resolution parts of a candidate joined from pieces (join_split_pieces)
 void add_voted(const cv::Mat& labels, const std::vector<int>& votes, cv::Mat& seed);
 
-// a known occluder hides a hand when it lies at least this much nearer than the hand (m)
-inline constexpr double kInFront = 0.02;
+// a known occluder hides a hand when it lies at least this much nearer than the hand (m): the
+// robot knows its occluders' depths exactly, and a hand's median depth is noisy by a few
+// millimetres (2.4 mm at 1.2 m); 2 cm before 24 December, when a hand just behind the leg
+// Robin holds (2 cm in radius) was not hidden by it
+inline constexpr double kInFront = 0.01;
 
 // occluders.cpp: bridge (CV_8UC1, the box's size) := 255 at the pixels of `roi` where a known
 // occluder (occ, its depth in metres, 0 elsewhere) lies kInFront or more in front of a hand at
@@ -217,11 +220,12 @@ void pca(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& mean,
 void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam);
 // obs.features from the hand's points and mask; z: the depth (m); z_ref: the depth its
 // metric area is taken at (contours, hull, outline: scratch; dt: a view large enough for the
-// box grown by 2 pixels, which the distance transform writes into)
+// box grown by 2 pixels, which the distance transform writes into; occ: the known occluders'
+// depth, full resolution, or empty: where they hide the hand, the outline they border)
 void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam,
                    double z_ref, const DetectorOptions& opt,
                    std::vector<std::vector<cv::Point>>& contours, std::vector<cv::Point>& hull,
-                   cv::Mat& outline, cv::Mat& dt);
+                   cv::Mat& outline, cv::Mat& dt, const cv::Mat& occluders);
 
 }  // namespace vision::detail
 

@@ -235,14 +235,17 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
     std::nth_element(zs.begin(), zs.begin() + zs.size() / 100, zs.begin() + zs.size() / 2);
     bool nearest_part = zs[zs.size() / 100] + 0.09 < zm;
     zm = std::min(zm, zs[zs.size() / 100] + 0.09);
-    // half a hand's least area: what a hand shows where a known occluder in front hides part
-    // of it, where its depth jumps split it into pieces (whose cut edges are not counted), or
-    // where a palm held low is seen both edge on and end on (the forearm towards the camera);
-    // a part that small in one piece may also be a finger its depth jump split from the palm,
-    // and is looked at after the parts of a hand's size
-    if (m2 < 0.5 * kLeastHand) continue;
+    // half a hand's least area: what a hand shows where its depth jumps split it into pieces
+    // (whose cut edges are not counted), or where a palm held low is seen both edge on and end
+    // on (the forearm towards the camera); a part that small in one piece may also be a finger
+    // its depth jump split from the palm, and is looked at after the parts of a hand's size.
+    // A third of it where a known occluder in front hides part of the hand (a palm seen edge
+    // on behind the leg Robin holds: 0.00052 m^2), looked at after the parts of a hand's size
+    // too where under half of it
+    // (VisionHandParts.AHandMostlyHiddenByAKnownOccluderIsACandidateFromAThirdOfAHand)
     const std::size_t li = static_cast<std::size_t>(l);
-    const bool small = m2 < kLeastHand && !s.hidden[li] && !s.split[li];
+    if (m2 < (s.hidden[li] ? kLeastHand / 3 : 0.5 * kLeastHand)) continue;
+    const bool small = m2 < (s.hidden[li] || s.split[li] ? 0.5 * kLeastHand : kLeastHand);
     // the blob's centroid in full-resolution pixels (half-resolution pixel i samples 2i)
     double cu = kHalf * s.centroids.at<double>(l, 0), cv_ = kHalf * s.centroids.at<double>(l, 1);
     if (m2 > kLargerThanHand) {
@@ -459,7 +462,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
   cut_at_wrist(obs, *zh, cam);
 
-  hand_features(obs, *zh, cam, best_z, opt, s.contours, s.hull, s.outline, s.dt);
+  hand_features(obs, *zh, cam, best_z, opt, s.contours, s.hull, s.outline, s.dt, s.occ);
   return true;
 }
 

@@ -102,7 +102,7 @@ void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& c
 void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam,
                    double z_ref, const DetectorOptions& opt,
                    std::vector<std::vector<cv::Point>>& contours, std::vector<cv::Point>& hull,
-                   cv::Mat& outline, cv::Mat& dt) {
+                   cv::Mat& outline, cv::Mat& dt, const cv::Mat& occluders) {
   // features: occupancy and relative depth on a metric grid across the line of sight, world
   // up at the top; then global shape values
   const Frame3 f = view_frame(obs.centroid_W, cam);
@@ -154,6 +154,42 @@ void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& 
     solidity = ha > 0 ? cv::contourArea(ct) / ha : 0;
   }
   g[k++] = static_cast<float>(solidity);
+  // what hides the hand: the share of its pixels completed behind a known occluder, the share
+  // of its outline that borders one not behind the hand (within 2 pixels) or the image's edge,
+  // and that outline's mean direction from the centroid across the line of sight (right, up;
+  // none: 0, 0). A hand half behind the leg Robin holds is short on that side because it is
+  // hidden, not because its fingers are curled
+  // (VisionOccluders.TheFeaturesTellWhereAKnownOccluderHidesTheHand)
+  double hidden_share = 0, hidden_right = 0, hidden_up = 0;
+  if (!contours.empty()) {
+    const auto& ct =
+        *std::max_element(contours.begin(), contours.end(),
+                          [](const auto& x, const auto& y) { return x.size() < y.size(); });
+    const float far = static_cast<float>(z_ref + kInFront);
+    int bordered = 0;
+    Vector3d dir = Vector3d::Zero();
+    for (const cv::Point& q0 : ct) {
+      const cv::Point q = q0 + obs.box.tl();
+      bool hidden = q.x < 2 || q.y < 2 || q.x >= obs.mask.cols - 2 || q.y >= obs.mask.rows - 2;
+      for (int dr = -2; dr <= 2 && !hidden && !occluders.empty(); ++dr)
+        for (int dc = -2; dc <= 2 && !hidden; ++dc) {
+          const float o = occluders.at<float>(q.y + dr, q.x + dc);
+          hidden = o > 0.0f && o < far;
+        }
+      if (!hidden) continue;
+      ++bordered;
+      dir += cam.unproject(q.x, q.y, z_ref) - f.c;
+    }
+    hidden_share = ct.empty() ? 0.0 : static_cast<double>(bordered) / static_cast<double>(ct.size());
+    if (bordered > 0) {
+      const double a = dir.dot(f.right), b = dir.dot(f.up), n = std::hypot(a, b);
+      if (n > 0) hidden_right = a / n, hidden_up = b / n;
+    }
+  }
+  g[k++] = static_cast<float>(obs.pixels > 0 ? static_cast<double>(obs.completed) / obs.pixels : 0.0);
+  g[k++] = static_cast<float>(hidden_share);
+  g[k++] = static_cast<float>(hidden_right);
+  g[k++] = static_cast<float>(hidden_up);
   double reach = 0, reach_up = 0, reach_down = 0;
   for (const Vector3d& p : obs.points_W) {
     const Vector3d d = p - f.c;

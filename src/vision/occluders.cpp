@@ -12,19 +12,42 @@ namespace vision::detail {
 // (both declared, with what they do, in detector_model.h)
 bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge) {
   if (occ.empty()) return false;
-  const float lim = static_cast<float>(z_hand - kInFront);
+  // in front: kInFront or more nearer than the hand; not behind: less than kInFront farther
+  const float near = static_cast<float>(z_hand - kInFront);
+  const float far = static_cast<float>(z_hand + kInFront);
   bool any = false;
   for (int r = 0; r < roi.height; ++r) {
     const float* o = occ.ptr<float>(roi.y + r) + roi.x;
     uchar* b = bridge.ptr<uchar>(r);
     for (int c = 0; c < roi.width; ++c) {
-      b[c] = o[c] > 0.0f && o[c] < lim ? 255 : 0;
-      any = any || b[c];
+      b[c] = o[c] > 0.0f && o[c] < far ? (o[c] < near ? 255 : 128) : 0;
+      any = any || b[c] == 255;
     }
   }
+  if (!any) return false;
+  // The parts of the occluder not behind the hand that lie somewhere in front of it hide it
+  // wherever they are: a round body (the leg, 2 cm in radius) is seen at its outline at its
+  // axis's depth, which may be no nearer than a hand just behind it, and the hand's pieces
+  // either side of it are joined across it only if its outline is in the bridge
+  thread_local cv::Mat labels, seen;
+  thread_local std::vector<uchar> front;
+  cv::compare(bridge, 0, seen, cv::CMP_GT);
+  const int n = cv::connectedComponents(seen, labels, 8, CV_32S);
+  front.assign(static_cast<std::size_t>(n), 0);
+  for (int r = 0; r < roi.height; ++r) {
+    const uchar* b = bridge.ptr<uchar>(r);
+    const int* l = labels.ptr<int>(r);
+    for (int c = 0; c < roi.width; ++c)
+      if (b[c] == 255) front[static_cast<std::size_t>(l[c])] = 1;
+  }
+  for (int r = 0; r < roi.height; ++r) {
+    uchar* b = bridge.ptr<uchar>(r);
+    const int* l = labels.ptr<int>(r);
+    for (int c = 0; c < roi.width; ++c) b[c] = front[static_cast<std::size_t>(l[c])] && b[c] ? 255 : 0;
+  }
   // within the view (the buffer round it holds an earlier candidate's pixels)
-  if (any) dilate_in(bridge, bridge, cv::Mat::ones(5, 5, CV_8U));
-  return any;
+  dilate_in(bridge, bridge, cv::Mat::ones(5, 5, CV_8U));
+  return true;
 }
 
 int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat& z,
@@ -51,45 +74,66 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
   if (any == 0) return 0;
   cv::dilate(js.seen, js.grown, js.k5);
   cv::Mat& occ_labels = js.labels;
-  const int no = cv::connectedComponents(js.grown, occ_labels, 8, CV_32S);
-  // each occluder part's median depth
-  std::vector<std::vector<float>> oz(static_cast<std::size_t>(no));
-  for (int r = 0; r < occ_s.rows; ++r)
-    for (int c = 0; c < occ_s.cols; ++c)
-      if (occ_s.at<float>(r, c) > 0.0f)
-        oz[static_cast<std::size_t>(occ_labels.at<int>(r, c))].push_back(occ_s.at<float>(r, c));
+  cv::connectedComponents(js.grown, occ_labels, 8, CV_32S);
   auto median = [](std::vector<float>& v) {
     if (v.empty()) return 0.0f;
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];
   };
-  std::vector<float> occ_z(static_cast<std::size_t>(no));
-  for (int k = 1; k < no; ++k) occ_z[static_cast<std::size_t>(k)] = median(oz[static_cast<std::size_t>(k)]);
-  // each part's median depth and the occluder parts it touches
+  // each part's median depth, the occluder parts it touches and, for each, the occluder's
+  // nearest depth where it touches (its pixels within 4 of the part's that lie in its grown
+  // margin). Not the occluder's median: the leg Robin holds slants away from the camera, and
+  // its median depth says little of its depth in front of the hand. Not its depth at the
+  // outline either: there a round body (the leg, 2 cm in radius) is seen at its axis's
+  // depth, and a hand just behind it lies no farther than that
+  // (VisionOccluders.AHandJustBehindTheLegItsPiecesAreOneCandidate)
   std::vector<float> part_z(static_cast<std::size_t>(n), 0.0f);
   std::vector<std::vector<int>> touches(static_cast<std::size_t>(n));
+  std::vector<std::vector<float>> touch_z(static_cast<std::size_t>(n));
   std::vector<float> zs;
+  std::vector<std::vector<float>> oz;
   for (int l = 1; l < n; ++l) {
     const cv::Rect box = part_box(stats, l);
     zs.clear();
     std::vector<int>& t = touches[static_cast<std::size_t>(l)];
+    oz.clear();
     for (int r = box.y; r < box.y + box.height; ++r)
       for (int c = box.x; c < box.x + box.width; ++c) {
         if (labels.at<int>(r, c) != l) continue;
         zs.push_back(z.at<float>(r, c));
         const int k = occ_labels.at<int>(r, c);
-        if (k > 0 && std::find(t.begin(), t.end(), k) == t.end()) t.push_back(k);
+        if (k == 0) continue;
+        auto it = std::find(t.begin(), t.end(), k);
+        if (it == t.end()) {
+          t.push_back(k);
+          oz.emplace_back();
+          it = t.end() - 1;
+        }
+        std::vector<float>& o = oz[static_cast<std::size_t>(it - t.begin())];
+        for (int dr = -4; dr <= 4; ++dr)
+          for (int dc = -4; dc <= 4; ++dc) {
+            const int rr = r + dr, cc = c + dc;
+            if (rr < 0 || cc < 0 || rr >= occ_s.rows || cc >= occ_s.cols) continue;
+            const float d = occ_s.at<float>(rr, cc);
+            if (d > 0.0f && occ_labels.at<int>(rr, cc) == k) o.push_back(d);
+          }
       }
     part_z[static_cast<std::size_t>(l)] = median(zs);
+    std::vector<float>& tz = touch_z[static_cast<std::size_t>(l)];
+    tz.clear();
+    for (auto& o : oz) tz.push_back(o.empty() ? 0.0f : *std::min_element(o.begin(), o.end()));
   }
   // parts behind the same occluder, near each other in depth and within a hand's extent, joined
   PartUnion& u = js.parts;
   u.reset(stats, n);
   std::vector<int> behind;  // the parts that touch an occluder in front of them
+  auto in_front = [&](int l, std::size_t i) {
+    const float o = touch_z[static_cast<std::size_t>(l)][i];
+    return o > 0.0f && o < part_z[static_cast<std::size_t>(l)] - kInFront;
+  };
   for (int l = 1; l < n; ++l)
-    for (int k : touches[static_cast<std::size_t>(l)])
-      if (occ_z[static_cast<std::size_t>(k)] < part_z[static_cast<std::size_t>(l)] - kInFront &&
-          !hidden[static_cast<std::size_t>(l)]) {
+    for (std::size_t i = 0; i < touches[static_cast<std::size_t>(l)].size(); ++i)
+      if (in_front(l, i) && !hidden[static_cast<std::size_t>(l)]) {
         hidden[static_cast<std::size_t>(l)] = 1;
         behind.push_back(l);
       }
@@ -101,10 +145,11 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
       const float za = part_z[static_cast<std::size_t>(a)], zb = part_z[static_cast<std::size_t>(b)];
       if (std::abs(za - zb) > 0.12f) continue;  // (both touch an occluder: they are `behind`)
       bool shared = false;
-      for (int k : ta)
-        if (std::find(tb.begin(), tb.end(), k) != tb.end() &&
-            occ_z[static_cast<std::size_t>(k)] < std::min(za, zb) - kInFront)
+      for (std::size_t ia = 0; ia < ta.size(); ++ia) {
+        const auto ib = std::find(tb.begin(), tb.end(), ta[ia]);
+        if (ib != tb.end() && in_front(a, ia) && in_front(b, static_cast<std::size_t>(ib - tb.begin())))
           shared = true;
+      }
       if (!shared) continue;
       const int ra = u.find(a), rb = u.find(b);
       if (ra == rb) continue;

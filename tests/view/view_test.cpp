@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -31,11 +32,29 @@ using namespace app::view;
 
 namespace {
 
+// the folders the tests write into, removed when the test program ends (each run used to
+// leave ten behind in the temporary folder); PILSIM_KEEP_TEST_DIRS=1 keeps them to look at
+struct TmpDirs {
+  std::vector<fs::path> made;
+  ~TmpDirs() {
+    if (std::getenv("PILSIM_KEEP_TEST_DIRS")) return;
+    for (const fs::path& d : made) {
+      std::error_code ec;
+      fs::remove_all(d, ec);
+    }
+  }
+};
+TmpDirs& tmp_dirs() {
+  static TmpDirs dirs;
+  return dirs;
+}
+
 fs::path tmp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() /
                      ("pilsim_view_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
+  tmp_dirs().made.push_back(d);
   return d;
 }
 

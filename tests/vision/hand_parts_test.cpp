@@ -52,6 +52,36 @@ TEST(VisionHandParts, PiecesTooSmallAloneAreOneCandidateBehindAKnownOccluder) {
   EXPECT_GT(with.front().completed, 0);
 }
 
+TEST(VisionHandParts, AHandMostlyHiddenByAKnownOccluderIsACandidateFromAThirdOfAHand) {
+  // the same small hand, and Robin's forearm 0.25 m in front of it hiding all but its top:
+  // what is seen is one piece of 297 pixels, and less its outline, which the depth cut takes,
+  // 224 (measured): under half a hand's least area (234 pixels at 0.8 m) and over a third of
+  // it (156). Before 24 December such a part was no candidate (held-out seed
+  // 9's sample 169, a give_me palm seen edge on behind the leg Robin held, read as no hand)
+  const cv::Size size(640, 480);
+  cv::Mat bgr(size, CV_8UC3, cv::Scalar(128, 128, 128)), depth(size, CV_32FC1, cv::Scalar(2.0));
+  cv::Mat hand = cv::Mat::zeros(size, CV_8UC1), arm = cv::Mat::zeros(size, CV_8UC1);
+  cv::ellipse(hand, cv::Point(320, 240), cv::Size(17, 21), 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  arm(cv::Rect(240, 232, 160, 75)).setTo(255);
+  bgr.setTo(kSkin, hand);
+  depth.setTo(0.8, hand);
+  bgr.setTo(cv::Scalar(30, 110, 240), arm);  // Robin's orange
+  depth.setTo(0.0, arm);
+  cv::Mat occluders = cv::Mat::zeros(size, CV_32FC1);
+  occluders.setTo(0.55, arm);
+  const int seen = count(hand & ~arm);
+  ASSERT_GT(seen, 234);
+  ASSERT_LT(seen, 469);
+
+  const vision::GestureDetector det(options());
+  EXPECT_TRUE(det.observe_candidates(bgr, depth, camera()).empty());
+  const std::vector<vision::HandObservation> with =
+      det.observe_candidates(bgr, depth, camera(), occluders);
+  ASSERT_EQ(with.size(), 1u);
+  EXPECT_GT(count(with.front().mask & hand & ~arm), 0.9 * seen);
+  EXPECT_LE(count(with.front().mask & ~hand), 0.05 * seen);
+}
+
 // a palm 0.8 m away, a finger from its lower edge held 5 cm nearer the camera (under a hand's
 // least area: a small candidate, looked at after the palm), and the user's skin-coloured
 // sleeve beside the palm, 6 cm behind it (within the hand's depth window)

@@ -292,9 +292,9 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   // issue 15's users (skin tones very light to very dark, child to large adult hands, dim to
   // bright light, 0.4 to 1.2 m, skin-like and orange sleeves) through the default sensor:
   // every class at least 85 % at the default threshold of 0.45, at least 88 % of the views
-  // with the hand at least half seen, and at least 92 % of all (docs/vision.md: 96 to 99 % per
-  // class on 600 frames, 97.8 % in all, 99.0 to 100 % half seen; on these 360 91.7 to 100 %
-  // per class, 96.7 % in all, 94.9 to 100 % half seen. With 60 views a class, one view is 1.7
+  // with the hand at least half seen, and at least 92 % of all (docs/vision.md: 95 to 99 % per
+  // class on 600 frames, 97.7 % in all, 97.9 to 100 % half seen; on these 360 93.3 to 98.3 %
+  // per class, 96.7 % in all, 96.6 to 100 % half seen. With 60 views a class, one view is 1.7
   // points and a class read 95 % of the time reads under 88 % about once in a hundred sets;
   // 65 % before the candidates and "not a hand"), and what is not read as shown is mostly a
   // discard (the user shows it again), not another gesture: at most 2 % misread (1 of these
@@ -314,7 +314,7 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   for (int g = 0; g < vision::kGestures; ++g) right += t.confusion[g][g];
   EXPECT_GE(right, 0.92 * n) << t.text();
   // the median pointing-target error at most 3.5 cm, the hand about 1 m from the head camera
-  // (2.7 cm on these 360, 3.1 cm on docs/vision.md's 600, a median 0.63 m from the palm)
+  // (3.0 cm on these 360, 3.1 cm on docs/vision.md's 600, a median 0.63 m from the palm)
   ASSERT_GE(t.pointing_error_m.size(), 35u);
   EXPECT_LE(app::quantile(t.pointing_error_m, 0.5), 0.035) << t.text();
   // the palm of give_me from depth within 5 cm (docs/vision.md: about 3.5 cm, mostly a bias
