@@ -110,8 +110,9 @@ inline constexpr double kInFront = 0.01;
 
 // occluders.cpp: bridge (CV_8UC1, the box's size) := 255 at the pixels of `roi` where a known
 // occluder (occ, its depth in metres, 0 elsewhere) lies kInFront or more in front of a hand at
-// depth z_hand, grown by 2 pixels (the depth cut's margin round what was blanked from the
-// depth); false where there are none
+// depth z_hand, and at the rest of each connected part of it that lies less than kInFront
+// behind the hand (a round leg's outline, at its axis's depth), grown by 2 pixels (the depth
+// cut's margin round what was blanked from the depth); false where none lies in front
 bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge);
 // the box of part l in the stats of cv::connectedComponentsWithStats
 inline cv::Rect part_box(const cv::Mat& stats, int l) {
@@ -171,7 +172,8 @@ struct JoinScratch {
 };
 // occluders.cpp: the candidates' half-resolution skin parts (labels, stats and centroids of
 // cv::connectedComponentsWithStats, n labels, z their depth) that touch the same known
-// occluder (occ, full resolution, sampled every `step`), lying kInFront or more behind it,
+// occluder (occ, full resolution, sampled every `step`) kInFront or more nearer than their
+// median depth where they touch it (its nearest depth within 4 pixels of theirs),
 // within 12 cm of each other's median depth and together within a hand's extent (0.3 m at
 // fx), are made one part: the labels of the others rewritten to the smallest, their areas
 // summed, boxes and centroids merged. A hand seen in pieces either side of the leg Robin holds

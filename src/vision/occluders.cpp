@@ -91,12 +91,11 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
   std::vector<std::vector<int>> touches(static_cast<std::size_t>(n));
   std::vector<std::vector<float>> touch_z(static_cast<std::size_t>(n));
   std::vector<float> zs;
-  std::vector<std::vector<float>> oz;
   for (int l = 1; l < n; ++l) {
     const cv::Rect box = part_box(stats, l);
     zs.clear();
     std::vector<int>& t = touches[static_cast<std::size_t>(l)];
-    oz.clear();
+    std::vector<float>& tz = touch_z[static_cast<std::size_t>(l)];  // 0: none found
     for (int r = box.y; r < box.y + box.height; ++r)
       for (int c = box.x; c < box.x + box.width; ++c) {
         if (labels.at<int>(r, c) != l) continue;
@@ -106,22 +105,18 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
         auto it = std::find(t.begin(), t.end(), k);
         if (it == t.end()) {
           t.push_back(k);
-          oz.emplace_back();
+          tz.push_back(0.0f);
           it = t.end() - 1;
         }
-        std::vector<float>& o = oz[static_cast<std::size_t>(it - t.begin())];
-        for (int dr = -4; dr <= 4; ++dr)
-          for (int dc = -4; dc <= 4; ++dc) {
-            const int rr = r + dr, cc = c + dc;
-            if (rr < 0 || cc < 0 || rr >= occ_s.rows || cc >= occ_s.cols) continue;
+        float& nearest = tz[static_cast<std::size_t>(it - t.begin())];
+        for (int rr = std::max(r - 4, 0); rr <= std::min(r + 4, occ_s.rows - 1); ++rr)
+          for (int cc = std::max(c - 4, 0); cc <= std::min(c + 4, occ_s.cols - 1); ++cc) {
             const float d = occ_s.at<float>(rr, cc);
-            if (d > 0.0f && occ_labels.at<int>(rr, cc) == k) o.push_back(d);
+            if (d > 0.0f && occ_labels.at<int>(rr, cc) == k && (nearest == 0.0f || d < nearest))
+              nearest = d;
           }
       }
     part_z[static_cast<std::size_t>(l)] = median(zs);
-    std::vector<float>& tz = touch_z[static_cast<std::size_t>(l)];
-    tz.clear();
-    for (auto& o : oz) tz.push_back(o.empty() ? 0.0f : *std::min_element(o.begin(), o.end()));
   }
   // parts behind the same occluder, near each other in depth and within a hand's extent, joined
   PartUnion& u = js.parts;
