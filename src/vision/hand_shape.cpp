@@ -145,10 +145,13 @@ void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& 
   obs.mask(obs.box).copyTo(outline);  // findContours may change its input
   cv::findContours(outline, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   double solidity = 0;
-  if (!contours.empty()) {
-    const auto& ct =
-        *std::max_element(contours.begin(), contours.end(),
-                          [](const auto& x, const auto& y) { return x.size() < y.size(); });
+  // the hand's outline: its longest contour (none when the mask is empty)
+  const std::vector<cv::Point>* outer =
+      contours.empty() ? nullptr
+                       : &*std::max_element(contours.begin(), contours.end(),
+                                            [](const auto& x, const auto& y) { return x.size() < y.size(); });
+  if (outer) {
+    const std::vector<cv::Point>& ct = *outer;
     cv::convexHull(ct, hull);
     const double ha = cv::contourArea(hull);
     solidity = ha > 0 ? cv::contourArea(ct) / ha : 0;
@@ -161,10 +164,8 @@ void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& 
   // hidden, not because its fingers are curled
   // (VisionOccluders.TheFeaturesTellWhereAKnownOccluderHidesTheHand)
   double hidden_share = 0, hidden_right = 0, hidden_up = 0;
-  if (!contours.empty()) {
-    const auto& ct =
-        *std::max_element(contours.begin(), contours.end(),
-                          [](const auto& x, const auto& y) { return x.size() < y.size(); });
+  if (outer) {
+    const std::vector<cv::Point>& ct = *outer;
     const float far = static_cast<float>(z_ref + kInFront);
     int bordered = 0;
     Vector3d dir = Vector3d::Zero();
