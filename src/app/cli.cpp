@@ -288,6 +288,10 @@ int main(int argc, char** argv) {
   dataset_sc->add_option("--noise-scale", dsa.noise_scale,
                          "the head camera's sensor noise (0 ideal; default the scenario's, 1)")
       ->check(number_in(0.0, 10.0));
+  dataset_sc->add_option("--held-leg-share", dsa.held_leg_share,
+                         "the share of the views in which Robin holds a leg across the line of "
+                         "sight (default 0.1)")
+      ->check(number_in(0.0, 1.0));
   dataset_sc->add_flag("--quiet,-q", dsa.quiet, "print nothing");
 
   TrainArgs tra;

@@ -331,6 +331,8 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
   Scenario sc = load_scenario(a.scenario.empty() ? default_scenario : a.scenario);
   if (a.noise_scale >= 0) sc.camera.sensor.noise_scale = a.noise_scale;
   GestureScene scene(sc);
+  const double held_leg_share = a.held_leg_share < 0 ? kHeldLegShare : a.held_leg_share;
+  scene.set_held_leg_share(held_leg_share);
   if (!a.quiet) std::cerr << "pilsim dataset: " << scene.driver() << "\n";
   const render::Intrinsics K = intrinsics(sc);
   // everything goes into a temporary folder beside the output, renamed at the end
@@ -397,6 +399,7 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
                  {"seed", a.seed},
                  {"split", perception::split_name(split)},
                  {"noise_scale", sc.camera.sensor.noise_scale},
+                 {"held_leg_share", held_leg_share},
                  {"width", K.width},
                  {"height", K.height},
                  {"fx", K.fx},

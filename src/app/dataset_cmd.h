@@ -25,6 +25,7 @@ struct DatasetArgs {
   std::uint64_t seed = 1;
   std::string split = "train";  // train, held_out, shifted, any
   double noise_scale = -1;      // < 0: the scenario's camera.sensor.noise_scale
+  double held_leg_share = -1;   // < 0: kHeldLegShare (app/gesture_scene.h)
   bool quiet = false;
 };
 struct TrainArgs {

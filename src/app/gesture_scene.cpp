@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "app/factory.h"
@@ -24,6 +25,7 @@ struct GestureScene::Impl {
   // with (as CameraPerception sees it at an episode's start)
   perception::WorkspaceModel workspace;
   std::optional<std::uint64_t> workspace_seed;
+  double held_leg_share = kHeldLegShare;
 };
 
 GestureScene::GestureScene(const Scenario& sc) : impl_(std::make_unique<Impl>()) {
@@ -34,6 +36,12 @@ GestureScene::GestureScene(const Scenario& sc) : impl_(std::make_unique<Impl>())
 }
 
 GestureScene::~GestureScene() = default;
+
+void GestureScene::set_held_leg_share(double share) {
+  if (!(share >= 0.0 && share <= 1.0))
+    throw std::invalid_argument("the held leg's share of the views must lie in [0, 1]");
+  impl_->held_leg_share = share;
+}
 
 const std::string& GestureScene::driver() const { return impl_->context->description(); }
 
@@ -59,8 +67,9 @@ GestureScene::Sample GestureScene::sample(std::uint64_t seed, int i, perception:
   if (shown.gesture == sim::Gesture::pointing) shown.target = target;
   s.gaze_offset = Eigen::Vector3d(scene_rng.uniform(-0.05, 0.05), scene_rng.uniform(-0.05, 0.05),
                                   scene_rng.uniform(-0.05, 0.05));
-  // one view in ten: Robin holds a leg across the line of sight, hiding part of the hand
-  const bool occlude = scene_rng.uniform() < 0.1;
+  // one view in ten (held_leg_share): Robin holds a leg across the line of sight, hiding part
+  // of the hand
+  const bool occlude = scene_rng.uniform() < impl_->held_leg_share;
   const double o_along = scene_rng.uniform(0.08, 0.2), o_side = scene_rng.uniform(-0.07, 0.07),
                o_angle = scene_rng.uniform(0.0, M_PI);
   perception::look_for_gesture(world, s.gaze_offset);

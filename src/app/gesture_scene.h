@@ -41,12 +41,20 @@ class GestureScene {
   // `sensor`, from the stream "workspace"
   Sample sample(std::uint64_t seed, int i, perception::Split split,
                 const perception::SensorSpec& sensor);
+  // the share of the views in which Robin holds a leg across the line of sight (default
+  // kHeldLegShare); the views that have it at a smaller share keep it at a larger one
+  void set_held_leg_share(double share);
   const std::string& driver() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// the share of the views drawn with Robin holding a leg across the line of sight, as the
+// in-range and shifted sets have it; training sets may draw more (pilsim dataset
+// --held-leg-share)
+inline constexpr double kHeldLegShare = 0.1;
 
 // a view whose hand has at least this share of its pixels seen (not hidden by what lies in
 // front of it) shows its gesture; one less seen may not (docs/vision.md, "Evaluation")

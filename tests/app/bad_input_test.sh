@@ -226,6 +226,8 @@ datasets)
   # sample without one of its images, is refused by eval-detector and train-detector, naming
   # the file, and nothing is written
   "$pilsim" dataset --out "$tmp/ds" --n 6 --seed 1 --noise-scale 0 -q > /dev/null || fail "dataset"
+  expect_bad "--held-leg-share" "expected a number in [0, 1]" \
+    "$pilsim" dataset --out "$tmp/o" --n 2 --held-leg-share 1.5 -q
   cp -r "$tmp/ds" "$tmp/old"
   sed -i 's/pilsim-gestures-2/pilsim-gestures-1/' "$tmp/old/dataset.json"
   for cmd in "eval-detector $tmp/old --json $tmp/o/eval.json" "train-detector $tmp/old --out $tmp/o/m.yml.gz"; do

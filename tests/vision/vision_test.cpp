@@ -255,6 +255,32 @@ TEST(GestureView, TrainingAndHeldOutUsersDoNotOverlap) {
   EXPECT_LE(same_shirt, 30);
 }
 
+// pilsim dataset --held-leg-share: a larger share puts the leg into more views, and the views
+// that had it at the default share keep it where it was, with the same frame (the training set
+// draws more views behind the leg, the in-range sets' own views unchanged)
+TEST(GestureView, ALargerHeldLegShareKeepsTheDefaultsLegs) {
+  const std::uint64_t seed = 77;
+  int default_legs = 0;
+  for (int i = 0; i < 24; ++i) {
+    scene().set_held_leg_share(app::kHeldLegShare);
+    const auto a = scene().sample(seed, i, perception::Split::train, perception::SensorSpec{});
+    scene().set_held_leg_share(1.0);
+    const auto b = scene().sample(seed, i, perception::Split::train, perception::SensorSpec{});
+    scene().set_held_leg_share(app::kHeldLegShare);
+    ASSERT_TRUE(b.user.scene.held_leg) << "sample " << i;
+    if (!a.user.scene.held_leg) continue;
+    ++default_legs;
+    EXPECT_TRUE(a.user.scene.held_leg->isApprox(*b.user.scene.held_leg, 0.0)) << "sample " << i;
+    EXPECT_EQ(cv::norm(a.view.frame.rgb, b.view.frame.rgb, cv::NORM_L1), 0.0) << "sample " << i;
+    EXPECT_DOUBLE_EQ(a.visible, b.visible) << "sample " << i;
+  }
+  // seed 77 draws the leg in 2 of these 24 views at the default share (about one in ten)
+  EXPECT_GE(default_legs, 1);
+  EXPECT_LE(default_legs, 8);
+  EXPECT_THROW(scene().set_held_leg_share(1.5), std::invalid_argument);
+  EXPECT_THROW(scene().set_held_leg_share(std::nan("")), std::invalid_argument);
+}
+
 // The shipped model on a held-out set rendered here: other seeds, and users (skin tones, hand
 // sizes, shirts) and lighting (azimuths, colour temperatures) from the held-out ranges.
 struct HeldOut {
