@@ -319,11 +319,11 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   // bright light, 0.4 to 1.2 m, skin-like and orange sleeves) through the default sensor:
   // every class at least 85 % at the default threshold of 0.45, at least 88 % of the views
   // with the hand at least half seen, and at least 92 % of all (docs/vision.md: 95 to 99 % per
-  // class on 600 frames, 97.7 % in all, 97.9 to 100 % half seen; on these 360 93.3 to 98.3 %
-  // per class, 96.7 % in all, 96.6 to 100 % half seen. With 60 views a class, one view is 1.7
+  // class on 600 frames, 98.0 % in all, 97.9 to 100 % half seen; on these 360 93.3 to 100 %
+  // per class, 97.2 % in all, 96.6 to 100 % half seen. With 60 views a class, one view is 1.7
   // points and a class read 95 % of the time reads under 88 % about once in a hundred sets;
   // 65 % before the candidates and "not a hand"), and what is not read as shown is mostly a
-  // discard (the user shows it again), not another gesture: at most 2 % misread (1 of these
+  // discard (the user shows it again), not another gesture: at most 2 % misread (none of these
   // 360)
   int wrong = 0, n = 0;
   for (int g = 0; g < vision::kGestures; ++g) {
