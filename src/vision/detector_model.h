@@ -80,7 +80,8 @@ bool white_balance(const cv::Mat& bgr, const cv::Mat& z, const cv::Mat& occ, Pix
 // hue 0-28 or 168-180, saturation 24-178, value at least 12; or clipped to near white, any
 // hue, saturation under 24, value at least 245) and its depth (z, CV_32FC1, m)
 // lies in [1e-3, max_depth]; `cut`, 255 where it is skin and not at a depth jump (the depth's
-// max - min over the 3x3 pixels around, those within the image, is at most kDepthJump); `z`,
+// max - min over the 3x3 pixels around, those within the image and with a depth of at least
+// 1e-3, is at most kDepthJump); `z`,
 // the depth sampled. What cv::cvtColor to HSV with cv::inRange, and a 3x3 cv::dilate less
 // cv::erode compared with kDepthJump, give at those pixels: the colours' answers are read
 // from a table of every colour that they made once, and only the pixels asked for are looked

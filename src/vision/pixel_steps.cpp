@@ -5,6 +5,7 @@
 // pass over it is paid in memory reads.
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector_model.h"
@@ -94,12 +95,18 @@ void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Re
   for (int i = 0; i < rows; ++i) {
     const int r = area.y + i * step;
     // the three rows' depth min and max in each column (a row outside the image repeats its
-    // edge, which leaves the min and max as they are)
+    // edge, which leaves the min and max as they are). A pixel without depth (0: the sensor
+    // lost it, or the robot blanked it as its workspace) is no depth jump: it is left out of
+    // the min, as it cannot raise the max. The sensor loses many of the pixels at a depth
+    // edge, and a palm seen edge on is all edge: cut round each lost pixel, it fell apart
+    // into crumbs smaller than a hand (VisionDetector.AGiveMePalmSeenEdgeOnWithItsEdgeDepthsLostIsRead)
     const float* a = z.ptr<float>(std::max(r - 1, 0)) + c0;
     const float* b = z.ptr<float>(r) + c0;
     const float* d = z.ptr<float>(std::min(r + 1, z.rows - 1)) + c0;
+    constexpr float kNone = std::numeric_limits<float>::max();
     for (int c = 0; c < w; ++c) {
-      lo[c] = std::min(std::min(a[c], b[c]), d[c]);
+      lo[c] = std::min(std::min(a[c] >= near ? a[c] : kNone, b[c] >= near ? b[c] : kNone),
+                       d[c] >= near ? d[c] : kNone);
       hi[c] = std::max(std::max(a[c], b[c]), d[c]);
     }
     const cv::Vec3b* colour = bgr.ptr<cv::Vec3b>(r);

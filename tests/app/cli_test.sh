@@ -174,7 +174,9 @@ import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1] + "/results.csv")))
 assert [r["noise_scale"] for r in rows] == ["1.000000", "4.000000"], rows
 d = [float(r["detection_rate_measured"]) for r in rows]
-assert d[0] > 0.6 and d[1] < d[0] - 0.3, d
+# measured (issue 15's eleventh pass): 0.81 at 1, 0.55 at 4 (0.44 before lost depth pixels
+# stopped cutting the skin round them)
+assert d[0] > 0.6 and d[1] < d[0] - 0.2, d
 s = json.load(open(sys.argv[1] + "/summary.json"))
 assert [round(x["detection_rate_measured_mean"], 6) for x in s] == [round(x, 6) for x in d], s
 assert all("detection_rate" not in x for x in s), s

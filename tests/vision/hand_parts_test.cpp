@@ -3,10 +3,12 @@
 // too small for a hand are seen either side of a known occluder is still a candidate; a
 // finger held out in front of the palm, split from it by the depth jump where it leaves the
 // palm, is the hand's; a larger skin part beside the hand is not; a hand seen edge on, split
-// into pieces too small for a hand by its own depth jumps, is one candidate.
+// into pieces too small for a hand by its own depth jumps, is one candidate, and so is one
+// whose edge pixels the sensor lost.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "synthetic_frame.h"
 #include "vision/gesture_detector.h"
@@ -151,6 +153,31 @@ TEST(VisionHandParts, AHandSplitIntoPiecesByItsOwnDepthJumpsIsOneCandidate) {
     ASSERT_LT(count(piece), 469);
     EXPECT_GE(count(cands.front().mask & piece), 0.6 * count(piece));
   }
+}
+
+// issue 15, the eleventh pass: the sensor loses a share of the pixels at a depth edge
+// (camera.sensor.edge_dropout, 0.3), and a palm seen edge on in front of the user's body is
+// nearly all edge. A pixel without depth is no depth jump: it is not skin, but it no longer
+// cuts the 3x3 pixels round it, which left a third of the band's pixels lost as crumbs of a
+// few pixels each, no candidate (docs/vision.md, "The detector", step 1)
+TEST(VisionHandParts, ABandWhoseDepthTheSensorLostInPlacesIsStillACandidate) {
+  Band b = edge_on_band(0.0f);
+  cv::Mat band = b.pieces[0] | b.pieces[1] | b.pieces[2];
+  std::mt19937 rng(15);
+  int lost = 0;
+  for (int r = 0; r < band.rows; ++r)
+    for (int c = 0; c < band.cols; ++c)
+      if (band.at<uchar>(r, c) && rng() % 10 < 3) {
+        b.depth.at<float>(r, c) = 0.0f;
+        ++lost;
+      }
+  ASSERT_GT(lost, count(band) / 4);
+  const vision::GestureDetector det(options());
+  const std::vector<vision::HandObservation> cands = det.observe_candidates(b.bgr, b.depth, camera());
+  ASSERT_EQ(cands.size(), 1u);
+  // the band's pixels with depth, but for its outline against the wall
+  EXPECT_GE(count(cands.front().mask & band), 0.5 * (count(band) - lost));
+  EXPECT_EQ(count(cands.front().mask & ~band), 0);
 }
 
 TEST(VisionHandParts, PiecesFarApartInDepthAreNotOneHand) {

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
+#include <limits>
 #include <random>
 
 #include "vision/detector_model.h"
@@ -33,11 +34,14 @@ cv::Mat reference_skin(const cv::Mat& bgr, const cv::Mat& z) {
   return a;
 }
 
-// not at a depth jump, over the whole image
+// not at a depth jump, over the whole image: the pixels without depth (under 1 mm) are left
+// out of the min (they cannot raise the max)
 cv::Mat reference_smooth(const cv::Mat& z) {
-  cv::Mat hi, lo, smooth;
+  cv::Mat hi, lo, smooth, none, z_or_far = z.clone();
+  cv::compare(z, 1e-3, none, cv::CMP_LT);
+  z_or_far.setTo(std::numeric_limits<float>::max(), none);
   cv::dilate(z, hi, cv::Mat::ones(3, 3, CV_8U));
-  cv::erode(z, lo, cv::Mat::ones(3, 3, CV_8U));
+  cv::erode(z_or_far, lo, cv::Mat::ones(3, 3, CV_8U));
   cv::subtract(hi, lo, hi);
   cv::compare(hi, 0.03, smooth, cv::CMP_LE);
   return smooth;

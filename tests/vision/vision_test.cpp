@@ -428,6 +428,18 @@ TEST(VisionDetector, AGiveMePalmSeenEndOnIsFoundAndRead) {
   EXPECT_GE(give_me_palms_read(7, {145, 367, 391, 1381, 2281, 2377}), 5);
 }
 
+// issue 15, the eleventh pass: a give_me palm held low in front of the body, seen edge on, is
+// nearly all depth edge, and the sensor loses 30 % of the pixels at a depth edge. Each lost
+// pixel cut the 3x3 pixels round it, and the band fell apart into crumbs: no candidate at all.
+// A pixel without depth is no depth jump now (docs/vision.md, "The detector", step 2). The
+// large sets' wholly seen palms of that kind (held_out, seed 8: samples 85, 2227 and 2281;
+// seed 9: 1027, 1693, 2233 and 2299) had no candidate on the hand before; now each is read as
+// give_me (at 0.6 to 1 measured)
+TEST(VisionDetector, AGiveMePalmSeenEdgeOnWithItsEdgeDepthsLostIsRead) {
+  EXPECT_GE(give_me_palms_read(8, {85, 2227, 2281}) + give_me_palms_read(9, {1027, 1693, 2233, 2299}),
+            6);
+}
+
 // issue 15, the sixth pass: light hands that the sensor's colour took out of skin's ranges are
 // found and read. Two in a cool light that the sensor's white balance drew cooler still, grey
 // as seen (the new in-range set, seed 5: samples 142, thumb up, and 185, thumb down), found
