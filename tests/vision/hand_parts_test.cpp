@@ -158,8 +158,9 @@ TEST(VisionHandParts, AHandSplitIntoPiecesByItsOwnDepthJumpsIsOneCandidate) {
 // issue 15, the eleventh pass: the sensor loses a share of the pixels at a depth edge
 // (camera.sensor.edge_dropout, 0.3), and a palm seen edge on in front of the user's body is
 // nearly all edge. A pixel without depth is no depth jump: it is not skin, but it no longer
-// cuts the 3x3 pixels round it, which left a third of the band's pixels lost as crumbs of a
-// few pixels each, no candidate (docs/vision.md, "The detector", step 1)
+// cuts the 3x3 pixels round it. When it did, the band with a third of its pixels lost fell
+// apart into crumbs of a few pixels each, and there was no candidate (docs/vision.md, "The
+// detector", step 2)
 TEST(VisionHandParts, ABandWhoseDepthTheSensorLostInPlacesIsStillACandidate) {
   Band b = edge_on_band(0.0f);
   cv::Mat band = b.pieces[0] | b.pieces[1] | b.pieces[2];

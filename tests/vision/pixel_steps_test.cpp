@@ -1,8 +1,8 @@
 // The detector's per-pixel steps (src/vision/pixel_steps.cpp, docs/vision.md "The detector",
 // step 1) give at each pixel asked for what the whole-frame OpenCV operations they replace
 // give: skin, cv::cvtColor to HSV and cv::inRange of the colour and of the depth; the
-// depth-jump cut, a 3x3 cv::dilate less a 3x3 cv::erode compared with 3 cm; the sampled
-// depth, an INTER_NEAREST halving.
+// depth-jump cut, a 3x3 cv::dilate less a 3x3 cv::erode (of the pixels with depth) compared
+// with 3 cm; the sampled depth, an INTER_NEAREST halving.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
