@@ -34,6 +34,9 @@ inline constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
 // the forest's size
 inline constexpr int kTrees = 150;
 inline constexpr int kMaxDepth = 20;
+// the features each split draws from: 30 of the 327, not OpenCV's default (the square root,
+// 18); measured in docs/vision.md's twelfth pass (16 more frames of 7200 read, three seeds)
+inline constexpr int kActiveVars = 30;
 inline constexpr int kNotAHand = GestureDetector::kNotAHand;
 
 // `view` becomes the top left `size` (within `frame`) of `buf`, which is made the frame's size

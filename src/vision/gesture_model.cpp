@@ -40,7 +40,7 @@ void GestureDetector::train(const std::vector<std::vector<float>>& features,
   trees->setMaxCategories(kGestures + 1);
   trees->setCVFolds(0);
   trees->setCalculateVarImportance(false);
-  trees->setActiveVarCount(0);
+  trees->setActiveVarCount(kActiveVars);
   trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, kTrees, 0));
   // RTrees draws its bootstrap samples and variable subsets from OpenCV's thread-local RNG:
   // seeded here, the same samples give the same forest

@@ -4,6 +4,7 @@
 // pointing-target error. Runs headless: DISPLAY is unset.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -174,18 +175,24 @@ TEST(VisionModel, MissingAndCorruptModelsAreNamed) {
   fs::remove_all(dir);
 }
 
-TEST(VisionModel, TrainingIsDeterministic) {
-  // the same samples in the same order give the same model file, byte for byte (the six
-  // gestures and "not a hand")
-  std::vector<std::vector<float>> X;
-  std::vector<int> y;
-  pil::Rng rng(3);
-  for (int i = 0; i < 140; ++i) {
+// n random feature vectors, cycling through the six gestures and "not a hand"
+void random_samples(int n, std::uint64_t seed, std::vector<std::vector<float>>& X,
+                    std::vector<int>& y) {
+  pil::Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
     std::vector<float> f(vision::GestureDetector::feature_size());
     for (float& v : f) v = static_cast<float>(rng.uniform() + (i % 7) * 0.1);
     X.push_back(f);
     y.push_back(i % 7 == 6 ? vision::GestureDetector::kNotAHand : i % 7);
   }
+}
+
+TEST(VisionModel, TrainingIsDeterministic) {
+  // the same samples in the same order give the same model file, byte for byte (the six
+  // gestures and "not a hand")
+  std::vector<std::vector<float>> X;
+  std::vector<int> y;
+  random_samples(140, 3, X, y);
   const fs::path dir = temp_dir("det");
   fs::create_directories(dir);
   for (const char* n : {"a.yml", "b.yml"}) {
@@ -200,6 +207,34 @@ TEST(VisionModel, TrainingIsDeterministic) {
   EXPECT_EQ(bytes(dir / "a.yml"), bytes(dir / "b.yml"));
   const vision::GestureDetector back = vision::GestureDetector::load((dir / "a.yml").string());
   EXPECT_TRUE(back.trained());
+  fs::remove_all(dir);
+}
+
+// The shipped model was made by the code's recipe (docs/vision.md, "The shipped model"): the
+// forest's parameters in its file are those a model trained now writes (150 trees, depth 20,
+// each split drawn from 30 of the features, the twelfth pass's choice). A changed recipe
+// without a retrained model, or an old model shipped, fails here.
+TEST(VisionModel, TheShippedModelHasTheForestTheCodeTrains) {
+  auto params = [](const std::string& file) {
+    cv::FileStorage fs(file, cv::FileStorage::READ);
+    EXPECT_TRUE(fs.isOpened()) << file;
+    const cv::FileNode c = fs["classifier"];
+    const cv::FileNode t = c["training_params"];
+    return std::array<int, 4>{static_cast<int>(c["ntrees"]), static_cast<int>(t["max_depth"]),
+                              static_cast<int>(t["min_sample_count"]),
+                              static_cast<int>(t["nactive_vars"])};
+  };
+  std::vector<std::vector<float>> X;
+  std::vector<int> y;
+  random_samples(70, 5, X, y);
+  const fs::path dir = temp_dir("recipe");
+  fs::create_directories(dir);
+  vision::GestureDetector d;
+  d.train(X, y);
+  d.save((dir / "now.yml").string());
+  const std::array<int, 4> now = params((dir / "now.yml").string());
+  EXPECT_EQ(now, (std::array<int, 4>{150, 20, 2, 30}));
+  EXPECT_EQ(params(model_file()), now);
   fs::remove_all(dir);
 }
 
