@@ -35,7 +35,8 @@ inline constexpr int kFeatures = 2 * kGrid * kGrid + kGlobal;
 inline constexpr int kTrees = 150;
 inline constexpr int kMaxDepth = 20;
 // the features each split draws from: 30 of the 327, not OpenCV's default (the square root,
-// 18); measured in docs/vision.md's twelfth pass (16 more frames of 7200 read, three seeds)
+// 18): about 15 more of the 7200 frames of seeds 8 to 10 read, over three forest seeds
+// (docs/vision.md, the twelfth pass)
 inline constexpr int kActiveVars = 30;
 inline constexpr int kNotAHand = GestureDetector::kNotAHand;
 
