@@ -242,6 +242,13 @@ int class_count(const EvalTally::Confusion& c, int g) {
 double EvalTally::accuracy(int g) const { return class_accuracy(confusion, g); }
 double EvalTally::accuracy_seen(int g) const { return class_accuracy(confusion_seen, g); }
 
+double EvalTally::rays_on_target(double radius) const {
+  if (pointing_error_m.empty()) return 0.0;
+  const auto on = std::count_if(pointing_error_m.begin(), pointing_error_m.end(),
+                                [&](double e) { return e <= radius; });
+  return static_cast<double>(on) / static_cast<double>(pointing_error_m.size());
+}
+
 double quantile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -282,6 +289,7 @@ json EvalTally::json() const {
                            {"median", quantile(pointing_error_m, 0.5)},
                            {"p95", quantile(pointing_error_m, 0.95)},
                            {"max", quantile(pointing_error_m, 1.0)},
+                           {"within_12cm", rays_on_target()},
                            {"median_target_distance", quantile(target_distance_m, 0.5)}};
   j["palm_error_m"] = {{"n", palm_error_m.size()},
                        {"median", quantile(palm_error_m, 0.5)},
@@ -313,7 +321,8 @@ std::string EvalTally::text() const {
     << 100 * quantile(pointing_error_m, 0.5) << " cm, p95 "
     << 100 * quantile(pointing_error_m, 0.95) << " cm (" << pointing_error_m.size()
     << " rays; targets a median " << std::setprecision(2) << quantile(target_distance_m, 0.5)
-    << " m from the palm)\n"
+    << " m from the palm); within 12 cm of the target " << std::setprecision(1)
+    << 100 * rays_on_target() << " %\n"
     << std::setprecision(1) << "  palm error (give_me): median "
     << 100 * quantile(palm_error_m, 0.5) << " cm, p95 " << 100 * quantile(palm_error_m, 0.95)
     << " cm\n"
@@ -518,6 +527,10 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
                            {"visible", it.visible},
                            {"scores", det_r.scores},
                            {"pixels", det_r.pixels}});
+      if (k == 0 && it.gesture == vision::kPointing && det_r.gesture == vision::kPointing &&
+          it.truth.target)
+        samples.back()["pointing_error_m"] =
+            det_r.table_point_W ? json((*det_r.table_point_W - *it.truth.target).norm()) : json();
       if (k == 0 && !a.misses.empty() && det_r.gesture != it.gesture) {
         std::ostringstream cap;
         cap << it.id << ": shown " << vision::gesture_name(it.gesture) << ", read "

@@ -71,6 +71,10 @@ struct EvalTally {
            double seconds, double visible = 1.0);
   double accuracy(int g) const;       // detected as itself / shown
   double accuracy_seen(int g) const;  // the same, of the views with the hand seen
+  // the share of the rays of pointing detected as such whose table point lies within
+  // `radius` of the target: those the robot takes for the target aimed at
+  // (camera_perception.h's target_radius_m, 0.12 m); 0 when there are none
+  double rays_on_target(double radius = 0.12) const;
   nlohmann::json json() const;
   std::string text() const;
 };

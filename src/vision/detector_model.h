@@ -11,6 +11,7 @@
 #include <opencv2/ml.hpp>
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "vision/gesture_detector.h"
@@ -223,6 +224,19 @@ Frame3 view_frame(const Eigen::Vector3d& c, const PinholeCamera& cam);
 // principal axes of points (columns by decreasing variance) and their standard deviations
 void pca(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& mean,
          Eigen::Matrix3d& axes, Eigen::Vector3d& sd);
+// the pointing finger's ray (pointing_ray.cpp): its tip is the farthest of the hand's points
+// from the palm's core (`core`) that ends a thin protrusion (not a forearm kept with the
+// hand), in one of 16 directions across the line of sight (f); the line to it refitted to the
+// points near it beyond the knuckles; the origin moved from the seen surface towards the
+// finger's axis (camera_W: the camera's centre). nullopt: nothing reaches beyond the
+// knuckles, or too few points lie along the line. finger_pts: scratch.
+struct PointingRay {
+  Eigen::Vector3d origin_W, dir_W;  // dir_W unit, from the knuckles out through the tip
+};
+std::optional<PointingRay> pointing_ray(const std::vector<Eigen::Vector3d>& pts,
+                                        const Eigen::Vector3d& core, const Frame3& f,
+                                        const Eigen::Vector3d& camera_W,
+                                        std::vector<Eigen::Vector3d>& finger_pts);
 // keeps the hand of a blob the forearm is joined to (hand_shape.cpp), in the points and mask
 void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam);
 // obs.features from the hand's points and mask; z: the depth (m); z_ref: the depth its

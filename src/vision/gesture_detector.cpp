@@ -14,8 +14,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-// the finger of a pointing hand: points this far from the palm centre (m)
-constexpr double kFingerRadius = 0.075;
 // the most 3D points a hand is described by (a hand near the camera is subsampled)
 constexpr double kMaxPoints = 5000.0;
 
@@ -550,46 +548,10 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
       palm_pts.empty() ? obs.centroid_W : Vector3d(sum / static_cast<double>(palm_pts.size()));
   det.palm_W = palm_surface + 0.012 * f.v;
   if (det.best == kPointing) {
-    // the index finger: the hand's points beyond kFingerRadius of the palm core; its axis by
-    // PCA, pointing away from the palm; the surface seen lies about a finger's radius in front
-    // of the axis
-    // the tip: the hand's point farthest from the palm core; then the line is refitted three
-    // times to the points near it beyond the knuckles
-    Vector3d tip = core;
-    for (const Vector3d& p : obs.points_W)
-      if ((p - core).norm() > (tip - core).norm()) tip = p;
-    Vector3d o = core, d = (tip - core).normalized();
-    std::size_t used = 0;
-    for (int it = 0; it < 4 && (tip - core).norm() > kFingerRadius; ++it) {
-      const double tol = it == 0 ? 0.02 : 0.012;
-      std::vector<Vector3d>& fp = s.finger_pts;
-      fp.clear();
-      Vector3d fs = Vector3d::Zero();
-      for (const Vector3d& p : obs.points_W) {
-        const double along = (p - core).dot(d);
-        const Vector3d off = (p - o) - (p - o).dot(d) * d;
-        if (along >= 0.045 && off.norm() < tol) {
-          fp.push_back(p);
-          fs += p;
-        }
-      }
-      if (fp.size() < 8) break;
-      const Vector3d fc = fs / static_cast<double>(fp.size());
-      Eigen::Matrix3d axes;
-      Vector3d sd;
-      pca(fp, fc, axes, sd);
-      Vector3d nd = axes.col(0);
-      if (nd.dot(d) < 0) nd = -nd;
-      d = nd;
-      o = fc;
-      used = fp.size();
-    }
-    if (used >= 8) {
+    if (const auto ray = pointing_ray(obs.points_W, core, f, cam.X_WC.translation(), s.finger_pts)) {
       det.has_ray = true;
-      det.ray_dir_W = d.normalized();
-      // the surface seen lies about a finger's radius in front of the finger's axis
-      const Vector3d toward = (o - cam.X_WC.translation()).normalized();
-      det.ray_origin_W = o + 0.008 * (toward - toward.dot(d) * d);
+      det.ray_dir_W = ray->dir_W;
+      det.ray_origin_W = ray->origin_W;
       det.table_point_W = intersect_plane_z(det.ray_origin_W, det.ray_dir_W, opt.table_height);
     }
   }

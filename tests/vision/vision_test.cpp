@@ -378,6 +378,11 @@ TEST(VisionHeldOut, AccuracyPointingErrorAndPalm) {
   // (3.0 cm on these 360, 3.1 cm on docs/vision.md's 600, a median 0.63 m from the palm)
   ASSERT_GE(t.pointing_error_m.size(), 35u);
   EXPECT_LE(app::quantile(t.pointing_error_m, 0.5), 0.035) << t.text();
+  // and at least 80 % of them meet the table within 12 cm of the target, the radius within
+  // which the robot takes it (camera_perception.h); a ray drawn along a forearm kept with the
+  // hand meets none (docs/vision.md, the thirteenth pass: 98.2 % of these 57, 78.9 % before;
+  // 90.5 and 91.2 % on the large sets of seeds 14 and 8, 72 % before)
+  EXPECT_GE(t.rays_on_target(), 0.8) << t.text();
   // the palm of give_me from depth within 5 cm (docs/vision.md: about 3.5 cm, mostly a bias
   // towards the camera from the fingers held towards it)
   ASSERT_GE(t.palm_error_m.size(), 35u);
