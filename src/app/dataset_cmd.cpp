@@ -527,22 +527,38 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
                            {"visible", it.visible},
                            {"scores", det_r.scores},
                            {"pixels", det_r.pixels}});
-      if (k == 0 && it.gesture == vision::kPointing && det_r.gesture == vision::kPointing &&
-          it.truth.target)
-        samples.back()["pointing_error_m"] =
-            det_r.table_point_W ? json((*det_r.table_point_W - *it.truth.target).norm()) : json();
-      if (k == 0 && !a.misses.empty() && det_r.gesture != it.gesture) {
+      // a pointing hand read as pointing: how far from the target its ray meets the table
+      // (none: it meets no table); beyond the robot's radius it is pictured too
+      std::optional<double> aim_off;
+      const bool aimed = k == 0 && it.gesture == vision::kPointing &&
+                         det_r.gesture == vision::kPointing && it.truth.target;
+      if (aimed) {
+        if (det_r.table_point_W) aim_off = (*det_r.table_point_W - *it.truth.target).norm();
+        samples.back()["pointing_error_m"] = aim_off ? json(*aim_off) : json();
+      }
+      const bool off_target = aimed && (!aim_off || *aim_off > kTargetRadius);
+      if (k == 0 && !a.misses.empty() && (det_r.gesture != it.gesture || off_target)) {
         std::ostringstream cap;
         cap << it.id << ": shown " << vision::gesture_name(it.gesture) << ", read "
             << vision::gesture_name(det_r.gesture) << " (best " << vision::gesture_name(det_r.best)
             << std::fixed << std::setprecision(2) << ", " << det_r.confidence << "), hand "
             << std::setprecision(0) << 100 * it.visible << " % seen, noise scale "
             << std::setprecision(2) << (scales[k] < 0 ? dataset_noise(d) : scales[k]);
+        if (off_target && !det_r.has_ray)
+          cap << "; no ray (too little finger seen)";
+        else if (off_target && aim_off)
+          cap << "; its ray meets the table " << std::setprecision(0) << 100 * *aim_off
+              << " cm from the target";
+        else if (off_target)
+          cap << "; its ray meets no table";
+        const auto cands = det.observe_candidates(im.rgb, im.depth, it.cam, im.occluders);
         misses.push_back(
-            {it.id + "_miss.png",
-             miss_picture(im.rgb, im.depth, im.occluders,
-                          det.observe_candidates(im.rgb, im.depth, it.cam, im.occluders),
-                          cap.str())});
+            off_target
+                ? std::pair{it.id + "_aim.png",
+                            aim_picture(im.rgb, im.depth, im.occluders, cands, det_r, it.cam,
+                                        *it.truth.target, cap.str())}
+                : std::pair{it.id + "_miss.png",
+                            miss_picture(im.rgb, im.depth, im.occluders, cands, cap.str())});
       }
     }
   // the figures at the dataset's own noise (or the first scale given), and the sweep

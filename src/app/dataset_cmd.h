@@ -55,6 +55,10 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario);
 // the shipped model: assets/models/gesture_detector.yml.gz under the asset root
 std::string default_detector_model();
 
+// how far (m, on the table) a pointing ray's table point may lie from its target for the robot
+// to take that target (perception::CameraPerceptionOptions::target_radius_m's default)
+inline constexpr double kTargetRadius = 0.12;
+
 // the tally of an evaluation
 struct EvalTally {
   using Confusion = std::array<std::array<int, vision::kGestures + 1>, vision::kGestures>;
@@ -74,7 +78,7 @@ struct EvalTally {
   // the share of the rays of pointing detected as such whose table point lies within
   // `radius` of the target: those the robot takes for the target aimed at
   // (camera_perception.h's target_radius_m, 0.12 m); 0 when there are none
-  double rays_on_target(double radius = 0.12) const;
+  double rays_on_target(double radius = kTargetRadius) const;
   nlohmann::json json() const;
   std::string text() const;
 };

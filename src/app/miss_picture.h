@@ -1,5 +1,6 @@
 // eval-detector --misses DIR: a picture of each frame the detector did not read right, as the
-// detector received it (docs/vision.md, "Looking at the misses").
+// detector received it, and of each pointing hand whose ray misses its target (docs/vision.md,
+// "Looking at the misses").
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -18,5 +19,13 @@ namespace app {
 std::string miss_picture(const cv::Mat& bgr, const cv::Mat& depth, const cv::Mat& occluders,
                          const std::vector<vision::HandObservation>& candidates,
                          const std::string& caption);
+
+// the same for a pointing hand read as pointing whose ray does not meet the table near its
+// target: the ray drawn on both frames (magenta, from its origin to where it meets the table,
+// or 0.5 m of it when it meets none) and the target ringed (yellow)
+std::string aim_picture(const cv::Mat& bgr, const cv::Mat& depth, const cv::Mat& occluders,
+                        const std::vector<vision::HandObservation>& candidates,
+                        const vision::HandDetection& d, const vision::PinholeCamera& cam,
+                        const Eigen::Vector3d& target, const std::string& caption);
 
 }  // namespace app

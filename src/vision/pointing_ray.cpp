@@ -50,9 +50,12 @@ std::optional<PointingRay> pointing_ray(const std::vector<Vector3d>& pts, const 
                                         const Frame3& f, const Vector3d& camera_W,
                                         std::vector<Vector3d>& finger_pts) {
   // the tip: of the farthest points from the core in each direction across the line of sight,
-  // the farthest that ends a finger; none such (a fist seen end on): the farthest of all. The
-  // farthest point alone is the forearm's end when a sleeve of skin's colours, or a bare arm,
-  // is in the hand's mask (the wrist cut keeps up to 0.21 m of it)
+  // below the core, the farthest that ends a finger; none such (a finger seen end on): the
+  // farthest of those; none below the core: the farthest of all. The farthest point alone is
+  // the forearm's end when a sleeve of skin's colours, or a bare arm, is in the hand's mask
+  // (the wrist cut keeps up to 0.21 m of it). Every target is on the table, below the hand: a
+  // ray that does not descend meets none (a forearm held up, or receding from the camera
+  // towards the user's shoulder, which is thin where it is seen edge on)
   std::array<int, kBins> far{};
   std::array<double, kBins> far_r{};
   far.fill(-1);
@@ -62,7 +65,7 @@ std::optional<PointingRay> pointing_ray(const std::vector<Vector3d>& pts, const 
     const Vector3d q = pts[i] - core;
     const double r = q.norm();
     if (r > farthest_r) farthest = i, farthest_r = r;
-    if (r <= kFingerReach) continue;
+    if (r <= kFingerReach || q.z() >= 0) continue;
     const double a = std::atan2(q.dot(f.up), q.dot(f.right));
     const int b = std::clamp(static_cast<int>((a + M_PI) / (2 * M_PI) * kBins), 0, kBins - 1);
     if (r > far_r[b]) far[b] = i, far_r[b] = r;
@@ -71,7 +74,7 @@ std::optional<PointingRay> pointing_ray(const std::vector<Vector3d>& pts, const 
   std::array<int, kBins> order;
   for (int b = 0; b < kBins; ++b) order[b] = b;
   std::sort(order.begin(), order.end(), [&](int x, int y) { return far_r[x] > far_r[y]; });
-  Vector3d tip = pts[farthest];
+  Vector3d tip = far[order[0]] >= 0 ? pts[far[order[0]]] : pts[farthest];
   for (int b : order) {
     if (far[b] < 0) break;
     if (finger_like(pts, core, pts[far[b]])) {

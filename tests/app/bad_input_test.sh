@@ -225,7 +225,8 @@ datasets)
   # the detector's datasets (docs/vision.md, "Dataset format"): one of an older format, or a
   # sample without one of its images, is refused by eval-detector and train-detector, naming
   # the file, and nothing is written
-  "$pilsim" dataset --out "$tmp/ds" --n 6 --seed 1 --noise-scale 0 -q > /dev/null || fail "dataset"
+  # (seven samples: the seventh, pointing, aims its ray off the target at noise scale 3)
+  "$pilsim" dataset --out "$tmp/ds" --n 7 --seed 1 --noise-scale 0 -q > /dev/null || fail "dataset"
   expect_bad "--held-leg-share" "expected a number in [0, 1]" \
     "$pilsim" dataset --out "$tmp/o" --n 2 --held-leg-share 1.5 -q
   cp -r "$tmp/ds" "$tmp/old"
@@ -243,7 +244,9 @@ datasets)
   done
   # and the dataset itself reads (the broken copies were refused for what was broken)
   "$pilsim" eval-detector "$tmp/ds" --json "$tmp/ds_eval.json" -q || fail "eval-detector of the dataset"
-  # --misses: one picture per frame not read as shown, into a new or empty folder only
+  # --misses: one picture per frame not read as shown, and one per pointing hand read as such
+  # whose ray meets the table farther than 12 cm from its target (or meets none), into a new or
+  # empty folder only
   mkdir -p "$tmp/full" && touch "$tmp/full/keep"
   expect_bad "$tmp/full" "exists and is not an empty folder" \
     "$pilsim" eval-detector "$tmp/ds" --json "$tmp/o/eval.json" --misses "$tmp/full"
@@ -252,7 +255,11 @@ datasets)
   want=$(python3 -c "import json,sys; print(sum(s['detected'] != s['shown'] for s in json.load(open(sys.argv[1]))['samples']))" "$tmp/ds_eval3.json")
   got=$(find "$tmp/misses" -name '*_miss.png' 2> /dev/null | wc -l)
   [ "$got" = "$want" ] || fail "--misses wrote $got pictures for $want misses"
-  echo "datasets of an older format and with missing images refused; $got misses pictured"
+  want_aim=$(python3 -c "import json,sys; print(sum('pointing_error_m' in s and (s['pointing_error_m'] is None or s['pointing_error_m'] > 0.12) for s in json.load(open(sys.argv[1]))['samples']))" "$tmp/ds_eval3.json")
+  got_aim=$(find "$tmp/misses" -name '*_aim.png' 2> /dev/null | wc -l)
+  [ "$want_aim" -ge 1 ] || fail "no ray off its target to picture"
+  [ "$got_aim" = "$want_aim" ] || fail "--misses wrote $got_aim pictures for $want_aim rays off their target"
+  echo "datasets of an older format and with missing images refused; $got misses and $got_aim rays off their target pictured"
   ;;
 *) fail "unknown case $case_name" ;;
 esac

@@ -1,7 +1,7 @@
 // The pointing ray (src/vision/pointing_ray.cpp, docs/vision.md "The detector", step 7): the
 // index finger's axis, not the forearm's, when the skin test kept the forearm with the hand
 // (a sleeve of skin's colours, or a bare arm), which reaches farther from the palm than the
-// fingertip does.
+// fingertip does: the tip ends a thin stretch, below the palm.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,46 +25,57 @@ void strip(std::vector<Vector3d>& pts, const Vector3d& c, const Vector3d& dir, d
     for (double w = -half; w <= half + 1e-9; w += 0.004) pts.push_back(c + a * dir + w * across);
 }
 
-// a hand seen from 1 m along x: a palm 4.5 cm in radius round its core, the index finger out
-// of it down and to one side (to 11 cm from the core, 1.6 cm wide), and 19 cm of the forearm
-// up and to the other side (6 cm wide), as the wrist cut keeps it
-TEST(VisionPointingRay, TheRayFollowsTheFingerNotTheForearmThatReachesFarther) {
-  const Vector3d core(1.0, 0.0, 1.0);
-  const Vector3d finger = Vector3d(0, 0.5, -1).normalized(), forearm = Vector3d(0, -0.6, 1).normalized();
+// a hand's points as seen from 1 m along x: a palm 4.5 cm in radius round its core (1, 0, 1)
+std::vector<Vector3d> palm(const Vector3d& core) {
   std::vector<Vector3d> pts;
   for (double y = -0.045; y <= 0.045; y += 0.004)
     for (double z = -0.045; z <= 0.045; z += 0.004)
       if (y * y + z * z <= 0.045 * 0.045) pts.push_back(core + Vector3d(0, y, z));
-  strip(pts, core, finger, 0.04, 0.11, 0.008);
-  strip(pts, core, forearm, 0.04, 0.19, 0.03);
-  // the farthest point from the core is the forearm's end: the ray drawn to it was the bug
-  double far = 0;
-  Vector3d farthest = core;
-  for (const Vector3d& p : pts)
-    if ((p - core).norm() > far) far = (p - core).norm(), farthest = p;
-  ASSERT_GT((farthest - core).normalized().dot(forearm), 0.9);
+  return pts;
+}
 
+vision::detail::Frame3 frame_at(const Vector3d& core) {
   vision::detail::Frame3 f;
   f.c = core;
   f.v = Vector3d::UnitX();
   f.up = Vector3d::UnitZ();
   f.right = f.v.cross(f.up);
+  return f;
+}
+
+// a palm with the index finger out of it, down and to one side (to 11 cm from the core, 1.6
+// cm wide), and 19 cm of the forearm (as the wrist cut keeps it), `half` wide, along
+// `forearm`: the forearm's end is the farthest point from the core (the ray drawn to it was
+// the bug), and the ray fitted to the points runs along the finger (within 3°), its origin on
+// the finger between the knuckles and the tip
+void expect_the_fingers_ray(const Vector3d& forearm, double half) {
+  const Vector3d core(1.0, 0.0, 1.0), finger = Vector3d(0, 0.5, -1).normalized();
+  std::vector<Vector3d> pts = palm(core);
+  strip(pts, core, finger, 0.04, 0.11, 0.008);
+  strip(pts, core, forearm, 0.04, 0.19, half);
+  Vector3d far = core;
+  for (const Vector3d& p : pts)
+    if ((p - core).norm() > (far - core).norm()) far = p;
+  ASSERT_GT((far - core).normalized().dot(forearm), 0.9);
   std::vector<Vector3d> scratch;
-  const auto ray = vision::detail::pointing_ray(pts, core, f, Vector3d::Zero(), scratch);
+  const auto ray = vision::detail::pointing_ray(pts, core, frame_at(core), Vector3d::Zero(), scratch);
   ASSERT_TRUE(ray.has_value());
   EXPECT_GT(ray->dir_W.dot(finger), std::cos(3 * M_PI / 180)) << ray->dir_W.transpose();
-  // the origin on the finger, between the knuckles and the tip
   const double along = (ray->origin_W - core).dot(finger);
   EXPECT_GT(along, 0.045);
   EXPECT_LT(along, 0.11);
+}
 
-  // without the forearm, the tip is the finger's as before
-  std::vector<Vector3d> hand;
-  for (const Vector3d& p : pts)
-    if ((p - core).dot(forearm) < 0.04 || (p - core).norm() <= 0.045) hand.push_back(p);
-  const auto alone = vision::detail::pointing_ray(hand, core, f, Vector3d::Zero(), scratch);
-  ASSERT_TRUE(alone.has_value());
-  EXPECT_GT(alone->dir_W.dot(finger), std::cos(3 * M_PI / 180));
+// the forearm 6 cm wide, down to the other side: only the finger is thin
+TEST(VisionPointingRay, TheRayFollowsTheFingerNotTheForearmThatReachesFarther) {
+  expect_the_fingers_ray(Vector3d(0, -1, -0.3).normalized(), 0.03);
+}
+
+// the forearm up and back: as it recedes from the camera towards the user's shoulder it is
+// seen edge on, as thin as a finger (1.2 cm here), but every target lies on the table below
+// the hand, so the tip is below the palm's core and the ray descends
+TEST(VisionPointingRay, AForearmAboveThePalmIsNotTheFingerHoweverThin) {
+  expect_the_fingers_ray(Vector3d(0, -0.6, 1).normalized(), 0.006);
 }
 
 // Rendered: held-out users (seed 14) pointing with the forearm in a sleeve that the skin test

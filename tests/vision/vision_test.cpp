@@ -15,6 +15,7 @@
 
 #include "app/dataset_cmd.h"
 #include "app/scenario.h"
+#include "perception/camera_perception.h"
 #include "perception/gesture_view.h"
 #include "render/image_io.h"
 #include "vision/gesture_detector.h"
@@ -521,6 +522,12 @@ TEST(VisionDetector, LightHandsTheSensorTookOutOfSkinsColoursAreFoundAndRead) {
 // detector's own, which eval-detector uses: the two are written in their own layers
 TEST(VisionDetector, TheScenarioAndTheDetectorShareTheirThreshold) {
   EXPECT_DOUBLE_EQ(app::Scenario{}.camera.threshold, vision::DetectorOptions{}.confidence_threshold);
+}
+
+// eval-detector counts a ray as on its target within the radius the camera perception takes a
+// target in (docs/vision.md, the thirteenth pass)
+TEST(VisionDetector, TheEvaluationAndTheLoopShareTheTargetRadius) {
+  EXPECT_DOUBLE_EQ(app::kTargetRadius, perception::CameraPerceptionOptions{}.target_radius_m);
 }
 
 // issue 18: a frame allocates no full-frame image of the detector's own. It made about 15
