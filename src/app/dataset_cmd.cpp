@@ -8,6 +8,7 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/factory.h"
 #include "app/json_reader.h"
@@ -344,9 +345,11 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
   scene.set_held_leg_share(held_leg_share);
   if (!a.quiet) std::cerr << "pilsim dataset: " << scene.driver() << "\n";
   const render::Intrinsics K = intrinsics(sc);
-  // everything goes into a temporary folder beside the output, renamed at the end
+  // everything goes into a temporary folder beside the output, this process's own (another
+  // run into the same --out meanwhile does not write into it), renamed at the end
   const fs::path out = fs::absolute(a.out);
-  const fs::path tmp = out.parent_path() / (out.filename().string() + ".partial");
+  const fs::path tmp =
+      out.parent_path() / (out.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   try {
@@ -419,7 +422,12 @@ int cmd_dataset(const DatasetArgs& a, const std::string& default_scenario) {
     for (int g = 0; g < vision::kGestures; ++g) meta["gestures"].push_back(vision::gesture_name(g));
     write_files(tmp.string(),
                 {{"labels.jsonl", labels.str()}, {"dataset.json", meta.dump(2) + "\n"}});
-    if (fs::exists(out)) fs::remove(out);  // an empty folder
+    if (fs::exists(out)) {
+      if (!(fs::is_directory(out) && fs::is_empty(out)))
+        throw InputError(a.out + ": another run wrote it meanwhile (it exists and is not an "
+                         "empty folder); nothing written");
+      fs::remove(out);  // the empty folder it was
+    }
     fs::rename(tmp, out);
   } catch (...) {
     std::error_code ec;
@@ -471,7 +479,7 @@ int cmd_train_detector(const TrainArgs& a, const std::string& default_scenario) 
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   // written beside, then renamed: nothing half-written
   const std::string ext = out.string().ends_with(".gz") ? ".yml.gz" : out.extension().string();
-  const std::string tmp = out.string() + ".partial" + ext;
+  const std::string tmp = out.string() + ".partial-" + std::to_string(::getpid()) + ext;
   try {
     det.save(tmp);
     fs::rename(tmp, out);
