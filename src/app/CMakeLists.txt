@@ -7,7 +7,7 @@ target_link_libraries(pilsim_input PUBLIC loop user task pil plan nlohmann_json:
 add_library(pilsim_app
   factory.cpp outputs.cpp interrupt.cpp sweep_cmd.cpp episode_files.cpp
   sweep.cpp study.cpp figure.cpp check.cpp learning.cpp stats.cpp charts.cpp cli.cpp
-  render_cmd.cpp dataset_cmd.cpp gesture_scene.cpp noise_sweep.cpp miss_picture.cpp)
+  render_cmd.cpp dataset_cmd.cpp eval_tally.cpp gesture_scene.cpp noise_sweep.cpp miss_picture.cpp)
 target_link_libraries(pilsim_app PUBLIC pilsim_input loop user task pil physical perception
   render vision nlohmann_json::nlohmann_json CLI11::CLI11 ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(pilsim_app SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/eval_tally.h"
 #include "app/gesture_scene.h"
 #include "app/scenario.h"
 #include "perception/gesture_view.h"
@@ -43,7 +44,8 @@ struct EvalArgs {
   // images as stored. Several: a sweep (eval.json's "noise_sweep", DIR/noise_sweep.png)
   std::vector<double> noise_scales;
   std::string scenario;  // whose camera.sensor is applied ("" = the default scenario)
-  // "" or a folder: a picture of each frame not read right (the first scale), ID_miss.png
+  // "" or a folder: a picture of each frame not read right (the first scale), ID_miss.png,
+  // and of each pointing ray off its target, ID_aim.png
   std::string misses;
   bool quiet = false;
 };
@@ -55,35 +57,5 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario);
 // the shipped model: assets/models/gesture_detector.yml.gz under the asset root
 std::string default_detector_model();
 
-// how far (m, on the table) a pointing ray's table point may lie from its target for the robot
-// to take that target (perception::CameraPerceptionOptions::target_radius_m's default)
-inline constexpr double kTargetRadius = 0.12;
-
-// the tally of an evaluation
-struct EvalTally {
-  using Confusion = std::array<std::array<int, vision::kGestures + 1>, vision::kGestures>;
-  // rows: the shown gesture; columns: the detected one, the last "none" (discarded or no hand)
-  Confusion confusion{};
-  // the same over the views with at least kHandSeen of the hand seen
-  Confusion confusion_seen{};
-  std::vector<double> pointing_error_m;   // table point to target, pointing detected as such
-  std::vector<double> palm_error_m;       // give_me detected as such
-  std::vector<double> target_distance_m;  // palm to target of the pointing samples
-  std::vector<double> seconds;            // detector time per frame
-  // visible: the share of the hand's pixels seen (1 where the dataset does not say)
-  void add(int shown, const vision::HandDetection& d, const perception::GestureTruth& t,
-           double seconds, double visible = 1.0);
-  double accuracy(int g) const;       // detected as itself / shown
-  double accuracy_seen(int g) const;  // the same, of the views with the hand seen
-  // the share of the rays of pointing detected as such whose table point lies within
-  // `radius` of the target: those the robot takes for the target aimed at
-  // (camera_perception.h's target_radius_m, 0.12 m); 0 when there are none
-  double rays_on_target(double radius = kTargetRadius) const;
-  nlohmann::json json() const;
-  std::string text() const;
-};
-
-// the median and the p-th quantile (p in [0, 1]) of values (0 when empty)
-double quantile(std::vector<double> v, double p);
 
 }  // namespace app
