@@ -57,5 +57,4 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario);
 // the shipped model: assets/models/gesture_detector.yml.gz under the asset root
 std::string default_detector_model();
 
-
 }  // namespace app

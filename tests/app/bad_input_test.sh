@@ -227,19 +227,25 @@ datasets)
   # the file, and nothing is written
   # two runs into the same --out at once: each writes its own temporary folder, the first to
   # end renames it, and the other ends with status 2 and writes nothing (before, they shared
-  # one, and a dataset with images missing was left)
-  "$pilsim" dataset --out "$tmp/race" --n 7 --seed 1 --noise-scale 0 -q > /dev/null 2> "$tmp/race1.err" &
+  # one, and a dataset with images missing was left). The second starts once the first has
+  # begun writing, and ends first (7 samples against 60)
+  "$pilsim" dataset --out "$tmp/race" --n 60 --seed 1 --noise-scale 0 -q > /dev/null 2> "$tmp/race1.err" &
   first=$!
-  sleep 0.5
+  for _ in $(seq 200); do
+    compgen -G "$tmp/race.partial-*" > /dev/null && break
+    sleep 0.05
+  done
   "$pilsim" dataset --out "$tmp/race" --n 7 --seed 2 --noise-scale 0 -q > /dev/null 2> "$tmp/race2.err" &
   second=$!
   wait $first; rc1=$?
   wait $second; rc2=$?
   [ $((rc1 + rc2)) = 2 ] && [ $((rc1 * rc2)) = 0 ] || fail "two datasets into one --out: exit $rc1 and $rc2"
-  grep -q "another run wrote it meanwhile" "$tmp/race1.err" "$tmp/race2.err" || fail "no clear error for the second run"
-  [ "$(wc -l < "$tmp/race/labels.jsonl")" = 7 ] || fail "the dataset raced into is not whole"
-  [ "$(find "$tmp/race" -name '*_rgb.png' | wc -l)" = 7 ] || fail "the dataset raced into misses images"
-  ! ls -d "$tmp"/race.partial* 2> /dev/null || fail "a temporary folder left"
+  grep -q "another run wrote it meanwhile" "$tmp/race1.err" "$tmp/race2.err" ||
+    fail "no clear error for the run that ended second: $(cat "$tmp/race1.err" "$tmp/race2.err")"
+  won=$([ $rc1 = 0 ] && echo 60 || echo 7)
+  [ "$(wc -l < "$tmp/race/labels.jsonl")" = "$won" ] || fail "the dataset raced into is not whole"
+  [ "$(find "$tmp/race" -name '*_rgb.png' | wc -l)" = "$won" ] || fail "the dataset raced into misses images"
+  ! compgen -G "$tmp/race.partial*" > /dev/null || fail "a temporary folder left"
   # (seven samples: the seventh, pointing, aims its ray off the target at noise scale 3)
   "$pilsim" dataset --out "$tmp/ds" --n 7 --seed 1 --noise-scale 0 -q > /dev/null || fail "dataset"
   expect_bad "--held-leg-share" "expected a number in [0, 1]" \
