@@ -288,9 +288,11 @@ int main(int argc, char** argv) {
   dataset_sc->add_option("--noise-scale", dsa.noise_scale,
                          "the head camera's sensor noise (0 ideal; default the scenario's, 1)")
       ->check(number_in(0.0, 10.0));
-  dataset_sc->add_option("--held-leg-share", dsa.held_leg_share,
-                         "the share of the views in which Robin holds a leg across the line of "
-                         "sight (default 0.1)")
+  std::ostringstream held_leg_help;
+  held_leg_help << "the share of the views in which Robin holds a leg across the line of sight "
+                   "(default "
+                << kHeldLegShare << ")";
+  dataset_sc->add_option("--held-leg-share", dsa.held_leg_share, held_leg_help.str())
       ->check(number_in(0.0, 1.0));
   dataset_sc->add_flag("--quiet,-q", dsa.quiet, "print nothing");
 
