@@ -237,8 +237,12 @@ std::optional<PointingRay> pointing_ray(const std::vector<Eigen::Vector3d>& pts,
                                         const Eigen::Vector3d& core, const Frame3& f,
                                         const Eigen::Vector3d& camera_W,
                                         std::vector<Eigen::Vector3d>& finger_pts);
-// keeps the hand of a blob the forearm is joined to (hand_shape.cpp), in the points and mask
-void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam);
+// keeps the hand of a blob the forearm is joined to (hand_shape.cpp), in the points and mask:
+// a blob longer than a hand is cut to a hand's length from its end nearer the camera, and a
+// band of a forearm's width that runs from the arm's end (the cut, or the end nearer the
+// user's body, face_W) is cut off where it ends, at the wrist
+void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam,
+                  const std::optional<Eigen::Vector3d>& face_W);
 // obs.features from the hand's points and mask; z: the depth (m); z_ref: the depth its
 // metric area is taken at (contours, hull, outline: scratch; dt: a view large enough for the
 // box grown by 2 pixels, which the distance transform writes into; occ: the known occluders'

@@ -458,7 +458,7 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
     return false;
   }
   obs.centroid_W = sum / static_cast<double>(obs.points_W.size());
-  cut_at_wrist(obs, *zh, cam);
+  cut_at_wrist(obs, *zh, cam, opt.face_W);
 
   hand_features(obs, *zh, cam, best_z, opt, s.contours, s.hull, s.outline, s.dt, s.occ);
   return true;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector_model.h"
@@ -16,6 +17,77 @@ namespace {
 // a hand is at most this long; a longer blob has the forearm in it (a skin-like sleeve)
 constexpr double kMaxHandExtent = 0.24;
 constexpr double kKeepHand = 0.21;
+// The forearm in what the wrist cut keeps (kKeepHand from the hand's end): a band of one
+// width (a sleeve, a bare arm) from the cut towards the hand, which ends at the wrist, where
+// the palm or the fist is wider or narrower. The width of each kSlice of the points' distance
+// from the hand's end (from_end) is their spread across the axis `a` and the line of sight
+// (the 10th to the 90th percentile); the arm's is that of the kArmSlices slices at the cut.
+// Walking from the cut towards the hand, the band ends before the first two slices in a row
+// whose width differs from the arm's by more than kBandTolerance of it (at least 8 mm). The
+// hand is then kept to there, but never less than kLeastHandLength; kKeepHand where the cut
+// end is not a band of a forearm's width (kArmWidth) at least kArmSlices + 1 long.
+constexpr double kSlice = 0.01;
+constexpr int kArmSlices = 4;
+constexpr double kBandTolerance = 0.15;
+constexpr double kLeastHandLength = 0.09;
+constexpr double kWiderHand = 1.4;
+constexpr double kArmWidth[2] = {0.018, 0.09};
+
+constexpr int kMaxSlices = static_cast<int>(kMaxHandExtent / kSlice) + 1;
+template <typename FromEnd>
+double forearm_band_end(const std::vector<Vector3d>& pts, FromEnd from_end, double len,
+                        const Vector3d& a, const PinholeCamera& cam) {
+  const int n = std::min(kMaxSlices, static_cast<int>(len / kSlice));
+  if (n < kArmSlices + 1) return len;
+  std::array<std::vector<double>, kMaxSlices> across;
+  Vector3d c = Vector3d::Zero();
+  for (const Vector3d& p : pts) c += p;
+  c /= std::max<double>(1.0, static_cast<double>(pts.size()));
+  const Vector3d b = a.cross(c - cam.X_WC.translation()).normalized();
+  for (const Vector3d& p : pts) {
+    const int k = static_cast<int>(from_end(p) / kSlice);
+    if (k >= 0 && k < n) across[static_cast<std::size_t>(k)].push_back((p - c).dot(b));
+  }
+  std::array<double, kMaxSlices> width{};
+  for (int k = 0; k < n; ++k) {
+    std::vector<double>& v = across[static_cast<std::size_t>(k)];
+    if (v.size() < 5) {
+      width[static_cast<std::size_t>(k)] = -1;
+      continue;
+    }
+    const auto at = [&](double q) {
+      auto it = v.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size() - 1));
+      std::nth_element(v.begin(), it, v.end());
+      return *it;
+    };
+    width[static_cast<std::size_t>(k)] = at(0.9) - at(0.1);
+  }
+  std::array<double, kArmSlices> arm{};
+  for (int i = 0; i < kArmSlices; ++i) {
+    arm[static_cast<std::size_t>(i)] = width[static_cast<std::size_t>(n - 1 - i)];
+    if (arm[static_cast<std::size_t>(i)] < 0) return len;
+  }
+  std::sort(arm.begin(), arm.end());
+  const double w0 = 0.5 * (arm[kArmSlices / 2 - 1] + arm[kArmSlices / 2]);
+  if (w0 < kArmWidth[0] || w0 > kArmWidth[1]) return len;
+  const double tol = std::max(0.008, kBandTolerance * w0);
+  auto off = [&](int k) {
+    const double w = width[static_cast<std::size_t>(k)];
+    return w < 0 || std::abs(w - w0) > tol;
+  };
+  const int least = static_cast<int>(kLeastHandLength / kSlice + 0.5);
+  int k = n - 1;
+  while (k - 1 >= least && !(off(k - 1) && (k - 2 < 0 || off(k - 2)))) --k;
+  // slices k .. n-1 are the band
+  if (n - k < kArmSlices + 1) return len;
+  // the hand beyond the band is wider than the band somewhere (the palm, the fist): a band as
+  // wide as the widest of the hand is the palm itself (a pointing hand's, beyond its finger)
+  double widest = 0;
+  for (int i = 0; i < k; ++i) widest = std::max(widest, width[static_cast<std::size_t>(i)]);
+  if (widest < kWiderHand * w0) return len;
+  return k * kSlice;
+}
+
 }  // namespace
 
 Frame3 view_frame(const Vector3d& c, const PinholeCamera& cam) {
@@ -44,8 +116,12 @@ void pca(const std::vector<Vector3d>& pts, const Vector3d& mean, Eigen::Matrix3d
 
 // A hand longer than kMaxHandExtent along its main axis has the forearm in it (a sleeve of
 // the skin's colour, or a bare arm): the end farther from the camera is the arm's, and only
-// the kKeepHand nearest the other end is kept, in the points and in the mask.
-void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam) {
+// the kKeepHand nearest the other end is kept, in the points and in the mask. Of a shorter
+// one, the end nearer the user's body (face_W; none known: nothing is cut) is the arm's, if
+// the forearm is in it. Either way a forearm band at the arm's end (forearm_band_end) is then
+// cut off at the wrist.
+void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& cam,
+                  const std::optional<Vector3d>& face_W) {
   Eigen::Matrix3d axes;
   Vector3d sd;
   pca(obs.points_W, obs.centroid_W, axes, sd);
@@ -56,24 +132,41 @@ void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& c
     lo = std::min(lo, t);
     hi = std::max(hi, t);
   }
-  if (hi - lo <= kMaxHandExtent) return;
-  // the hand is the end nearer the camera: the end nearer (along the axis) to the blob's
-  // nearest point (the robust nearest: the mean of its nearest 2 %)
-  const Vector3d eye = cam.X_WC.translation();
-  std::vector<std::pair<double, double>> by_range;  // (distance from the camera, t)
-  by_range.reserve(obs.points_W.size());
-  for (const Vector3d& p : obs.points_W)
-    by_range.emplace_back((p - eye).norm(), (p - obs.centroid_W).dot(a));
-  const std::size_t n_near = std::max<std::size_t>(1, by_range.size() / 50);
-  std::partial_sort(by_range.begin(), by_range.begin() + n_near, by_range.end());
-  double t_near = 0;
-  for (std::size_t i = 0; i < n_near; ++i) t_near += by_range[i].second;
-  t_near /= static_cast<double>(n_near);
-  const bool hand_at_lo = t_near - lo < hi - t_near;
-  auto keep = [&](const Vector3d& p) {
+  bool hand_at_lo;
+  double len = hi - lo;
+  if (hi - lo > kMaxHandExtent) {
+    // the hand is the end nearer the camera: the end nearer (along the axis) to the blob's
+    // nearest point (the robust nearest: the mean of its nearest 2 %)
+    const Vector3d eye = cam.X_WC.translation();
+    std::vector<std::pair<double, double>> by_range;  // (distance from the camera, t)
+    by_range.reserve(obs.points_W.size());
+    for (const Vector3d& p : obs.points_W)
+      by_range.emplace_back((p - eye).norm(), (p - obs.centroid_W).dot(a));
+    const std::size_t n_near = std::max<std::size_t>(1, by_range.size() / 50);
+    std::partial_sort(by_range.begin(), by_range.begin() + n_near, by_range.end());
+    double t_near = 0;
+    for (std::size_t i = 0; i < n_near; ++i) t_near += by_range[i].second;
+    t_near /= static_cast<double>(n_near);
+    hand_at_lo = t_near - lo < hi - t_near;
+    len = kKeepHand;
+  } else {
+    // no longer than a hand, but the forearm may still be in it: the end nearer the user's
+    // body (the vertical line through their face, along the floor) is the arm's, if any
+    if (!face_W) return;
+    auto off_body = [&](double t) {
+      const Vector3d p = obs.centroid_W + t * a - *face_W;
+      return std::hypot(p.x(), p.y());
+    };
+    hand_at_lo = off_body(lo) > off_body(hi);
+  }
+  // how far a point lies from the hand's end, along the axis
+  auto from_end = [&](const Vector3d& p) {
     const double t = (p - obs.centroid_W).dot(a);
-    return hand_at_lo ? t <= lo + kKeepHand : t >= hi - kKeepHand;
+    return hand_at_lo ? t - lo : hi - t;
   };
+  const double keep_to = forearm_band_end(obs.points_W, from_end, len, a, cam);
+  if (keep_to >= hi - lo) return;
+  auto keep = [&](const Vector3d& p) { return from_end(p) <= keep_to; };
   std::vector<Vector3d> kept;
   Vector3d sum = Vector3d::Zero();
   for (const Vector3d& p : obs.points_W)

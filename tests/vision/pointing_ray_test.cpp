@@ -83,7 +83,10 @@ TEST(VisionPointingRay, AForearmAboveThePalmIsNotTheFingerHoweverThin) {
 // 0.97 of the votes. Their rays followed the forearm and met no table point (the farthest hand
 // point from the palm's core is the forearm's end, 0.15 to 0.22 m away); now each meets the
 // table within 12 cm of the aimed point, the radius within which the robot takes a target
-// (1.6 to 5.1 cm measured; with the farthest point as the tip, none does: checked)
+// (1.6 to 5.1 cm measured; with the farthest point as the tip, none does: checked). Since
+// the fourteenth pass the wrist cut takes the forearm off three of them at the wrist (their
+// farthest point 0.10 to 0.13 m from the core; the hand_shape.cpp band); in the other three
+// it is still in the mask (0.14 to 0.18 m), and the ray still follows the finger
 TEST(VisionPointingRay, PointingHandsWithTheForearmInTheMaskMeetTheirTargets) {
   vision::DetectorOptions opt;
   opt.face_W = sim::SceneSpec{}.user_face;
@@ -112,7 +115,7 @@ TEST(VisionPointingRay, PointingHandsWithTheForearmInTheMaskMeetTheirTargets) {
               << " m off\n";
     if (d.gesture == static_cast<int>(sim::Gesture::pointing) && off < 0.12) ++met;
   }
-  EXPECT_GE(forearm, 5);
+  EXPECT_GE(forearm, 3);
   EXPECT_GE(met, 5);
 }
 
