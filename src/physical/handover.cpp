@@ -123,6 +123,10 @@ task::Release PhysicalWorld::hand_over(int leg) {
   handing_over_ = false;
   if (taken) return {task::Release::Kind::delivered, ""};
   ++outcome_stats_.handovers_failed;
+  // the palm the robot saw last may be where the hand was not (a palm seen a few
+  // centimetres off): the next handover looks for it where the user holds it out, not there
+  // again, or a palm once seen wrong and not seen since is missed at every try after
+  seen_palm_.reset();
   // the user's hand, empty, goes back to rest; the leg lies where it fell
   const double t1 = sim_.time();
   move_user_hand(sim_.scene().user_hand_rest, 0.4);

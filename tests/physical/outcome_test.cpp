@@ -107,6 +107,31 @@ TEST(Outcome, AHandoverAimedFarFromThePalmFallsAndTheLegIsGraspedAgainWhereItLie
   EXPECT_EQ(r.sim.contacts_robot_user(), 0);
 }
 
+// A palm seen 12 cm off once, and not seen at the next handover: the robot does not hand
+// over where it saw it last (the leg would fall there again, at every try: seed 2's camera
+// run once failed 490 handovers so), but where the user holds the hand out, and it is taken
+TEST(Outcome, AfterAFailedHandoverThePalmLastSeenIsNotTrustedAgain) {
+  Rig r;
+  Rig* rig = &r;
+  int looks = 0;
+  r.world.set_palm_eyes([&](const Eigen::Vector3d& held, const Eigen::Vector3d&) {
+    if (looks++ > 0) return std::optional<Eigen::Vector3d>();  // not seen again
+    return std::optional<Eigen::Vector3d>(held + 0.12 * across(rig->sim));
+  });
+  r.fetch_and_bring(0);
+  const auto out = r.world.execute(A("open"));
+  ASSERT_FALSE(out.failed) << out.message;
+  ASSERT_TRUE(out.effect.dropped) << out.effect.note;
+  r.fetch_and_bring(0);
+  const auto again = r.world.execute(A("open"));
+  ASSERT_FALSE(again.failed) << again.message;
+  EXPECT_TRUE(again.effect.delivered) << again.effect.note;
+  EXPECT_EQ(looks, 2);
+  EXPECT_EQ(r.world.handover_stats().palms_missed, 1);
+  EXPECT_EQ(r.world.outcome_stats().handovers_failed, 1);
+  EXPECT_EQ(r.world.task().leg(0), task::LegState::delivered);
+}
+
 TEST(Outcome, ALegPutDownCountsOnlyWhereItComesToRest) {
   // section 2.1: "place the leg in a location"; placed when at rest within the tolerance
   physical::PhysicalOptions o;
