@@ -21,7 +21,8 @@ constexpr double kKeepHand = 0.21;
 // width (a sleeve, a bare arm) from the cut towards the hand, which ends at the wrist, where
 // the palm or the fist is wider or narrower. The width of each kSlice of the points' distance
 // from the hand's end (from_end) is their spread across the axis `a` and the line of sight
-// (the 10th to the 90th percentile); the arm's is that of the kArmSlices slices at the cut.
+// (the 10th to the 90th percentile; c: the points' centroid); the arm's is that of the
+// kArmSlices slices at the cut.
 // Walking from the cut towards the hand, the band ends before the first two slices in a row
 // whose width differs from the arm's by more than kBandTolerance of it (at least 8 mm). The
 // hand is then kept to there, but never less than kLeastHandLength; kKeepHand where the cut
@@ -35,14 +36,11 @@ constexpr double kArmWidth[2] = {0.018, 0.09};
 
 constexpr int kMaxSlices = static_cast<int>(kMaxHandExtent / kSlice) + 1;
 template <typename FromEnd>
-double forearm_band_end(const std::vector<Vector3d>& pts, FromEnd from_end, double len,
-                        const Vector3d& a, const PinholeCamera& cam) {
+double forearm_band_end(const std::vector<Vector3d>& pts, const Vector3d& c, FromEnd from_end,
+                        double len, const Vector3d& a, const PinholeCamera& cam) {
   const int n = std::min(kMaxSlices, static_cast<int>(len / kSlice));
   if (n < kArmSlices + 1) return len;
   std::array<std::vector<double>, kMaxSlices> across;
-  Vector3d c = Vector3d::Zero();
-  for (const Vector3d& p : pts) c += p;
-  c /= std::max<double>(1.0, static_cast<double>(pts.size()));
   const Vector3d b = a.cross(c - cam.X_WC.translation()).normalized();
   for (const Vector3d& p : pts) {
     const int k = static_cast<int>(from_end(p) / kSlice);
@@ -164,7 +162,7 @@ void cut_at_wrist(HandObservation& obs, const cv::Mat& z, const PinholeCamera& c
     const double t = (p - obs.centroid_W).dot(a);
     return hand_at_lo ? t - lo : hi - t;
   };
-  const double keep_to = forearm_band_end(obs.points_W, from_end, len, a, cam);
+  const double keep_to = forearm_band_end(obs.points_W, obs.centroid_W, from_end, len, a, cam);
   if (keep_to >= hi - lo) return;
   auto keep = [&](const Vector3d& p) { return from_end(p) <= keep_to; };
   std::vector<Vector3d> kept;
