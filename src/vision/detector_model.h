@@ -88,12 +88,18 @@ bool white_balance(const cv::Mat& bgr, const cv::Mat& z, const cv::Mat& occ, Pix
 // max - min over the 3x3 pixels around, those within the image and with a depth of at least
 // 1e-3, is at most kDepthJump); `z`,
 // the depth sampled. What cv::cvtColor to HSV with cv::inRange, and a 3x3 cv::dilate less
-// cv::erode compared with kDepthJump, give at those pixels: the colours' answers are read
-// from a table of every colour that they made once, and only the pixels asked for are looked
-// at (the hand's box at full resolution, or the frame at half).
+// cv::erode compared with kDepthJump, give at those pixels: the colour is converted as
+// cv::cvtColor converts it, only the pixels asked for are looked at (the hand's box at full
+// resolution, or the frame at half), and the depth's min and max only round skin pixels.
 // The colour is white-balanced first where `out.balanced`.
 void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
                   int step, PixelSteps& out);
+
+// components.cpp: the 8-connected parts of a CV_8UC1 mask, the background 0: the labels
+// (CV_32SC1), stats (CV_32SC1, n x 5) and centroids (CV_64FC1, n x 2) that
+// cv::connectedComponentsWithStats gives, the same to the bit, in a fraction of its time.
+// Returns n, the number of labels.
+int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids);
 
 // hand_parts.cpp: dilates src (a view of a larger buffer) into dst within the view: OpenCV's
 // filters otherwise read the buffer's pixels round a view, which hold an earlier candidate's

@@ -204,8 +204,7 @@ void GestureDetector::find_candidates(Scratch& s, const cv::Mat& bgr, const cv::
   // (areas in full-resolution pixels: each half-resolution pixel stands for kHalf^2)
   const Toward toward = toward_user(cam, opt);
   cv::Mat& labels = s.labels;
-  const int n =
-      cv::connectedComponentsWithStats(s.cut_half, labels, s.stats, s.centroids, 8, CV_32S);
+  const int n = parts_of(s.cut_half, labels, s.stats, s.centroids);
   // a hand seen in pieces either side of what Robin knows lies in front of it is one candidate
   join_across_occluders(s.occ, kHalf, cam.fx, zh, labels, s.stats, s.centroids, n, s.hidden,
                         s.join);
@@ -355,8 +354,8 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   // pieces on either side of one are joined across it
   const bool bridged = hidden_in_front(s.occ, roi, best_z, s.bridge);
   if (bridged) cv::bitwise_or(s.cut_box, s.bridge, s.joined);
-  const int nb = cv::connectedComponentsWithStats(bridged ? s.joined : s.cut_box, s.box_labels,
-                                                  s.box_stats, s.box_centroids, 8, CV_32S);
+  const int nb =
+      parts_of(bridged ? s.joined : s.cut_box, s.box_labels, s.box_stats, s.box_centroids);
   // the votes of the candidate's half-resolution pixels for the full-resolution components
   std::vector<int>& votes = s.votes;
   votes.assign(static_cast<std::size_t>(nb), 0);
@@ -387,8 +386,8 @@ bool GestureDetector::segment(Scratch& s, int k, const cv::Mat& bgr, const Pinho
   cv::bitwise_and(s.hand, s.grown, s.hand);
   // keep the largest connected part (of hand pixels, joined across what hides them)
   if (bridged) cv::bitwise_or(s.hand, s.bridge, s.joined);
-  const int m = cv::connectedComponentsWithStats(bridged ? s.joined : s.hand, s.hand_labels,
-                                                 s.hand_stats, s.hand_centroids, 8, CV_32S);
+  const int m =
+      parts_of(bridged ? s.joined : s.hand, s.hand_labels, s.hand_stats, s.hand_centroids);
   std::vector<int>& area = s.votes;
   area.assign(static_cast<std::size_t>(m), 0);
   if (bridged) {

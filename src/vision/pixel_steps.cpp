@@ -13,41 +13,39 @@
 namespace vision::detail {
 namespace {
 
-// One bit for each 24-bit colour (2 MB): skin or not, as OpenCV's 8-bit HSV conversion and
-// the hue, saturation and value ranges of skin say. Made once, 256 colours x 256 at a time.
-class SkinTable {
+// Skin or not, as OpenCV's 8-bit BGR to HSV conversion (hue 0-180) and the hue, saturation
+// and value ranges of skin say: the conversion worked out as cv::cvtColor works it out, in 12-bit
+// fixed point with its two tables of reciprocals (VisionPixelSteps.EveryColourIsSkinExactlyWhen
+// ItsHsvIsInSkinsRanges checks every colour against cv::cvtColor and cv::inRange). It was a
+// table of every colour's answer (2 MB) until 24 December: the frame's colours read it all
+// over, out of the caches, and the reads were a quarter of the skin test's time.
+class SkinTest {
  public:
-  SkinTable() : bits_(std::size_t{1} << 18) {
-    cv::Mat bgr(256, 256, CV_8UC3), hsv, skin, second;
-    for (int b = 0; b < 256; ++b) {
-      for (int g = 0; g < 256; ++g) {
-        auto* p = bgr.ptr<cv::Vec3b>(g);
-        for (int r = 0; r < 256; ++r) p[r] = cv::Vec3b(uchar(b), uchar(g), uchar(r));
-      }
-      cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
-      // hue red to orange-yellow (0-28, 168-180 of 180), saturated but not fully (Robin's
-      // orange arm is more), from very light to very dark
-      cv::inRange(hsv, cv::Scalar(0, 24, 12), cv::Scalar(28, 178, 255), skin);
-      cv::inRange(hsv, cv::Scalar(168, 24, 12), cv::Scalar(180, 178, 255), second);
-      cv::bitwise_or(skin, second, skin);
-      // a pixel the sensor clipped to near white has lost its colour: it may be skin
-      cv::inRange(hsv, cv::Scalar(0, 0, 245), cv::Scalar(180, 23, 255), second);
-      cv::bitwise_or(skin, second, skin);
-      for (int g = 0; g < 256; ++g) {
-        const uchar* s = skin.ptr<uchar>(g);
-        std::uint64_t* w = &bits_[(std::size_t(b) << 10) | (std::size_t(g) << 2)];
-        for (int r = 0; r < 256; ++r)
-          if (s[r]) w[r >> 6] |= std::uint64_t{1} << (r & 63);
-      }
+  SkinTest() {
+    for (int i = 1; i < 256; ++i) {
+      sdiv_[i] = cv::saturate_cast<int>((255 << kShift) / (1.0 * i));
+      hdiv_[i] = cv::saturate_cast<int>((180 << kShift) / (6.0 * i));
     }
   }
   bool operator()(const cv::Vec3b& p) const {
-    const std::uint32_t i = (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
-    return (bits_[i >> 6] >> (i & 63)) & 1;
+    const int b = p[0], g = p[1], r = p[2];
+    const int v = std::max(std::max(b, g), r), vmin = std::min(std::min(b, g), r);
+    const int diff = v - vmin;
+    const int s = (diff * sdiv_[v] + (1 << (kShift - 1))) >> kShift;
+    // a pixel the sensor clipped to near white has lost its colour: it may be skin
+    if (s <= 23) return v >= 245;
+    // hue red to orange-yellow (0-28, 168-180 of 180), saturated but not fully (Robin's
+    // orange arm is more), from very light to very dark
+    if (s > 178 || v < 12) return false;
+    int h = v == r ? g - b : v == g ? b - r + 2 * diff : r - g + 4 * diff;
+    h = (h * hdiv_[diff] + (1 << (kShift - 1))) >> kShift;
+    if (h < 0) h += 180;
+    return h <= 28 || (h >= 168 && h <= 180);
   }
 
  private:
-  std::vector<std::uint64_t> bits_;
+  static constexpr int kShift = 12;
+  int sdiv_[256] = {0}, hdiv_[256] = {0};
 };
 
 }  // namespace
@@ -81,7 +79,7 @@ bool white_balance(const cv::Mat& bgr, const cv::Mat& z, const cv::Mat& occ, Pix
 
 void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Rect area,
                   int step, PixelSteps& out) {
-  static const SkinTable is_skin;  // made on first use, once per process (60 ms)
+  static const SkinTest is_skin;
   const int rows = (area.height + step - 1) / step, cols = (area.width + step - 1) / step;
   CV_Assert(out.cut && out.cut->rows == rows && out.cut->cols == cols);
   // the depth range as cv::inRange takes it for a float image: its bounds as floats
@@ -92,9 +90,10 @@ void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Re
   out.hi.resize(static_cast<std::size_t>(w));
   float* lo = out.lo.data();
   float* hi = out.hi.data();
+  constexpr float kNone = std::numeric_limits<float>::max();
   for (int i = 0; i < rows; ++i) {
     const int r = area.y + i * step;
-    // the three rows' depth min and max in each column (a row outside the image repeats its
+    // the three rows' depth min and max in a column (a row outside the image repeats its
     // edge, which leaves the min and max as they are). A pixel without depth (0: the sensor
     // lost it, or the robot blanked it as its workspace) is no depth jump: it is left out of
     // the min, as it cannot raise the max. The sensor loses many of the pixels at a depth
@@ -103,12 +102,10 @@ void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Re
     const float* a = z.ptr<float>(std::max(r - 1, 0)) + c0;
     const float* b = z.ptr<float>(r) + c0;
     const float* d = z.ptr<float>(std::min(r + 1, z.rows - 1)) + c0;
-    constexpr float kNone = std::numeric_limits<float>::max();
-    for (int c = 0; c < w; ++c) {
-      lo[c] = std::min(std::min(a[c] >= near ? a[c] : kNone, b[c] >= near ? b[c] : kNone),
-                       d[c] >= near ? d[c] : kNone);
-      hi[c] = std::max(std::max(a[c], b[c]), d[c]);
-    }
+    // columns' min and max are worked out only round skin pixels, the first time one needs
+    // them: the columns up to `upto` (of the row's) are done, and the pixels come left to
+    // right, so a column a later pixel needs that is not beyond `upto` is done too
+    int upto = -1;
     const cv::Vec3b* colour = bgr.ptr<cv::Vec3b>(r);
     uchar* cut = out.cut->ptr<uchar>(i);
     uchar* skin = out.skin ? out.skin->ptr<uchar>(i) : nullptr;
@@ -116,17 +113,30 @@ void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Re
     for (int j = 0; j < cols; ++j) {
       const int x = area.x + j * step;
       const float zx = b[x - c0];
-      cv::Vec3b px = colour[x];
-      if (out.balanced)
-        px = cv::Vec3b(out.balance[0][px[0]], out.balance[1][px[1]], out.balance[2][px[2]]);
-      const bool s = zx >= near && zx <= far && is_skin(px);
+      bool s = false;
+      if (zx >= near && zx <= far) {
+        cv::Vec3b px = colour[x];
+        if (out.balanced)
+          px = cv::Vec3b(out.balance[0][px[0]], out.balance[1][px[1]], out.balance[2][px[2]]);
+        s = is_skin(px);
+      }
       if (skin) skin[j] = s ? 255 : 0;
       if (zs) zs[j] = zx;
+      if (!s) {
+        cut[j] = 0;
+        continue;
+      }
       // then three columns' at the pixel: the depth-jump cut
       const int c = x - c0, l = std::max(c - 1, 0), h = std::min(c + 1, w - 1);
+      for (int q = std::max(upto + 1, l); q <= h; ++q) {
+        lo[q] = std::min(std::min(a[q] >= near ? a[q] : kNone, b[q] >= near ? b[q] : kNone),
+                         d[q] >= near ? d[q] : kNone);
+        hi[q] = std::max(std::max(a[q], b[q]), d[q]);
+      }
+      upto = std::max(upto, h);
       const float mn = std::min(std::min(lo[l], lo[c]), lo[h]);
       const float mx = std::max(std::max(hi[l], hi[c]), hi[h]);
-      cut[j] = s && mx - mn <= kDepthJump ? 255 : 0;
+      cut[j] = mx - mn <= kDepthJump ? 255 : 0;
     }
   }
 }
