@@ -104,7 +104,7 @@ gtest_discover_tests(test_render PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_
 add_executable(test_vision vision/vision_test.cpp vision/sensor_test.cpp
   vision/camera_perception_test.cpp vision/pixel_steps_test.cpp vision/occluder_test.cpp
   vision/hand_parts_test.cpp vision/pointing_ray_test.cpp vision/wrist_cut_test.cpp
-  vision/components_test.cpp)
+  vision/components_test.cpp vision/forest_test.cpp)
 target_link_libraries(test_vision PRIVATE pilsim_app perception vision GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_vision PRIVATE PILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_vision PROPERTIES LABELS vision TIMEOUT 300 DISCOVERY_TIMEOUT 60

@@ -13,6 +13,7 @@
 // (its first block row, its first block column in that row).
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -72,13 +73,15 @@ int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& cent
     s.row_start[static_cast<std::size_t>(r)] = static_cast<int>(s.runs.size());
     const uchar* m = mask.ptr<uchar>(r);
     for (int c = 0; c < cols;) {
-      if (!m[c]) {
-        ++c;
-        continue;
-      }
-      const int c0 = c;
-      while (c < cols && m[c]) ++c;
-      s.runs.push_back({r, c0, c - 1});
+      // the unset pixels skipped eight at a time, the run's end found by memchr
+      std::uint64_t word;
+      while (c + 8 <= cols && (std::memcpy(&word, m + c, 8), word == 0)) c += 8;
+      while (c < cols && !m[c]) ++c;
+      if (c == cols) break;
+      const void* end = std::memchr(m + c, 0, static_cast<std::size_t>(cols - c));
+      const int e = end ? static_cast<int>(static_cast<const uchar*>(end) - m) : cols;
+      s.runs.push_back({r, c, e - 1});
+      c = e;
     }
   }
   s.row_start[static_cast<std::size_t>(rows)] = static_cast<int>(s.runs.size());

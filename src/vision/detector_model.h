@@ -258,12 +258,36 @@ void hand_features(HandObservation& obs, const cv::Mat& z, const PinholeCamera& 
                    std::vector<std::vector<cv::Point>>& contours, std::vector<cv::Point>& hull,
                    cv::Mat& outline, cv::Mat& dt, const cv::Mat& occluders);
 
+// The forest's trees in one array (forest.cpp), walked as cv::ml::DTrees walks them for
+// RTrees::getVotes: at a split, the feature at most the threshold goes left. getVotes sets up
+// each of the 150 trees' walks apart (a tenth of the detector's time went to it); the votes
+// are the same (VisionForest.*). Made from a model whose features are all ordered and all
+// used; empty (and getVotes asked) otherwise, and for a sample with a missing value.
+struct FlatForest {
+  struct Node {
+    float c = 0;    // the split's threshold
+    int var = -1;   // the split's feature; -1: a leaf
+    int left = -1;  // the leaf's class index where var is -1
+    int right = -1;
+  };
+  std::vector<Node> nodes;
+  std::vector<int> roots;
+  std::vector<int> labels;  // by class index: the class label (getVotes' row 0)
+  bool empty() const { return roots.empty(); }
+  // the forest of `trees` (kFeatures features), or an empty one where it cannot be flattened
+  static FlatForest of(const cv::ml::RTrees& trees);
+  // votes[class index] := the trees whose leaf is of that class; false (votes untouched)
+  // where the sample has a value OpenCV takes as missing
+  bool vote(const float* x, std::vector<int>& votes) const;
+};
+
 }  // namespace vision::detail
 
 namespace vision {
 
 struct GestureDetector::Model {
   cv::Ptr<cv::ml::RTrees> trees;
+  detail::FlatForest flat;
 };
 
 }  // namespace vision

@@ -48,23 +48,32 @@ void GestureDetector::train(const std::vector<std::vector<float>>& features,
   trees->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
   model_ = std::make_unique<Model>();
   model_->trees = trees;
+  model_->flat = FlatForest::of(*trees);
 }
 
 bool GestureDetector::classify(const HandObservation& obs,
                                std::array<double, kGestures>& scores) const {
   scores.fill(0.0);
-  cv::Mat sample(1, kFeatures, CV_32F, const_cast<float*>(obs.features.data()));
-  cv::Mat votes;
-  model_->trees->getVotes(sample, votes, 0);
-  // row 0: the class labels; row 1: the votes for each
+  // the class labels and the votes for each: the flat forest's, or OpenCV's (row 0: the
+  // labels; row 1: the votes)
+  thread_local std::vector<int> labels, votes;
+  const FlatForest& flat = model_->flat;
+  if (flat.empty() || !flat.vote(obs.features.data(), votes)) {
+    cv::Mat sample(1, kFeatures, CV_32F, const_cast<float*>(obs.features.data()));
+    cv::Mat v;
+    model_->trees->getVotes(sample, v, 0);
+    labels.assign(v.ptr<int>(0), v.ptr<int>(0) + v.cols);
+    votes.assign(v.ptr<int>(1), v.ptr<int>(1) + v.cols);
+  } else {
+    labels = flat.labels;
+  }
   double hand = 0, other = 0;
-  for (int j = 0; j < votes.cols; ++j)
-    (votes.at<int>(0, j) == kNotAHand ? other : hand) += votes.at<int>(1, j);
+  for (std::size_t j = 0; j < votes.size(); ++j) (labels[j] == kNotAHand ? other : hand) += votes[j];
   // most trees say "not a hand": a sleeve, a leg, the body
   if (hand <= other || hand <= 0) return false;
-  for (int j = 0; j < votes.cols; ++j) {
-    const int cls = votes.at<int>(0, j);
-    if (cls >= 0 && cls < kGestures) scores[cls] = votes.at<int>(1, j) / hand;
+  for (std::size_t j = 0; j < votes.size(); ++j) {
+    const int cls = labels[j];
+    if (cls >= 0 && cls < kGestures) scores[cls] = votes[j] / hand;
   }
   return true;
 }
@@ -116,6 +125,7 @@ GestureDetector GestureDetector::load(const std::string& file, DetectorOptions o
       throw ModelError(file + ": the classifier is missing or broken");
     d.model_ = std::make_unique<Model>();
     d.model_->trees = trees;
+    d.model_->flat = FlatForest::of(*trees);
   } catch (const cv::Exception& e) {
     throw ModelError(file + ": not a readable model: " + e.what());
   }
