@@ -61,9 +61,8 @@ void join(std::vector<int>& parent, int a, int b) {
   parent[static_cast<std::size_t>(a)] = b;
 }
 
-}  // namespace
-
-int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids) {
+// the labels, and the statistics unless stats is null
+int label_parts(const cv::Mat& mask, cv::Mat& labels, cv::Mat* stats, cv::Mat* centroids) {
   CV_Assert(mask.type() == CV_8UC1);
   thread_local Scratch s;
   const int rows = mask.rows, cols = mask.cols;
@@ -154,8 +153,9 @@ int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& cent
   }
 
   const int n = np + 1;
-  stats.create(n, cv::CC_STAT_MAX, CV_32SC1);
-  centroids.create(n, 2, CV_64FC1);
+  if (!stats) return n;
+  stats->create(n, cv::CC_STAT_MAX, CV_32SC1);
+  centroids->create(n, 2, CV_64FC1);
   // the background: every pixel no run holds
   {
     Part bg;
@@ -184,8 +184,8 @@ int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& cent
       bg.x1 = std::max(bg.x1, last);
     }
     auto write = [&](int k, const Part& p) {
-      int* st = stats.ptr<int>(k);
-      double* m = centroids.ptr<double>(k);
+      int* st = stats->ptr<int>(k);
+      double* m = centroids->ptr<double>(k);
       if (p.area == 0) {  // as OpenCV 4.6 leaves a label no pixel has (the background of a full mask)
         st[cv::CC_STAT_LEFT] = -1;
         st[cv::CC_STAT_TOP] = std::numeric_limits<int>::max();
@@ -206,6 +206,16 @@ int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& cent
     for (const Part& p : s.parts) write(p.label, p);
   }
   return n;
+}
+
+}  // namespace
+
+int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids) {
+  return label_parts(mask, labels, &stats, &centroids);
+}
+
+int parts_of(const cv::Mat& mask, cv::Mat& labels) {
+  return label_parts(mask, labels, nullptr, nullptr);
 }
 
 }  // namespace vision::detail

@@ -100,6 +100,8 @@ void skin_and_cut(const cv::Mat& bgr, const cv::Mat& z, double max_depth, cv::Re
 // cv::connectedComponentsWithStats gives, the same to the bit, in a fraction of its time.
 // Returns n, the number of labels.
 int parts_of(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids);
+// the labels alone (cv::connectedComponents' labels)
+int parts_of(const cv::Mat& mask, cv::Mat& labels);
 
 // hand_parts.cpp: dilates src (a view of a larger buffer) into dst within the view: OpenCV's
 // filters otherwise read the buffer's pixels round a view, which hold an earlier candidate's

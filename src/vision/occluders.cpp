@@ -32,7 +32,7 @@ bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& b
   thread_local cv::Mat labels, seen;
   thread_local std::vector<uchar> front;
   cv::compare(bridge, 0, seen, cv::CMP_GT);
-  const int n = cv::connectedComponents(seen, labels, 8, CV_32S);
+  const int n = parts_of(seen, labels);
   front.assign(static_cast<std::size_t>(n), 0);
   for (int r = 0; r < roi.height; ++r) {
     const uchar* b = bridge.ptr<uchar>(r);
@@ -74,7 +74,7 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
   if (any == 0) return 0;
   cv::dilate(js.seen, js.grown, js.k5);
   cv::Mat& occ_labels = js.labels;
-  cv::connectedComponents(js.grown, occ_labels, 8, CV_32S);
+  parts_of(js.grown, occ_labels);
   auto median = [](std::vector<float>& v) {
     if (v.empty()) return 0.0f;
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -157,7 +157,13 @@ int join_across_occluders(const cv::Mat& occ, int step, double fx, const cv::Mat
   return u.joined;
 }
 
-int complete_hidden(cv::Mat& mask, cv::Mat& hidden, const cv::Mat& z, cv::Mat& zf) {
+int complete_hidden(cv::Mat& mask_box, cv::Mat& hidden_box, const cv::Mat& z_box, cv::Mat& zf_box) {
+  // only within the hand's own box: a line beyond it has no hand pixel, and the pixels of a
+  // line beyond the hand's first and last are never completed
+  const cv::Rect in = cv::boundingRect(mask_box);
+  if (in.empty()) return 0;
+  cv::Mat mask = mask_box(in), hidden = hidden_box(in), zf = zf_box(in);
+  const cv::Mat z = z_box(in);
   const int rows = mask.rows, cols = mask.cols;
   // one line (a column when `down`): i along it
   auto line = [&](int n, int count, bool down) {

@@ -29,7 +29,11 @@ class SkinTest {
   }
   bool operator()(const cv::Vec3b& p) const {
     const int b = p[0], g = p[1], r = p[2];
-    const int v = std::max(std::max(b, g), r), vmin = std::min(std::min(b, g), r);
+    const int v = std::max(std::max(b, g), r);
+    // skin's hues (0-28, 168-180) are those OpenCV works out from red as the largest: with
+    // green or blue larger, the hue is 30 to 150, and only a clipped near white is skin
+    if (r < v && v < 245) return false;
+    const int vmin = std::min(std::min(b, g), r);
     const int diff = v - vmin;
     const int s = (diff * sdiv_[v] + (1 << (kShift - 1))) >> kShift;
     // a pixel the sensor clipped to near white has lost its colour: it may be skin

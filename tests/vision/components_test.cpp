@@ -44,6 +44,10 @@ void expect_as_opencv(const cv::Mat& mask, const std::string& what) {
   EXPECT_TRUE(same_bits(l1, l0)) << what << ": labels";
   EXPECT_TRUE(same_bits(s1, s0)) << what << ": stats";
   EXPECT_TRUE(same_bits(c1, c0)) << what << ": centroids";  // NaN for an empty label too
+  // the labels alone, as cv::connectedComponents gives them
+  cv::Mat l2, l3;
+  EXPECT_EQ(parts_of(mask, l2), cv::connectedComponents(mask, l3, 8, CV_32S)) << what;
+  EXPECT_TRUE(same_bits(l2, l3)) << what << ": labels alone";
 }
 
 TEST(VisionComponents, PartsAreOpenCVsLabelsStatsAndCentroids) {
