@@ -37,6 +37,7 @@
 #include "app/dataset_cmd.h"
 #include "app/factory.h"
 #include "render/image_io.h"
+#include "vision/detector_model.h"
 
 namespace {
 
@@ -181,5 +182,25 @@ void BM_VisionDetectSameFrames(benchmark::State& state) {
   report_per_frame(state, ms);
 }
 BENCHMARK(BM_VisionDetectSameFrames)->Unit(benchmark::kMillisecond)->ComputeStatistics("p95", p95);
+
+// The detector's connected parts (parts_of) against the OpenCV call it replaced, on a 250x250
+// mask like a hand's box: a hand-sized ellipse and 200 crumbs. Arg 0: OpenCV's
+// connectedComponentsWithStats at its default threads; 1: the same at one thread; 2: parts_of.
+void BM_VisionComponents(benchmark::State& state) {
+  cv::Mat m(250, 250, CV_8UC1, cv::Scalar(0)), labels, stats, centroids;
+  cv::ellipse(m, {125, 125}, {83, 83}, 0, 0, 360, 255, cv::FILLED);
+  cv::RNG rng(1);
+  for (int i = 0; i < 200; ++i) m.at<uchar>(rng.uniform(0, 250), rng.uniform(0, 250)) = 255;
+  const int threads = cv::getNumThreads();
+  if (state.range(0) == 1) cv::setNumThreads(1);
+  for (auto _ : state) {
+    const int n = state.range(0) == 2
+                      ? vision::detail::parts_of(m, labels, stats, centroids)
+                      : cv::connectedComponentsWithStats(m, labels, stats, centroids, 8, CV_32S);
+    benchmark::DoNotOptimize(n);
+  }
+  cv::setNumThreads(threads);
+}
+BENCHMARK(BM_VisionComponents)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

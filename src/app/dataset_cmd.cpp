@@ -415,13 +415,10 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
                            {"pixels", det_r.pixels}});
       // a pointing hand read as pointing: how far from the target its ray meets the table
       // (none: it meets no table); beyond the robot's radius it is pictured too
-      std::optional<double> aim_off;
       const bool aimed = k == 0 && it.gesture == vision::kPointing &&
                          det_r.gesture == vision::kPointing && it.truth.target;
-      if (aimed) {
-        if (det_r.table_point_W) aim_off = (*det_r.table_point_W - *it.truth.target).norm();
-        samples.back()["pointing_error_m"] = aim_off ? json(*aim_off) : json();
-      }
+      const std::optional<double> aim_off = aimed ? aim_error(det_r, it.truth) : std::nullopt;
+      if (aimed) samples.back()["pointing_error_m"] = aim_off ? json(*aim_off) : json();
       const bool off_target = aimed && (!aim_off || *aim_off > kTargetRadius);
       if (k == 0 && !a.misses.empty() && (det_r.gesture != it.gesture || off_target)) {
         std::ostringstream cap;

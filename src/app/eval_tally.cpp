@@ -22,7 +22,7 @@ void EvalTally::add(int shown, const vision::HandDetection& d, const perception:
     target_distance_m.push_back((*t.target - t.palm_W).norm());
     if (d.gesture == vision::kPointing) {
       // a ray that misses the table counts as 1 m off
-      pointing_error_m.push_back(d.table_point_W ? (*d.table_point_W - *t.target).norm() : 1.0);
+      pointing_error_m.push_back(aim_error(d, t).value_or(1.0));
     }
   }
   if (shown == vision::kGiveMe && d.gesture == vision::kGiveMe)

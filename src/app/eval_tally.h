@@ -5,6 +5,7 @@
 
 #include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,14 @@ namespace app {
 // how far (m, on the table) a pointing ray's table point may lie from its target for the robot
 // to take that target (perception::CameraPerceptionOptions::target_radius_m's default)
 inline constexpr double kTargetRadius = 0.12;
+
+// how far (m) from the target a pointing reading's ray meets the table (t.target is set);
+// nullopt where the ray meets no table
+inline std::optional<double> aim_error(const vision::HandDetection& d,
+                                       const perception::GestureTruth& t) {
+  if (!d.table_point_W || !t.target) return std::nullopt;
+  return (*d.table_point_W - *t.target).norm();
+}
 
 // the tally of an evaluation
 struct EvalTally {

@@ -2,9 +2,10 @@
 // detection; pixel_steps.cpp: the skin test and the depth-jump cut; occluders.cpp: the hand
 // joined and completed across what the robot knows hides it; hand_shape.cpp: the wrist cut and
 // the features; gesture_model.cpp: the classifier, its training and its file; geometry.cpp:
-// the names, the camera and the plane cut): the feature layout, the model file's tag and
-// version, the class names and the forest. Not installed; only src/vision/ and its tests
-// include it.
+// the names, the camera and the plane cut; components.cpp: connected parts; forest.cpp: the
+// forest flattened for voting): the feature layout, the model file's tag and
+// version, the class names and the forest. Not installed; only src/vision/, its tests and
+// bench/vision_bench.cpp include it.
 #pragma once
 
 #include <opencv2/imgproc.hpp>
@@ -107,12 +108,12 @@ int parts_of(const cv::Mat& mask, cv::Mat& labels);
 // filters otherwise read the buffer's pixels round a view, which hold an earlier candidate's
 void dilate_in(const cv::Mat& src, cv::Mat& dst, const cv::Mat& kernel);
 // adds to seed (CV_8UC1, 255 on the part `blob`) the other parts (labels and stats of
-// cv::connectedComponentsWithStats) of at most max_pixels pixels that `grown` (the blob
+// parts_of) of at most max_pixels pixels that `grown` (the blob
 // grown) touches: a finger held out in front of the palm, split from it by the depth jump
 // where it leaves the palm. touched: scratch. False when there is none.
 bool add_fingers(const cv::Mat& labels, const cv::Mat& stats, int blob, const cv::Mat& grown,
                  double max_pixels, cv::Mat& seed, std::vector<int>& touched);
-// adds to seed (CV_8UC1) every part (labels of cv::connectedComponents) with votes[label] > 0:
+// adds to seed (CV_8UC1) every part (labels of parts_of) with votes[label] > 0:
 // the full-resolution parts of a candidate joined from pieces (join_split_pieces)
 void add_voted(const cv::Mat& labels, const std::vector<int>& votes, cv::Mat& seed);
 
@@ -128,13 +129,13 @@ inline constexpr double kInFront = 0.01;
 // behind the hand (a round leg's outline, at its axis's depth), grown by 2 pixels (the depth
 // cut's margin round what was blanked from the depth); false where none lies in front
 bool hidden_in_front(const cv::Mat& occ, cv::Rect roi, double z_hand, cv::Mat& bridge);
-// the box of part l in the stats of cv::connectedComponentsWithStats
+// the box of part l in the stats of parts_of
 inline cv::Rect part_box(const cv::Mat& stats, int l) {
   return {stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
           stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT)};
 }
 // part_joins.cpp: a union of the half-resolution parts (labels of
-// cv::connectedComponentsWithStats) that are one hand
+// parts_of) that are one hand
 struct PartUnion {
   std::vector<int> root;      // by label: the part it is joined to (itself when none)
   std::vector<cv::Rect> box;  // by root: the box of the parts joined to it
@@ -168,7 +169,7 @@ struct SplitScratch {
 // part_joins.cpp: a hand seen edge on (a palm held up, seen from the height of the hand) is a
 // thin band whose depth changes fast across it, and the depth-jump cut splits it into pieces
 // each smaller than a hand. The parts (labels, stats and centroids of
-// cv::connectedComponentsWithStats at 1/step of the resolution, n labels, z their depth) of
+// parts_of at 1/step of the resolution, n labels, z their depth) of
 // kLeastPiece pixels or more and of less than kLeastHand's metric area, with pixels within
 // kPieceGap of each other and kPieceDepth of each other's depth, within kPieceSpread of each
 // other's median depth and together within kHandExtent
@@ -185,7 +186,7 @@ struct JoinScratch {
   const cv::Mat k5 = cv::Mat::ones(5, 5, CV_8U);
 };
 // occluders.cpp: the candidates' half-resolution skin parts (labels, stats and centroids of
-// cv::connectedComponentsWithStats, n labels, z their depth) that touch the same known
+// parts_of, n labels, z their depth) that touch the same known
 // occluder (occ, full resolution, sampled every `step`) kInFront or more nearer than their
 // median depth where they touch it (its nearest depth within 4 pixels of theirs),
 // within 12 cm of each other's median depth and together within a hand's extent (0.3 m at
