@@ -56,23 +56,23 @@ bool GestureDetector::classify(const HandObservation& obs,
   scores.fill(0.0);
   // the class labels and the votes for each: the flat forest's, or OpenCV's (row 0: the
   // labels; row 1: the votes)
-  thread_local std::vector<int> labels, votes;
+  thread_local std::vector<int> opencv_labels, votes;
   const FlatForest& flat = model_->flat;
+  const std::vector<int>* labels = &flat.labels;
   if (flat.empty() || !flat.vote(obs.features.data(), votes)) {
     cv::Mat sample(1, kFeatures, CV_32F, const_cast<float*>(obs.features.data()));
     cv::Mat v;
     model_->trees->getVotes(sample, v, 0);
-    labels.assign(v.ptr<int>(0), v.ptr<int>(0) + v.cols);
+    opencv_labels.assign(v.ptr<int>(0), v.ptr<int>(0) + v.cols);
     votes.assign(v.ptr<int>(1), v.ptr<int>(1) + v.cols);
-  } else {
-    labels = flat.labels;
+    labels = &opencv_labels;
   }
   double hand = 0, other = 0;
-  for (std::size_t j = 0; j < votes.size(); ++j) (labels[j] == kNotAHand ? other : hand) += votes[j];
+  for (std::size_t j = 0; j < votes.size(); ++j) ((*labels)[j] == kNotAHand ? other : hand) += votes[j];
   // most trees say "not a hand": a sleeve, a leg, the body
   if (hand <= other || hand <= 0) return false;
   for (std::size_t j = 0; j < votes.size(); ++j) {
-    const int cls = labels[j];
+    const int cls = (*labels)[j];
     if (cls >= 0 && cls < kGestures) scores[cls] = votes[j] / hand;
   }
   return true;
