@@ -27,7 +27,8 @@ gtest_discover_tests(test_hand PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 pilsim_unit_test(test_user user/virtual_user_test.cpp user/noisy_oracle_test.cpp)
 pilsim_unit_test(test_loop loop/episode_test.cpp)
 pilsim_unit_test(test_app app/scenario_test.cpp app/knowledge_json_test.cpp app/sweep_test.cpp
-  app/study_test.cpp app/json_input_test.cpp app/learning_test.cpp app/stats_test.cpp)
+  app/study_test.cpp app/json_input_test.cpp app/learning_test.cpp app/stats_test.cpp
+  app/eval_tally_test.cpp)
 
 # the program as a user runs it
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh)

@@ -317,9 +317,14 @@ int main(int argc, char** argv) {
                       "model file (default assets/models/gesture_detector.yml.gz)");
   eval_sc->add_option("--json", eva.json, "where to write the figures (default DIR/eval.json)");
   std::ostringstream eval_threshold;
-  eval_threshold << "confidence threshold (default " << vision::DetectorOptions{}.confidence_threshold
-                 << ", the detector's and camera.threshold's)";
+  eval_threshold << "confidence threshold of every class (default "
+                 << vision::DetectorOptions{}.confidence_threshold << ", "
+                 << vision::DetectorOptions{}.pointing_threshold
+                 << " for pointing: the detector's, camera.threshold and camera.pointing_threshold)";
   eval_sc->add_option("--threshold", eva.threshold, eval_threshold.str())
+      ->check(number_in(0.0, 1.0));
+  eval_sc->add_option("--pointing-threshold", eva.pointing_threshold,
+                      "a pointing reading's confidence threshold (after --threshold)")
       ->check(number_in(0.0, 1.0));
   eval_sc->add_option("--noise-scale", eva.noise_scales,
                       "evaluate at these sensor noise scales (a dataset made with --noise-scale 0; "

@@ -391,7 +391,9 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
       throw InputError(e.what());
     }
   }();
-  if (a.threshold >= 0) det.options().confidence_threshold = a.threshold;
+  if (a.threshold >= 0)
+    det.options().confidence_threshold = det.options().pointing_threshold = a.threshold;
+  if (a.pointing_threshold >= 0) det.options().pointing_threshold = a.pointing_threshold;
   std::vector<EvalTally> tallies(scales.size());
   json samples = json::array();  // the first scale's reading of each sample
   std::vector<std::pair<std::string, std::string>> misses;  // --misses: their pictures
@@ -449,6 +451,7 @@ int cmd_eval_detector(const EvalArgs& a, const std::string& default_scenario) {
   j["dataset"] = a.dir;
   j["model"] = model;
   j["confidence_threshold"] = det.options().confidence_threshold;
+  j["pointing_threshold"] = det.options().pointing_threshold;
   j["noise_scale"] = scales.front() < 0 ? dataset_noise(d) : scales.front();
   j["samples"] = samples;
   const std::string out = a.json.empty() ? (fs::path(a.dir) / "eval.json").string() : a.json;

@@ -39,7 +39,8 @@ struct TrainArgs {
 };
 struct EvalArgs {
   std::string dir, model, json;  // model "": the shipped one; json "": <dir>/eval.json
-  double threshold = -1;         // < 0: the detector's default
+  double threshold = -1;         // < 0: the detector's defaults; else every class's
+  double pointing_threshold = -1;  // < 0: as above; else a pointing reading's
   // sensor noise scales applied to an ideal dataset (made with --noise-scale 0); empty: the
   // images as stored. Several: a sweep (eval.json's "noise_sweep", DIR/noise_sweep.png)
   std::vector<double> noise_scales;

@@ -17,6 +17,10 @@ void EvalTally::add(int shown, const vision::HandDetection& d, const perception:
   const int col = d.gesture >= 0 ? d.gesture : vision::kGestures;
   confusion.at(shown).at(col) += 1;
   if (visible >= kHandSeen) confusion_seen.at(shown).at(col) += 1;
+  std::size_t band = 0;
+  while (band + 1 < kSeenBands.size() && visible >= kSeenBands[band + 1]) ++band;
+  seen_shown[band].at(shown) += 1;
+  if (d.gesture == shown) seen_read[band][shown] += 1;
   seconds.push_back(secs);
   if (shown == vision::kPointing && t.target) {
     target_distance_m.push_back((*t.target - t.palm_W).norm());
@@ -84,6 +88,22 @@ json EvalTally::json() const {
                     {"samples", total_seen},
                     {"accuracy", total_seen ? static_cast<double>(right_seen) / total_seen : 0.0},
                     {"per_class", per_seen}};
+  nlohmann::json bands = nlohmann::json::array();
+  for (std::size_t b = 0; b < kSeenBands.size(); ++b) {
+    nlohmann::json pc = nlohmann::json::object();
+    int n = 0, r = 0;
+    for (int g = 0; g < vision::kGestures; ++g) {
+      pc[vision::gesture_name(g)] = {{"n", seen_shown[b][g]}, {"read", seen_read[b][g]}};
+      n += seen_shown[b][g];
+      r += seen_read[b][g];
+    }
+    bands.push_back({{"from", kSeenBands[b]},
+                     {"to", b + 1 < kSeenBands.size() ? kSeenBands[b + 1] : 1.0},
+                     {"samples", n},
+                     {"read", r},
+                     {"per_class", pc}});
+  }
+  j["by_seen"] = bands;
   nlohmann::json cols = nlohmann::json::array();
   for (int g = 0; g < vision::kGestures; ++g) cols.push_back(vision::gesture_name(g));
   cols.push_back("none");
@@ -112,6 +132,14 @@ std::string EvalTally::text() const {
       << "/" << n << ");  hand at least half seen " << std::setw(5) << 100.0 * accuracy_seen(g)
       << " %  (" << confusion_seen[g][g] << "/" << ns << ")\n";
   }
+  o << "  read as shown, by the share of the hand seen:";
+  for (std::size_t b = 0; b < kSeenBands.size(); ++b) {
+    int n = 0, r = 0;
+    for (int g = 0; g < vision::kGestures; ++g) n += seen_shown[b][g], r += seen_read[b][g];
+    o << (b ? "; " : " ") << std::setprecision(0) << 100 * kSeenBands[b] << " to "
+      << 100 * (b + 1 < kSeenBands.size() ? kSeenBands[b + 1] : 1.0) << " %: " << r << "/" << n;
+  }
+  o << "\n";
   o << "  confusion (rows shown, columns detected):\n  " << std::setw(11) << "";
   for (int g = 0; g <= vision::kGestures; ++g) o << std::setw(11) << vision::gesture_name(g);
   o << "\n";

@@ -33,6 +33,11 @@ struct EvalTally {
   Confusion confusion{};
   // the same over the views with at least kHandSeen of the hand seen
   Confusion confusion_seen{};
+  // by the share of the hand seen, in the bands kSeenBands (from each to the next, the last to
+  // 1): each class's views and those read as shown. Where the misses are: most views with
+  // under a quarter of the hand seen (hidden by Robin's arm or the leg it holds) are not read
+  static constexpr std::array<double, 4> kSeenBands{0.0, 0.1, 0.25, 0.5};
+  std::array<std::array<int, vision::kGestures>, kSeenBands.size()> seen_shown{}, seen_read{};
   std::vector<double> pointing_error_m;   // table point to target, pointing detected as such
   std::vector<double> palm_error_m;       // give_me detected as such
   std::vector<double> target_distance_m;  // palm to target of the pointing samples

@@ -206,6 +206,7 @@ EpisodeRun run_episode(const Scenario& sc, const EpisodeSpec& spec) {
     try {
       vision::DetectorOptions o;
       o.confidence_threshold = sc.camera.threshold;
+      o.pointing_threshold = sc.camera.pointing_threshold;
       o.table_height = phys->sim->scene().table_height;
       o.face_W = phys->sim->scene().user_face;  // where the robot looks for the user's face
       detector =

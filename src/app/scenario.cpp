@@ -453,6 +453,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file) {
   sc.camera.threshold = cam.number("threshold", sc.camera.threshold);
   if (!(sc.camera.threshold > 0.0 && sc.camera.threshold < 1.0))
     cam.fail("threshold", "a confidence in (0, 1)");
+  sc.camera.pointing_threshold = cam.number("pointing_threshold", sc.camera.pointing_threshold);
+  if (!(sc.camera.pointing_threshold > 0.0 && sc.camera.pointing_threshold < 1.0))
+    cam.fail("pointing_threshold", "a confidence in (0, 1)");
   sc.camera.model = cam.string("model", "");
   if (!sc.camera.model.empty() && std::filesystem::path(sc.camera.model).is_relative())
     sc.camera.model =

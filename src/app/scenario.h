@@ -94,10 +94,12 @@ struct Scenario {
     int height = 480;
     double hfov_deg = 65.0;
     // the camera perception's gesture detector: its model file ("" = the shipped
-    // assets/models/gesture_detector.yml.gz) and the confidence below which it discards
-    // (vision::DetectorOptions's default: a test checks that the two agree)
+    // assets/models/gesture_detector.yml.gz) and the confidence below which it discards, a
+    // pointing reading's apart (vision::DetectorOptions's defaults: a test checks that they
+    // agree)
     std::string model;
     double threshold = 0.45;
+    double pointing_threshold = 0.35;  // the same for a hand read as pointing
     // the head camera's RGB-D sensor (camera.sensor; perception/sensor_model.h): noise_scale
     // 0 is the ideal camera, 1 the sensor described; --noise-scale overrides it
     perception::SensorSpec sensor;

@@ -528,7 +528,9 @@ HandDetection GestureDetector::detect_with(Scratch& s, const cv::Mat& bgr, const
     det.best = static_cast<int>(std::max_element(det.scores.begin(), det.scores.end()) -
                                 det.scores.begin());
     det.confidence = det.scores[det.best];
-    det.gesture = det.confidence >= opt.confidence_threshold ? det.best : kNone;
+    const double threshold =
+        det.best == kPointing ? opt.pointing_threshold : opt.confidence_threshold;
+    det.gesture = det.confidence >= threshold ? det.best : kNone;
   }
   // the palm: the centroid of the hand's points (with the pointing finger left out), half a
   // palm's thickness behind the visible surface

@@ -49,6 +49,12 @@ struct DetectorOptions {
   // below this confidence a found hand is a discard (gesture -1); chosen on the validation
   // set for the shipped model (docs/vision.md), and app::Scenario's camera.threshold default
   double confidence_threshold = 0.45;
+  // a hand read as pointing needs only this share: in the loop a pointing reading must also aim
+  // at a target the robot knows (its ray within 12 cm of a leg or a location, else the user
+  // points again), and while the robot waits for feedback it is no answer. Chosen on seeds 14
+  // to 17 (docs/vision.md, the sixteenth pass), and app::Scenario's camera.pointing_threshold
+  // default
+  double pointing_threshold = 0.35;
   // the plane a pointing ray is cut with: the table top, z = table_height (world, metres)
   double table_height = 0.75;
   // depth beyond this (metres) is ignored when looking for the hand

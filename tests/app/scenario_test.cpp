@@ -141,15 +141,19 @@ TEST(Scenario, TheCameraBlockAndFaceForFeedback) {
   EXPECT_FALSE(d.face_for_feedback.has_value());
   const app::Scenario c = app::parse_scenario(
       nlohmann::json::parse(R"({"camera": {"width": 320, "height": 240, "hfov_deg": 60,
-        "model": "m.yml", "threshold": 0.7}, "protocol": {"face_for_feedback": false}})"),
+        "model": "m.yml", "threshold": 0.7, "pointing_threshold": 0.5},
+        "protocol": {"face_for_feedback": false}})"),
       "dir/c.json");
   EXPECT_EQ(c.camera.width, 320);
   EXPECT_EQ(c.camera.model, "dir/m.yml");  // relative to the scenario's folder
   EXPECT_DOUBLE_EQ(c.camera.threshold, 0.7);
+  EXPECT_DOUBLE_EQ(c.camera.pointing_threshold, 0.5);
+  EXPECT_DOUBLE_EQ(d.camera.pointing_threshold, 0.35);
   ASSERT_TRUE(c.face_for_feedback.has_value());
   EXPECT_FALSE(*c.face_for_feedback);
   for (const char* bad : {R"({"camera": {"width": 8}})", R"({"camera": {"hfov_deg": 10}})",
-                          R"({"camera": {"threshold": 1.5}})", R"({"camera": {"fov": 60}})"}) {
+                          R"({"camera": {"threshold": 1.5}})", R"({"camera": {"fov": 60}})",
+                          R"({"camera": {"pointing_threshold": 0}})"}) {
     try {
       app::parse_scenario(nlohmann::json::parse(bad), "b.json");
       ADD_FAILURE() << bad << " accepted";

@@ -120,3 +120,36 @@ TEST(VisionPointingRay, PointingHandsWithTheForearmInTheMaskMeetTheirTargets) {
 }
 
 }  // namespace
+
+namespace {
+
+// Rendered: a held-out user (seed 17, sample 366) pointing with 55 % of the hand seen, the
+// rest behind the leg Robin holds, read as pointing with 0.41 of the votes (grasp 0.40). A pointing
+// reading needs 0.35 (DetectorOptions::pointing_threshold), the other classes 0.45: in the
+// loop a pointing reading must also aim within 12 cm of a target the robot knows, and while it
+// waits for feedback it is no answer (docs/vision.md, the sixteenth pass). At 0.45 it is a
+// discard and the user points again
+TEST(VisionPointingRay, APointingHandReadWithLessThanTheOtherClassesThresholdIsRead) {
+  vision::DetectorOptions opt;
+  opt.face_W = sim::SceneSpec{}.user_face;
+  const vision::GestureDetector det = vision::GestureDetector::load(
+      std::string(PILSIM_SOURCE_DIR) + "/assets/models/gesture_detector.yml.gz", opt);
+  app::GestureScene scene{app::Scenario{}};
+  const auto s = scene.sample(17, 366, perception::Split::held_out, perception::SensorSpec{});
+  ASSERT_EQ(s.view.truth.gesture, sim::Gesture::pointing);
+  const app::RobotDepth r =
+      app::robot_depth(s.view.frame.depth, s.known, s.workspace, perception::SensorSpec{});
+  const vision::PinholeCamera cam = perception::pinhole(s.view.camera);
+  const vision::HandDetection d = det.detect(s.view.frame.rgb, r.depth, cam, det.options(), r.occluders);
+  ASSERT_EQ(d.best, vision::kPointing);
+  EXPECT_GE(d.confidence, det.options().pointing_threshold);
+  EXPECT_LT(d.confidence, det.options().confidence_threshold);
+  EXPECT_EQ(d.gesture, vision::kPointing);
+  vision::DetectorOptions strict = det.options();
+  strict.pointing_threshold = strict.confidence_threshold;
+  const vision::HandDetection ds = det.detect(s.view.frame.rgb, r.depth, cam, strict, r.occluders);
+  EXPECT_EQ(ds.best, vision::kPointing);
+  EXPECT_EQ(ds.gesture, vision::kNone);
+}
+
+}  // namespace

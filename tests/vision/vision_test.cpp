@@ -518,10 +518,13 @@ TEST(VisionDetector, LightHandsTheSensorTookOutOfSkinsColoursAreFoundAndRead) {
   EXPECT_EQ(read, 4);
 }
 
-// The camera perception's threshold in a scenario (camera.threshold) defaults to the
-// detector's own, which eval-detector uses: the two are written in their own layers
+// The camera perception's thresholds in a scenario (camera.threshold,
+// camera.pointing_threshold) default to the detector's own, which eval-detector uses: the two
+// are written in their own layers
 TEST(VisionDetector, TheScenarioAndTheDetectorShareTheirThreshold) {
   EXPECT_DOUBLE_EQ(app::Scenario{}.camera.threshold, vision::DetectorOptions{}.confidence_threshold);
+  EXPECT_DOUBLE_EQ(app::Scenario{}.camera.pointing_threshold,
+                   vision::DetectorOptions{}.pointing_threshold);
 }
 
 // eval-detector counts a ray as on its target within the radius the camera perception takes a

@@ -80,6 +80,7 @@ Session::Session(const Scenario& sc, SessionOptions o)
     try {
       vision::DetectorOptions dopt;
       dopt.confidence_threshold = sc_.camera.threshold;
+      dopt.pointing_threshold = sc_.camera.pointing_threshold;
       dopt.table_height = I.phys->sim->scene().table_height;
       dopt.face_W = I.phys->sim->scene().user_face;
       I.detector = std::make_unique<vision::GestureDetector>(
